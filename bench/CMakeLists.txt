@@ -1,0 +1,7 @@
+# Benchmarks: built, not run by the test suite. Run them by hand (see README).
+file(GLOB ZGEAR_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${ZGEAR_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE zgear_core)
+endforeach()

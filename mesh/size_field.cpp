@@ -1,0 +1,60 @@
+// The mesh size field: fine where the geometry is fine, coarse far away.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mesh/tri_mesh.hpp"
+
+namespace zg::mesh {
+
+namespace {
+double box_distance(double r, double z, double r0, double r1, double z0, double z1) {
+  const double dr = std::max({r0 - r, 0.0, r - r1});
+  const double dz = std::max({z0 - z, 0.0, z - z1});
+  return std::hypot(dr, dz);
+}
+}  // namespace
+
+SizeField::SizeField(const MeshSpec& spec)
+    : global_(spec.size), floor_(spec.min_size), grading_(spec.grading) {
+  const auto& R = spec.rects;
+  auto hr = [&](const Rect& q) { return q.size > 0 ? std::min(q.size, spec.size) : spec.size; };
+  for (const auto& q : R) {
+    boxes_.push_back({q.r0, q.r1, q.z0, q.z1, hr(q)});
+  }
+  // Thin gaps between two rectangles facing each other (overlapping in r or in z): the
+  // gap box between them asks for `gap_layers` elements across the gap width.
+  for (size_t i = 0; i < R.size(); ++i)
+    for (size_t j = i + 1; j < R.size(); ++j) {
+      const auto& a = R[i];
+      const auto& b = R[j];
+      const double zo0 = std::max(a.z0, b.z0), zo1 = std::min(a.z1, b.z1);
+      const double ro0 = std::max(a.r0, b.r0), ro1 = std::min(a.r1, b.r1);
+      if (zo1 > zo0) {  // radial gap
+        const double g0 = std::min(a.r1, b.r1), g1 = std::max(a.r0, b.r0);
+        if (g1 > g0) {
+          const double w = g1 - g0;
+          if (w / spec.gap_layers < std::min(hr(a), hr(b)))
+            boxes_.push_back({g0, g1, zo0, zo1, w / spec.gap_layers});
+        }
+      } else if (ro1 > ro0) {  // axial gap
+        const double g0 = std::min(a.z1, b.z1), g1 = std::max(a.z0, b.z0);
+        if (g1 > g0) {
+          const double w = g1 - g0;
+          if (w / spec.gap_layers < std::min(hr(a), hr(b)))
+            boxes_.push_back({ro0, ro1, g0, g1, w / spec.gap_layers});
+        }
+      }
+    }
+}
+
+double SizeField::operator()(double r, double z) const {
+  double h = global_;
+  for (const auto& b : boxes_) {
+    const double d = box_distance(r, z, b.r0, b.r1, b.z0, b.z1);
+    h = std::min(h, b.h + grading_ * d);
+  }
+  return std::max(h, floor_);
+}
+
+}  // namespace zg::mesh

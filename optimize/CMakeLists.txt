@@ -1,0 +1,1 @@
+# optimize/: NLopt sizing of gears (issue 5). Not built yet.

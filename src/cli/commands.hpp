@@ -1,0 +1,13 @@
+// Each subcommand of the zgear executable registers itself on the CLI11 app.
+// A command's callback throws zg::InputError for bad input (exit 2) and any other
+// std::exception for failures (exit 1); main() turns those into messages.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace zg::cli {
+
+void add_solve_command(CLI::App& app);   // generic regions model: one magnetostatic solve
+void add_tva_command(CLI::App& app);     // absorber dynamics on a host structure (issue 4)
+void add_export_command(CLI::App& app);  // Z-TVA parameter export (issue 4)
+
+}  // namespace zg::cli

@@ -1,0 +1,52 @@
+// zgear: the command-line front end. Subcommands live in src/cli/cmd_*.cpp.
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <unistd.h>
+
+#include "cli/commands.hpp"
+#include "common/input_error.hpp"
+
+namespace {
+
+// Thread policy, decided here on purpose (see STACK-NOTES): CHOLMOD 3.0.14 hard-codes
+// num_threads(4) in its OpenMP pragmas, and libgomp spin-waits, which on a busy 2-core
+// machine makes the supernodal factorisation many times slower. libgomp reads its
+// environment when it is loaded, before main(), so we set the variables and re-execute
+// ourselves once. The solver is single-threaded; parallelism comes from `batch --jobs`.
+// A user who sets OMP_THREAD_LIMIT themselves keeps their choice.
+void apply_thread_policy(char** argv) {
+  if (std::getenv("ZGEAR_THREAD_POLICY_SET")) return;
+  setenv("ZGEAR_THREAD_POLICY_SET", "1", 1);
+  setenv("OMP_THREAD_LIMIT", "1", 0);
+  setenv("OMP_WAIT_POLICY", "passive", 0);
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  execv("/proc/self/exe", argv);
+  // If exec fails we simply carry on with whatever threading the libraries chose.
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  apply_thread_policy(argv);
+  CLI::App app{
+      "zgear: magnetostatic design and optimisation of tubular linear magnetic gears\n"
+      "and of the impedance-matching tuned vibration absorber (Z-TVA) built on one."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "zgear 0.1.0");
+  zg::cli::add_solve_command(app);
+  zg::cli::add_tva_command(app);
+  zg::cli::add_export_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const zg::InputError& e) {
+    std::cerr << "zgear: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "zgear: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
