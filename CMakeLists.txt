@@ -34,12 +34,11 @@ add_compile_options(-Wall -Wextra)
 # Where the shipped data (B-H tables, material library) lives at run time.
 set(ZGEAR_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+enable_testing()
 add_subdirectory(mesh)
 add_subdirectory(solver)
 add_subdirectory(src)
 add_subdirectory(optimize)
 add_subdirectory(examples)
 add_subdirectory(bench)
-
-enable_testing()
 add_subdirectory(tests)

@@ -13,10 +13,15 @@ double box_distance(double r, double z, double r0, double r1, double z0, double 
   const double dz = std::max({z0 - z, 0.0, z - z1});
   return std::hypot(dr, dz);
 }
+double domain_extent(const Domain& d) {
+  return d.kind == Domain::Kind::Box ? std::max(d.r_max - d.r_min, d.z_max - d.z_min) : 2 * d.radius;
+}
 }  // namespace
 
 SizeField::SizeField(const MeshSpec& spec)
-    : global_(spec.size), floor_(spec.min_size), grading_(spec.grading) {
+    : global_(spec.max_size > 0 ? spec.max_size : domain_extent(spec.domain) / 10),
+      floor_(spec.min_size),
+      grading_(spec.grading) {
   const auto& R = spec.rects;
   auto hr = [&](const Rect& q) { return q.size > 0 ? std::min(q.size, spec.size) : spec.size; };
   for (const auto& q : R) {

@@ -33,7 +33,8 @@ struct Domain {
 struct MeshSpec {
   Domain domain;
   std::vector<Rect> rects;      // non-overlapping; the rest of the domain gets label -1
-  double size = 2e-3;           // global target size (m)
+  double size = 2e-3;           // target size in and near the rectangles (m)
+  double max_size = 0;          // cap far from them (m); 0: a tenth of the domain extent
   double min_size = 2e-4;       // the size field never asks for less
   double grading = 0.3;         // growth of the size away from a feature, per unit distance
   double gap_layers = 3.5;      // element layers asked for across a thin gap between rectangles
@@ -51,8 +52,8 @@ struct TriMesh {
 // Throws std::invalid_argument for a spec it cannot mesh (overlaps, outside the domain).
 TriMesh generate_mesh(const MeshSpec& spec);
 
-// The size (m) the mesher aims for at a point: the smallest of the global size, the
-// size of the rectangle containing it, and each feature's size grown with distance.
+// The size (m) the mesher aims for at a point: the smallest of the far-field cap and
+// each feature's size (a rectangle, a thin gap) grown with the distance from it.
 class SizeField {
  public:
   explicit SizeField(const MeshSpec& spec);

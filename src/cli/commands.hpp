@@ -8,6 +8,6 @@ namespace zg::cli {
 
 void add_solve_command(CLI::App& app);   // generic regions model: one magnetostatic solve
 void add_tva_command(CLI::App& app);     // absorber dynamics on a host structure (issue 4)
-void add_export_command(CLI::App& app);  // Z-TVA parameter export (issue 4)
+// export (issue 4) joins once the gear analysis (issue 3) exists.
 
 }  // namespace zg::cli

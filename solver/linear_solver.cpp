@@ -1,0 +1,53 @@
+#include "solver/linear_solver.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <stdexcept>
+
+namespace zg::solver {
+namespace {
+
+template <class Factor>
+class EigenBackedSolver : public SymmetricSolver {
+ public:
+  explicit EigenBackedSolver(std::string name) : name_(std::move(name)) {}
+  void analyze(const Eigen::SparseMatrix<double>& lower) override { f_.analyzePattern(lower); }
+  void factorize(const Eigen::SparseMatrix<double>& lower) override {
+    f_.factorize(lower);
+    if (f_.info() != Eigen::Success)
+      throw std::runtime_error(name_ + ": factorisation failed (matrix not positive definite?)");
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
+    Eigen::VectorXd x = f_.solve(b);
+    if (f_.info() != Eigen::Success) throw std::runtime_error(name_ + ": solve failed");
+    return x;
+  }
+  std::string name() const override { return name_; }
+
+ private:
+  std::string name_;
+  Factor f_;
+};
+
+using Cholmod = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+
+}  // namespace
+
+int cholmod_crossover(int order) { return order == 1 ? 100000 : 60000; }
+
+std::unique_ptr<SymmetricSolver> make_symmetric_solver(SolverChoice choice, int unknowns, int order) {
+  if (choice == SolverChoice::Auto)
+    choice = unknowns >= cholmod_crossover(order) ? SolverChoice::Cholmod : SolverChoice::EigenLDLT;
+  if (choice == SolverChoice::Cholmod) return std::make_unique<EigenBackedSolver<Cholmod>>("cholmod-supernodal");
+  return std::make_unique<EigenBackedSolver<Ldlt>>("eigen-simplicial-ldlt");
+}
+
+SolverChoice parse_solver_choice(const std::string& s) {
+  if (s == "auto") return SolverChoice::Auto;
+  if (s == "cholmod") return SolverChoice::Cholmod;
+  if (s == "ldlt") return SolverChoice::EigenLDLT;
+  throw std::invalid_argument("unknown linear solver '" + s + "' (auto, cholmod, ldlt)");
+}
+
+}  // namespace zg::solver

@@ -1,0 +1,280 @@
+#include "solver/magnetostatic_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/constants.hpp"
+#include "solver/reference_element.hpp"
+
+namespace zg::solver {
+namespace {
+constexpr int kMaxNpe = 6;
+// Three-point Gauss-Legendre on [0, 1] for boundary edges.
+constexpr double kGl3x[3] = {0.1127016653792583, 0.5, 0.8872983346207417};
+constexpr double kGl3w[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+
+// Edge shape functions at parameter t in [0, 1]: end a, end b, mid.
+void edge_shapes(int order, double t, double* N) {
+  if (order == 1) {
+    N[0] = 1 - t, N[1] = t, N[2] = 0;
+  } else {
+    N[0] = (1 - t) * (1 - 2 * t), N[1] = t * (2 * t - 1), N[2] = 4 * t * (1 - t);
+  }
+}
+}  // namespace
+
+MagnetostaticSystem::MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::Domain& domain,
+                                         const BoundarySpec& bc, int order,
+                                         std::vector<RegionPhysics> physics)
+    : space_(build_fe_space(mesh, domain, bc, order)), labels_(mesh.labels) {
+  npe_ = nodes_per_triangle(order);
+  for (int l : labels_)
+    if (l + 1 < 0 || l + 1 >= static_cast<int>(physics.size()))
+      throw std::invalid_argument("no physics given for mesh label " + std::to_string(l));
+  set_physics(std::move(physics));
+  if (bc.outer == BoundarySpec::Outer::Asymptotic && domain.kind != mesh::Domain::Kind::HalfDisk)
+    throw std::invalid_argument("the open-boundary condition needs a half-disk domain");
+  if (bc.outer != BoundarySpec::Outer::Asymptotic) space_.outer_edges.clear();
+  z_centre_ = domain.z_centre;
+  const auto& rule = triangle_rule();
+  for (const auto& q : rule) {
+    double N[kMaxNpe], dx[kMaxNpe], de[kMaxNpe];
+    shape_functions(order, q.xi, q.eta, N, dx, de);
+    for (int i = 0; i < npe_; ++i) {
+      refN_.push_back(N[i]);
+      refdx_.push_back(dx[i]);
+      refde_.push_back(de[i]);
+    }
+  }
+  build_pattern();
+}
+
+void MagnetostaticSystem::set_physics(std::vector<RegionPhysics> physics) {
+  physics_ = std::move(physics);
+  linear_ = std::none_of(physics_.begin(), physics_.end(), [](const RegionPhysics& p) {
+    return p.law.kind == MaterialLaw::Kind::Nonlinear;
+  });
+}
+
+MagnetostaticSystem::ElementGeometry MagnetostaticSystem::geometry(int e) const {
+  ElementGeometry g;
+  const auto& el = space_.elements[e];
+  for (int k = 0; k < 3; ++k) g.r[k] = space_.nodes[el[k]].r, g.z[k] = space_.nodes[el[k]].z;
+  const double a = g.r[1] - g.r[0], b = g.r[2] - g.r[0];  // dr/dxi, dr/deta
+  const double c = g.z[1] - g.z[0], d = g.z[2] - g.z[0];  // dz/dxi, dz/deta
+  g.detj = a * d - b * c;
+  g.jinv[0][0] = d / g.detj, g.jinv[0][1] = -b / g.detj;  // dxi/dr, dxi/dz
+  g.jinv[1][0] = -c / g.detj, g.jinv[1][1] = a / g.detj;  // deta/dr, deta/dz
+  return g;
+}
+
+void MagnetostaticSystem::build_pattern() {
+  const int n = space_.num_dofs;
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(space_.elements.size() * npe_ * (npe_ + 1) / 2 + space_.outer_edges.size() * 6);
+  auto add = [&](int i, int j) {
+    const int di = space_.dof[i], dj = space_.dof[j];
+    if (di >= 0 && dj >= 0) trip.emplace_back(std::max(di, dj), std::min(di, dj), 0.0);
+  };
+  for (const auto& el : space_.elements)
+    for (int i = 0; i < npe_; ++i)
+      for (int j = 0; j < npe_; ++j) add(el[i], el[j]);
+  for (const auto& be : space_.outer_edges) {
+    const int nd[3] = {be.a, be.b, be.mid};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (nd[i] >= 0 && nd[j] >= 0) add(nd[i], nd[j]);
+  }
+  pattern_.resize(n, n);
+  pattern_.setFromTriplets(trip.begin(), trip.end());
+  pattern_.makeCompressed();
+  for (int k = 0; k < pattern_.nonZeros(); ++k) pattern_.valuePtr()[k] = 0;
+  // Scatter map: where each local (i, j) of each element lands in the value array.
+  auto find = [&](int row, int col) {
+    const int* beg = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
+    return static_cast<int>(std::lower_bound(beg, end, row) - pattern_.innerIndexPtr());
+  };
+  scatter_.assign(space_.elements.size() * npe_ * npe_, -1);
+  for (size_t e = 0; e < space_.elements.size(); ++e) {
+    const auto& el = space_.elements[e];
+    for (int i = 0; i < npe_; ++i)
+      for (int j = 0; j < npe_; ++j) {
+        const int di = space_.dof[el[i]], dj = space_.dof[el[j]];
+        if (di >= 0 && dj >= 0 && di >= dj) scatter_[(e * npe_ + i) * npe_ + j] = find(di, dj);
+      }
+  }
+}
+
+std::vector<double> MagnetostaticSystem::node_values(const Eigen::VectorXd& x) const {
+  std::vector<double> A(space_.nodes.size(), 0.0);
+  for (size_t i = 0; i < A.size(); ++i)
+    if (space_.dof[i] >= 0) A[i] = space_.sign[i] * x[space_.dof[i]];
+  return A;
+}
+
+void MagnetostaticSystem::flux_density(int e, const std::vector<double>& A, double xi, double eta,
+                                       double& Br, double& Bz, double& r, double& z) const {
+  const ElementGeometry g = geometry(e);
+  double N[kMaxNpe], dx[kMaxNpe], de[kMaxNpe];
+  shape_functions(space_.order, xi, eta, N, dx, de);
+  r = g.r[0] + (g.r[1] - g.r[0]) * xi + (g.r[2] - g.r[0]) * eta;
+  z = g.z[0] + (g.z[1] - g.z[0]) * xi + (g.z[2] - g.z[0]) * eta;
+  const auto& el = space_.elements[e];
+  double a = 0, dadr = 0, dadz = 0;
+  for (int i = 0; i < npe_; ++i) {
+    const double v = A[el[i]];
+    a += v * N[i];
+    dadr += v * (dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0]);
+    dadz += v * (dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1]);
+  }
+  Br = -dadz;
+  Bz = dadr + (r > 0 ? a / r : dadr);
+}
+
+void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const {
+  R.setZero(space_.num_dofs);
+  if (K) {
+    if (K->nonZeros() != pattern_.nonZeros()) *K = pattern_;
+    std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
+  }
+  const std::vector<double> A = node_values(x);
+  const auto& rule = triangle_rule();
+  const int nq = static_cast<int>(rule.size());
+  double cr[kMaxNpe], cz[kMaxNpe], re[kMaxNpe], ke[kMaxNpe * kMaxNpe];
+  for (size_t e = 0; e < space_.elements.size(); ++e) {
+    const ElementGeometry g = geometry(static_cast<int>(e));
+    const auto& el = space_.elements[e];
+    const RegionPhysics& ph = physics_[labels_[e] + 1];
+    std::fill(re, re + npe_, 0.0);
+    if (K) std::fill(ke, ke + npe_ * npe_, 0.0);
+    for (int q = 0; q < nq; ++q) {
+      const double* N = &refN_[q * npe_];
+      const double* dx = &refdx_[q * npe_];
+      const double* de = &refde_[q * npe_];
+      const double r = g.r[0] + (g.r[1] - g.r[0]) * rule[q].xi + (g.r[2] - g.r[0]) * rule[q].eta;
+      const double w = 2 * kPi * r * std::abs(g.detj) * rule[q].weight;
+      double Br = 0, Bz = 0;
+      for (int i = 0; i < npe_; ++i) {
+        const double dr = dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0];
+        const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
+        cr[i] = -dz;
+        cz[i] = dr + N[i] / r;
+        Br += A[el[i]] * cr[i];
+        Bz += A[el[i]] * cz[i];
+      }
+      const MaterialPoint mp = evaluate(ph.law, Br, Bz);
+      for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
+      if (!K) continue;
+      for (int i = 0; i < npe_; ++i) {
+        const double tr = mp.Krr * cr[i] + mp.Krz * cz[i];
+        const double tz = mp.Krz * cr[i] + mp.Kzz * cz[i];
+        for (int j = 0; j <= i; ++j) ke[i * npe_ + j] += w * (tr * cr[j] + tz * cz[j]);
+      }
+    }
+    for (int i = 0; i < npe_; ++i) {
+      const int di = space_.dof[el[i]];
+      if (di < 0) continue;
+      R[di] += space_.sign[el[i]] * re[i];
+      if (!K) continue;
+      for (int j = 0; j < npe_; ++j) {
+        const int slot = scatter_[(e * npe_ + i) * npe_ + j];
+        if (slot < 0) continue;
+        const double kij = i >= j ? ke[i * npe_ + j] : ke[j * npe_ + i];
+        K->valuePtr()[slot] += space_.sign[el[i]] * space_.sign[el[j]] * kij;
+      }
+    }
+  }
+  // Open boundary (dipole order): on a sphere of radius rho a dipole field has
+  // H_theta = nu0 A / rho, which enters the weak form as int (nu0/rho) A v dS.
+  for (const auto& be : space_.outer_edges) {
+    const auto& pa = space_.nodes[be.a];
+    const auto& pb = space_.nodes[be.b];
+    const int nd[3] = {be.a, be.b, be.mid};
+    const double len = std::hypot(pb.r - pa.r, pb.z - pa.z);
+    double ee[3][3] = {}, rv[3] = {};
+    for (int q = 0; q < 3; ++q) {
+      const double t = kGl3x[q];
+      const double r = pa.r + t * (pb.r - pa.r), z = pa.z + t * (pb.z - pa.z);
+      (void)z;
+      const double rho = std::hypot(0.5 * (pa.r + pb.r), 0.5 * (pa.z + pb.z) - z_centre_);
+      double N[3];
+      edge_shapes(space_.order, t, N);
+      const double w = 2 * kPi * r * len * kGl3w[q] * kNu0 / rho;
+      double a = 0;
+      for (int i = 0; i < 3; ++i)
+        if (nd[i] >= 0) a += A[nd[i]] * N[i];
+      for (int i = 0; i < 3; ++i) {
+        rv[i] += w * a * N[i];
+        for (int j = 0; j < 3; ++j) ee[i][j] += w * N[i] * N[j];
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (nd[i] < 0 || space_.dof[nd[i]] < 0) continue;
+      const int di = space_.dof[nd[i]];
+      R[di] += space_.sign[nd[i]] * rv[i];
+      if (!K) continue;
+      for (int j = 0; j < 3; ++j) {
+        if (nd[j] < 0 || space_.dof[nd[j]] < 0) continue;
+        const int dj = space_.dof[nd[j]];
+        if (dj > di) continue;
+        const int* beg = K->innerIndexPtr() + K->outerIndexPtr()[dj];
+        const int* end = K->innerIndexPtr() + K->outerIndexPtr()[dj + 1];
+        const int slot = static_cast<int>(std::lower_bound(beg, end, di) - K->innerIndexPtr());
+        K->valuePtr()[slot] += space_.sign[nd[i]] * space_.sign[nd[j]] * ee[i][j];
+      }
+    }
+  }
+}
+
+double MagnetostaticSystem::energy(const Eigen::VectorXd& x) const {
+  const std::vector<double> A = node_values(x);
+  const auto& rule = triangle_rule();
+  double total = 0;
+  for (size_t e = 0; e < space_.elements.size(); ++e) {
+    const ElementGeometry g = geometry(static_cast<int>(e));
+    const auto& el = space_.elements[e];
+    const RegionPhysics& ph = physics_[labels_[e] + 1];
+    for (size_t q = 0; q < rule.size(); ++q) {
+      const double* N = &refN_[q * npe_];
+      const double* dx = &refdx_[q * npe_];
+      const double* de = &refde_[q * npe_];
+      const double r = g.r[0] + (g.r[1] - g.r[0]) * rule[q].xi + (g.r[2] - g.r[0]) * rule[q].eta;
+      const double w = 2 * kPi * r * std::abs(g.detj) * rule[q].weight;
+      double Br = 0, Bz = 0, a = 0;
+      for (int i = 0; i < npe_; ++i) {
+        const double dr = dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0];
+        const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
+        Br -= A[el[i]] * dz;
+        Bz += A[el[i]] * (dr + N[i] / r);
+        a += A[el[i]] * N[i];
+      }
+      total += w * (evaluate(ph.law, Br, Bz).psi - ph.current_density * a);
+    }
+  }
+  for (const auto& be : space_.outer_edges) {
+    const auto& pa = space_.nodes[be.a];
+    const auto& pb = space_.nodes[be.b];
+    const int nd[3] = {be.a, be.b, be.mid};
+    const double len = std::hypot(pb.r - pa.r, pb.z - pa.z);
+    const double rho = std::hypot(0.5 * (pa.r + pb.r), 0.5 * (pa.z + pb.z) - z_centre_);
+    for (int q = 0; q < 3; ++q) {
+      const double t = kGl3x[q];
+      const double r = pa.r + t * (pb.r - pa.r);
+      double N[3];
+      edge_shapes(space_.order, t, N);
+      double a = 0;
+      for (int i = 0; i < 3; ++i)
+        if (nd[i] >= 0) a += A[nd[i]] * N[i];
+      total += 0.5 * 2 * kPi * r * len * kGl3w[q] * kNu0 / rho * a * a;
+    }
+  }
+  return total;
+}
+
+void MagnetostaticSystem::move_vertices(const std::vector<mesh::Point>& vertices) {
+  move_fe_nodes(space_, vertices);
+}
+
+}  // namespace zg::solver

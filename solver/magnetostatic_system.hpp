@@ -1,0 +1,79 @@
+// The discrete axisymmetric magnetostatic problem (GetDP's "formulation"): unknown the
+// azimuthal vector potential A(r, z), with B_r = -dA/dz and B_z = dA/dr + A/r.
+// The FE solution minimises
+//     Pi(A) = 2 pi int [ psi(B) - J A ] r dr dz  (+ the open-boundary term),
+// so the residual is dPi/dA and the Jacobian its symmetric second derivative. Every
+// element integral carries the weight 2 pi r: energies and forces are for the whole ring.
+//
+// Element geometry is recomputed from node positions on every pass (it is cheap), so a
+// mesh whose nodes move with fixed topology — a virtual displacement, a sliding stage —
+// keeps its sparsity pattern and its symbolic factorisation.
+#pragma once
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "solver/fe_space.hpp"
+#include "solver/material_law.hpp"
+
+namespace zg::solver {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+struct RegionPhysics {
+  MaterialLaw law = MaterialLaw::air();
+  double current_density = 0;  // azimuthal J (A/m^2)
+};
+
+class MagnetostaticSystem {
+ public:
+  // physics[label + 1] describes the triangles of that label (label -1: background air).
+  MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::Domain& domain,
+                      const BoundarySpec& bc, int order, std::vector<RegionPhysics> physics);
+
+  const FeSpace& space() const { return space_; }
+  int num_dofs() const { return space_.num_dofs; }
+  bool is_linear() const { return linear_; }
+  const std::vector<int>& labels() const { return labels_; }
+  const RegionPhysics& physics_of_element(int e) const { return physics_[labels_[e] + 1]; }
+  const std::vector<RegionPhysics>& physics() const { return physics_; }
+  void set_physics(std::vector<RegionPhysics> physics);
+
+  // The lower triangle of the Jacobian's sparsity pattern (values zero).
+  const SparseMatrix& pattern() const { return pattern_; }
+
+  // R = dPi/dx and, if K is given, the Jacobian (lower triangle) into the fixed pattern.
+  void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const;
+  double energy(const Eigen::VectorXd& x) const;
+
+  // Nodal A (Wb/m) from the unknowns, applying constraints and anti-periodic signs.
+  std::vector<double> node_values(const Eigen::VectorXd& x) const;
+
+  // Flux density at reference point (xi, eta) of element e, given nodal A; also returns r.
+  void flux_density(int e, const std::vector<double>& A, double xi, double eta, double& Br,
+                    double& Bz, double& r, double& z) const;
+
+  // New vertex positions, same topology (mid nodes follow).
+  void move_vertices(const std::vector<mesh::Point>& vertices);
+
+ private:
+  struct ElementGeometry {
+    double r[3], z[3];
+    double jinv[2][2];  // d(xi, eta)/d(r, z)
+    double detj;
+  };
+  ElementGeometry geometry(int e) const;
+  void build_pattern();
+
+  FeSpace space_;
+  std::vector<int> labels_;
+  std::vector<RegionPhysics> physics_;
+  bool linear_ = true;
+  SparseMatrix pattern_;
+  std::vector<int> scatter_;  // per element, npe*npe slots: index into values or -1
+  int npe_ = 3;
+  double z_centre_ = 0;  // centre of the open boundary's sphere
+  // Reference shape tables at the quadrature points.
+  std::vector<double> refN_, refdx_, refde_;
+};
+
+}  // namespace zg::solver

@@ -1,0 +1,113 @@
+#include "solver/newton_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace zg::solver {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+}  // namespace
+
+NewtonSolver::NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options)
+    : sys_(system), opt_(options) {
+  lin_ = make_symmetric_solver(opt_.linear_solver, system.num_dofs(), system.space().order);
+  name_ = lin_->name();
+  const auto t0 = std::chrono::steady_clock::now();
+  lin_->analyze(system.pattern());
+  t_analyze_ = seconds_since(t0);
+}
+
+NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forces) {
+  using clock = std::chrono::steady_clock;
+  NewtonReport rep;
+  rep.linear_solver = name_;
+  const int n = sys_.num_dofs();
+  if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd R, Rt;
+  SparseMatrix K = sys_.pattern(), Kt = sys_.pattern();
+
+  auto t0 = clock::now();
+  sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
+  const double scale = R.norm();
+  sys_.assemble(x, R, &K);
+  rep.time_assemble += seconds_since(t0);
+  if (scale == 0) {  // no sources: the field is zero
+    x.setZero();
+    rep.converged = true;
+    rep.residual_history.push_back(0);
+    return rep;
+  }
+  const bool check_forces = forces && !sys_.is_linear();
+  std::vector<double> f_prev;
+  for (int it = 0;; ++it) {
+    const double rel = R.norm() / scale;
+    rep.residual_history.push_back(rel);
+    rep.residual = rel;
+    if (!std::isfinite(rel)) {
+      rep.message = "residual is not finite";
+      return rep;
+    }
+    if (check_forces && rel < 1e-4) {
+      std::vector<double> f = forces(x);
+      const bool settled = !f_prev.empty() && [&] {
+        double d = 0;
+        for (size_t i = 0; i < f.size(); ++i) d = std::max(d, std::abs(f[i] - f_prev[i]));
+        return d <= opt_.force_tol * std::max(max_abs(f), 1e-12);
+      }();
+      f_prev = std::move(f);
+      if (rel < opt_.residual_tol && settled) break;
+    } else if (rel < opt_.residual_tol) {
+      break;
+    }
+    if (it == opt_.max_iterations) {
+      std::ostringstream m;
+      m << "Newton did not converge in " << it << " iterations; relative residual history:";
+      for (double h : rep.residual_history) m << ' ' << h;
+      rep.message = m.str();
+      return rep;
+    }
+    t0 = clock::now();
+    lin_->factorize(K);
+    rep.time_factorize += seconds_since(t0);
+    t0 = clock::now();
+    const Eigen::VectorXd dx = lin_->solve(-R);
+    rep.time_solve += seconds_since(t0);
+    rep.iterations++;
+    rep.solves++;
+    // Step, with a backtracking line search on the energy when the residual grows.
+    double t = 1;
+    double pi0 = std::nan("");
+    const double slope = R.dot(dx);  // directional derivative of the energy (< 0)
+    for (int cut = 0;; ++cut) {
+      const Eigen::VectorXd xt = x + t * dx;
+      t0 = clock::now();
+      sys_.assemble(xt, Rt, &Kt);
+      rep.time_assemble += seconds_since(t0);
+      bool accept = Rt.norm() < R.norm() || sys_.is_linear() || cut == 12;
+      if (!accept) {
+        if (std::isnan(pi0)) pi0 = sys_.energy(x);
+        accept = sys_.energy(xt) <= pi0 + 1e-4 * t * slope;
+      }
+      if (accept) {
+        x = xt;
+        std::swap(R, Rt);
+        std::swap(K, Kt);
+        break;
+      }
+      t *= 0.5;
+      rep.line_search_cuts++;
+    }
+  }
+  rep.converged = true;
+  return rep;
+}
+
+}  // namespace zg::solver

@@ -1,0 +1,58 @@
+// Newton-Raphson on the magnetostatic system: the Jacobian is the symmetric second
+// derivative of the energy, so each step is one Cholesky factorisation (pattern analysed
+// once, in the constructor) and one solve. A step that raises the residual is accepted
+// only if it lowers the energy enough (Armijo); otherwise it is halved.
+// Convergence needs the relative residual below `residual_tol` and, for nonlinear
+// problems when a force functional is given, the forces to stop moving (`force_tol`).
+// A solve that does not converge reports its residual history; callers turn that into
+// an error rather than a number.
+#pragma once
+#include <Eigen/Dense>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/linear_solver.hpp"
+#include "solver/magnetostatic_system.hpp"
+
+namespace zg::solver {
+
+struct NewtonOptions {
+  int max_iterations = 40;
+  double residual_tol = 1e-9;  // ||R|| / ||sources||
+  double force_tol = 1e-7;     // change of any force / largest force, between iterates
+  SolverChoice linear_solver = SolverChoice::Auto;
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;                     // Newton steps (= numeric factorisations)
+  int solves = 0;
+  std::vector<double> residual_history;   // relative residual at each iterate
+  double residual = 0;
+  int line_search_cuts = 0;
+  double time_assemble = 0, time_factorize = 0, time_solve = 0;
+  std::string linear_solver;
+  std::string message;                    // why it stopped, when it did not converge
+};
+
+using ForceFunctional = std::function<std::vector<double>(const Eigen::VectorXd&)>;
+
+class NewtonSolver {
+ public:
+  NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options = {});
+  // Solves in place from the initial guess x (warm start); x is resized if empty.
+  NewtonReport solve(Eigen::VectorXd& x, const ForceFunctional& forces = {});
+  const std::string& linear_solver_name() const { return name_; }
+  double analyze_time() const { return t_analyze_; }
+
+ private:
+  const MagnetostaticSystem& sys_;
+  NewtonOptions opt_;
+  std::unique_ptr<SymmetricSolver> lin_;
+  std::string name_;
+  double t_analyze_ = 0;
+};
+
+}  // namespace zg::solver

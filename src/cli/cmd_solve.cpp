@@ -1,0 +1,65 @@
+// `zgear solve MODEL.yaml --out DIR`: one magnetostatic solve of a regions model.
+#include <iostream>
+
+#include <fmt/core.h>
+
+#include "cli/commands.hpp"
+#include "model/regions_model.hpp"
+#include "report/solve_report.hpp"
+#include "study/magnetostatic_study.hpp"
+
+namespace zg::cli {
+
+void add_solve_command(CLI::App& app) {
+  struct Args {
+    std::string model, out, solver = "auto";
+    double mesh_size_mm = 0;
+    int refine = 0, order = 0;
+    bool no_check = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* c = app.add_subcommand(
+      "solve",
+      "Solve one magnetostatic problem given as a regions model (rectangles in the r-z plane).\n"
+      "Writes DIR/result.json (forces per body by the weighted Maxwell stress tensor and by\n"
+      "an energy difference, co-energy, mesh and solver figures, timings), DIR/field.vtu\n"
+      "(ParaView) and DIR/field.png (|B| map with flux lines).");
+  c->add_option("model", args->model, "regions model (YAML)")->required();
+  c->add_option("--out", args->out, "output directory")->required();
+  c->add_option("--mesh-size", args->mesh_size_mm, "global mesh size (mm), overrides the model's")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--refine", args->refine, "halve every mesh size this many times (convergence studies)")
+      ->check(CLI::Range(0, 6));
+  c->add_option("--order", args->order, "element order 1 or 2 (default: the model's, 2)")->check(CLI::Range(1, 2));
+  c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
+  c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
+  c->callback([args] {
+    model::RegionsModel m = model::load_regions_model(args->model);
+    study::StudyOptions opt;
+    opt.mesh_size = args->mesh_size_mm * 1e-3;
+    opt.refine = args->refine;
+    opt.order = args->order;
+    opt.force_check = !args->no_check;
+    opt.newton.linear_solver = solver::parse_solver_choice(args->solver);
+    study::MagnetostaticStudy s(std::move(m), opt);
+    std::cerr << "zgear solve: meshing...\r" << std::flush;
+    s.setup();
+    std::cerr << fmt::format("zgear solve: {} unknowns (order {}), solving...   \r", s.result().unknowns,
+                             s.result().order)
+              << std::flush;
+    s.solve();
+    std::cerr << "zgear solve: forces...                                 \r" << std::flush;
+    s.compute_forces();
+    report::write_solve_outputs(s, args->out);
+    const auto& r = s.result();
+    std::cerr << std::string(60, ' ') << '\r';
+    std::cout << fmt::format("{} unknowns, order {}, {} Newton iterations, residual {:.2e}, {:.3f} s\n",
+                             r.unknowns, r.order, r.newton.iterations, r.newton.residual, r.t_total);
+    for (const auto& b : r.bodies)
+      std::cout << fmt::format("  body {:<16} F_z = {:12.5f} N   (check {:12.5f} N)\n", b.name, b.fz, b.fz_check);
+    for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+    std::cout << "wrote " << args->out << "/result.json, field.vtu, field.png\n";
+  });
+}
+
+}  // namespace zg::cli

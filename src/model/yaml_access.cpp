@@ -1,0 +1,80 @@
+#include "model/yaml_access.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace zg::model {
+
+YAML::Node YamlAccess::load() const {
+  if (!std::filesystem::exists(file_)) throw InputError(file_, "", "file not found");
+  try {
+    YAML::Node n = YAML::LoadFile(file_);
+    if (!n.IsMap()) throw InputError(file_, "", "expected a YAML map at the top level");
+    return n;
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream m;
+    m << "YAML syntax error at line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ": " << e.msg;
+    throw InputError(file_, "", m.str());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file_, "", "cannot read file");
+  }
+}
+
+void YamlAccess::require_map(const YAML::Node& n, const std::string& key) const {
+  if (!n || !n.IsMap()) fail(key, n ? "expected a map" : "missing");
+}
+
+void YamlAccess::allow_keys(const YAML::Node& n, const std::string& key,
+                            std::initializer_list<const char*> allowed) const {
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      fail(key.empty() ? k : key + "." + k, "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+double YamlAccess::number(const YAML::Node& n, const std::string& key) const {
+  if (!n) fail(key, "missing");
+  if (!n.IsScalar()) fail(key, "expected a number");
+  try {
+    const double v = n.as<double>();
+    if (!std::isfinite(v)) fail(key, "expected a finite number");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a number, got '" + n.Scalar() + "'");
+  }
+}
+
+double YamlAccess::number_or(const YAML::Node& parent, const char* child, const std::string& path,
+                             double fallback) const {
+  const YAML::Node n = parent[child];
+  return n ? number(n, path) : fallback;
+}
+
+double YamlAccess::positive(const YAML::Node& n, const std::string& key) const {
+  const double v = number(n, key);
+  if (!(v > 0)) fail(key, "must be > 0 (got " + n.Scalar() + ")");
+  return v;
+}
+
+std::string YamlAccess::text(const YAML::Node& n, const std::string& key) const {
+  if (!n) fail(key, "missing");
+  if (!n.IsScalar()) fail(key, "expected a string");
+  return n.Scalar();
+}
+
+std::pair<double, double> YamlAccess::interval(const YAML::Node& n, const std::string& key) const {
+  if (!n) fail(key, "missing");
+  if (!n.IsSequence() || n.size() != 2) fail(key, "expected [from, to]");
+  const double a = number(n[0], key + "[0]"), b = number(n[1], key + "[1]");
+  if (!(b > a)) fail(key, "expected from < to");
+  return {a, b};
+}
+
+}  // namespace zg::model

@@ -1,0 +1,38 @@
+// Checked access to YAML input: every failure names the file and the full key path.
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "common/input_error.hpp"
+
+namespace zg::model {
+
+class YamlAccess {
+ public:
+  explicit YamlAccess(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  // Loads a file; missing files and syntax errors become InputError.
+  YAML::Node load() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(file_, key, what);
+  }
+  void require_map(const YAML::Node& n, const std::string& key) const;
+  // Every key of map `n` must be in `allowed`.
+  void allow_keys(const YAML::Node& n, const std::string& key, std::initializer_list<const char*> allowed) const;
+  double number(const YAML::Node& n, const std::string& key) const;
+  double number_or(const YAML::Node& parent, const char* child, const std::string& path, double fallback) const;
+  double positive(const YAML::Node& n, const std::string& key) const;
+  std::string text(const YAML::Node& n, const std::string& key) const;
+  // A two-element list [a, b] with a < b.
+  std::pair<double, double> interval(const YAML::Node& n, const std::string& key) const;
+
+ private:
+  std::string file_;
+};
+
+}  // namespace zg::model

@@ -1,0 +1,14 @@
+// The outputs of `zgear solve`: result.json, field.vtu, field.png.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "study/magnetostatic_study.hpp"
+
+namespace zg::report {
+
+nlohmann::json solve_result_json(const study::MagnetostaticStudy& s);
+// Writes DIR/result.json, DIR/field.vtu and DIR/field.png (each atomically).
+void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& dir);
+
+}  // namespace zg::report

@@ -1,0 +1,67 @@
+// Builders of regions models in code, for the FEM tests (lengths in metres).
+#pragma once
+#include <cmath>
+#include <string>
+
+#include "model/material_library.hpp"
+#include "model/regions_model.hpp"
+#include "study/magnetostatic_study.hpp"
+
+namespace zg::testing {
+
+inline model::Material magnet_material(const std::string& name, double Br, double mu_rec = 1.0) {
+  model::Material m;
+  m.name = name;
+  m.type = model::Material::Type::Magnet;
+  m.Br = Br;
+  m.mu_rec = mu_rec;
+  return m;
+}
+inline model::Material linear_material(const std::string& name, double mu_r) {
+  model::Material m;
+  m.name = name;
+  m.type = model::Material::Type::Linear;
+  m.mu_r = mu_r;
+  return m;
+}
+inline model::Material steel_1010(const std::string& name = "steel") {
+  model::Material m;
+  m.name = name;
+  m.type = model::Material::Type::BHTable;
+  m.curve = model::shipped_bh_table("aisi1010");
+  return m;
+}
+
+inline model::Region rect(const std::string& name, const std::string& body, const std::string& material,
+                          double r0, double r1, double z0, double z1) {
+  model::Region g;
+  g.name = name, g.body = body, g.material = material;
+  g.r0 = r0, g.r1 = r1, g.z0 = z0, g.z1 = z1;
+  return g;
+}
+inline model::Region magnet(const std::string& name, const std::string& body, const std::string& material,
+                            double r0, double r1, double z0, double z1, double angle_deg) {
+  model::Region g = rect(name, body, material, r0, r1, z0, z1);
+  g.has_magnetization = true;
+  g.magnetization_angle = angle_deg * M_PI / 180;
+  return g;
+}
+
+// Completes a model: bodies from the regions, an open boundary around them.
+inline model::RegionsModel finish(model::RegionsModel m, double radius, double size, double min_size, int order = 2) {
+  m.file = "<test>";
+  for (const auto& r : m.regions)
+    if (!r.body.empty() && m.body_index(r.body) < 0) m.bodies.push_back(r.body);
+  if (m.boundary.type == model::Boundary::Type::Open || m.boundary.type == model::Boundary::Type::Dirichlet) {
+    double zlo = 1e9, zhi = -1e9;
+    for (const auto& r : m.regions) zlo = std::min(zlo, r.z0), zhi = std::max(zhi, r.z1);
+    m.boundary.radius = radius;
+    m.boundary.z_centre = 0.5 * (zlo + zhi);
+  }
+  m.mesh.size = size;
+  m.mesh.min_size = min_size;
+  m.mesh.order = order;
+  return m;
+}
+
+}  // namespace zg::testing
