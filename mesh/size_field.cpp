@@ -26,6 +26,11 @@ SizeField::SizeField(const MeshSpec& spec)
   auto hr = [&](const Rect& q) { return q.size > 0 ? std::min(q.size, spec.size) : spec.size; };
   for (const auto& q : R) {
     boxes_.push_back({q.r0, q.r1, q.z0, q.z1, hr(q)});
+    // Corners of material interfaces carry field singularities (the edge of an equivalent
+    // current sheet): refine around them.
+    if (spec.corner_factor < 1)
+      for (double r : {q.r0, q.r1})
+        for (double z : {q.z0, q.z1}) boxes_.push_back({r, r, z, z, spec.corner_factor * hr(q)});
   }
   // Thin gaps between two rectangles facing each other (overlapping in r or in z): the
   // gap box between them asks for `gap_layers` elements across the gap width.

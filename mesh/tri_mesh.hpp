@@ -37,6 +37,7 @@ struct MeshSpec {
   double max_size = 0;          // cap far from them (m); 0: a tenth of the domain extent
   double min_size = 2e-4;       // the size field never asks for less
   double grading = 0.3;         // growth of the size away from a feature, per unit distance
+  double corner_factor = 0.25;  // size at rectangle corners, relative to the rectangle's
   double gap_layers = 3.5;      // element layers asked for across a thin gap between rectangles
   double min_angle_deg = 25.0;  // Delaunay refinement quality bound (<= 28 terminates)
 };

@@ -45,8 +45,11 @@ Outcome solve_case(const Case& c, double size, double radius, int order = 2) {
 
 TEST(RingForces, ExplorationPrint) {
   const Case c{10, 20, 0, 10, 10, 20, 12, 22, -1};
-  for (double h : {2e-3, 1e-3, 0.5e-3}) {
-    const Outcome o = solve_case(c, h, 0.3);
+  for (int order : {1, 2})
+  for (double h : {4e-3, 2e-3, 1e-3, 0.5e-3, 0.25e-3}) {
+    if (order == 1 && h > 2e-3) continue;
+    const Outcome o = solve_case(c, h, 0.3, order);
+    std::printf("p=%d ", order);
     std::printf("h=%.2g mm unknowns=%d fem=%.6f check=%.6f exact=%.6f err=%.2e errc=%.2e\n", h * 1e3, o.unknowns,
                 o.fem, o.check, o.exact, o.fem / o.exact - 1, o.check / o.exact - 1);
   }

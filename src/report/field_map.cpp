@@ -52,12 +52,12 @@ void write_field_map_png(const std::string& path, const solver::MagnetostaticSys
   const int split2[4][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}};
   for (size_t e = 0; e < s.elements.size(); ++e) {
     const auto& el = s.elements[e];
-    bool visible = false;
+    double lo_r = 1e300, hi_r = -1e300, lo_z = 1e300, hi_z = -1e300;
     for (int k = 0; k < 3; ++k) {
       const auto& p = s.nodes[el[k]];
-      visible = visible || (p.r >= v.r0 && p.r <= v.r1 && p.z >= v.z0 && p.z <= v.z1);
+      lo_r = std::min(lo_r, p.r), hi_r = std::max(hi_r, p.r), lo_z = std::min(lo_z, p.z), hi_z = std::max(hi_z, p.z);
     }
-    if (!visible) continue;
+    if (hi_r < v.r0 || lo_r > v.r1 || hi_z < v.z0 || lo_z > v.z1) continue;  // bounding boxes apart
     const int nsub = s.order == 1 ? 1 : 4;
     for (int k = 0; k < nsub; ++k) {
       Sub sb;
