@@ -23,7 +23,7 @@ SizeField::SizeField(const MeshSpec& spec)
       floor_(spec.min_size),
       grading_(spec.grading) {
   const auto& R = spec.rects;
-  auto hr = [&](const Rect& q) { return q.size > 0 ? std::min(q.size, spec.size) : spec.size; };
+  auto hr = [&](const Rect& q) { return q.size > 0 ? q.size : spec.size; };
   for (const auto& q : R) {
     boxes_.push_back({q.r0, q.r1, q.z0, q.z1, hr(q)});
     // Corners of material interfaces carry field singularities (the edge of an equivalent
