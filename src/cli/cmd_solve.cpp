@@ -27,7 +27,7 @@ void add_solve_command(CLI::App& app) {
   c->add_option("model", args->model, "regions model (YAML)")->required();
   c->add_option("--out", args->out, "output directory")->required();
   c->add_option("--mesh-size", args->mesh_size_mm, "global mesh size (mm), overrides the model's")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1e-3, 1e6));
   c->add_option("--refine", args->refine, "halve every mesh size this many times (convergence studies)")
       ->check(CLI::Range(0, 6));
   c->add_option("--order", args->order, "element order 1 or 2 (default: the model's, 2)")->check(CLI::Range(1, 2));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "model/material_library.hpp"
@@ -10,7 +11,17 @@
 
 namespace zg::model {
 namespace {
+std::string fmt_mm(double metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", metres * 1e3);
+  return b;
+}
 constexpr double kMm = 1e-3;
+// Plausibility bounds that keep the mesher's arithmetic finite and its work bounded.
+constexpr double kMaxLength = 1e3;       // m (1e6 mm): any coordinate, radius or period
+constexpr double kMinMeshSize = 1e-6;    // m (1e-3 mm): mesh.size, mesh.min_size, regions' mesh_size
+constexpr double kMinGrading = 0.05;     // below it the graded mesh is nearly uniform: millions of elements
+constexpr double kFeatureFraction = 0.1; // regions and gaps thinner than mesh.min_size * this are refused
 
 Material parse_material(const YamlAccess& y, const std::string& name, const YAML::Node& n,
                         const std::string& base_dir) {
@@ -100,7 +111,10 @@ Region parse_region(const YamlAccess& y, const RegionsModel& m, const YAML::Node
   }
   if (n["current_density_A_per_mm2"])
     r.current_density = 1e6 * y.number(n["current_density_A_per_mm2"], key + ".current_density_A_per_mm2");
-  if (n["mesh_size"]) r.mesh_size = kMm * y.positive(n["mesh_size"], key + ".mesh_size");
+  if (n["mesh_size"]) {
+    r.mesh_size = kMm * y.positive(n["mesh_size"], key + ".mesh_size");
+    if (r.mesh_size < kMinMeshSize) y.fail(key + ".mesh_size", "must be at least 0.001 mm");
+  }
   const bool passive = it->is_vacuum() && r.current_density == 0;
   r.body = n["body"] ? y.text(n["body"], key + ".body") : (passive ? "" : r.name);
   return r;
@@ -114,16 +128,20 @@ void parse_boundary(const YamlAccess& y, RegionsModel& m, const YAML::Node& n) {
     y.allow_keys(n, "boundary", {"type", "radius", "z_centre"});
     b.type = type == "open" ? Boundary::Type::Open : Boundary::Type::Dirichlet;
     b.radius = kMm * y.positive(n["radius"], "boundary.radius");
+    if (b.radius > kMaxLength) y.fail("boundary.radius", "must be at most 1e6 mm");
     double zlo = 1e300, zhi = -1e300;
     for (const auto& r : m.regions) zlo = std::min(zlo, r.z0), zhi = std::max(zhi, r.z1);
     b.z_centre = n["z_centre"] ? kMm * y.number(n["z_centre"], "boundary.z_centre")
                                : (m.regions.empty() ? 0 : 0.5 * (zlo + zhi));
+    if (std::abs(b.z_centre) > kMaxLength) y.fail("boundary.z_centre", "must lie within +-1e6 mm");
   } else if (type == "periodic" || type == "antiperiodic") {
     y.allow_keys(n, "boundary", {"type", "z", "r_max"});
     b.type = type == "periodic" ? Boundary::Type::Periodic : Boundary::Type::AntiPeriodic;
     const auto [z0, z1] = y.interval(n["z"], "boundary.z");
     b.z0 = kMm * z0, b.z1 = kMm * z1;
+    if (std::max(std::abs(b.z0), std::abs(b.z1)) > kMaxLength) y.fail("boundary.z", "must lie within +-1e6 mm");
     b.r_max = kMm * y.positive(n["r_max"], "boundary.r_max");
+    if (b.r_max > kMaxLength) y.fail("boundary.r_max", "must be at most 1e6 mm");
   } else {
     y.fail("boundary.type", "unknown boundary type '" + type + "' (open, dirichlet, periodic, antiperiodic)");
   }
@@ -132,9 +150,27 @@ void parse_boundary(const YamlAccess& y, RegionsModel& m, const YAML::Node& n) {
 void check_geometry(const YamlAccess& y, const RegionsModel& m) {
   const auto& b = m.boundary;
   const double tol = 1e-12;
+  // A region or a gap much thinner than the refinement floor makes Delaunay refinement
+  // (angle bound) fill its whole length with elements of its width: refuse it.
+  const double feature = kFeatureFraction * m.mesh.min_size;
+  const auto mm = [](double v) { return fmt_mm(v); };
+  const auto thin = [&](double w) { return w > 0 && w < feature; };
+  const std::string floor_note = " (less than mesh.min_size / 10 = " + mm(feature) + " mm; the mesh cannot resolve it)";
   for (size_t i = 0; i < m.regions.size(); ++i) {
     const auto& r = m.regions[i];
     const std::string key = "regions[" + std::to_string(i) + "]";
+    if (std::max(std::abs(r.z0), std::abs(r.z1)) > kMaxLength) y.fail(key + ".z", "must lie within +-1e6 mm");
+    if (r.r1 > kMaxLength) y.fail(key + ".r", "must lie within 1e6 mm of the axis");
+    if (r.r1 - r.r0 < feature) y.fail(key + ".r", "region '" + r.name + "' is " + mm(r.r1 - r.r0) + " mm wide" + floor_note);
+    if (r.z1 - r.z0 < feature) y.fail(key + ".z", "region '" + r.name + "' is " + mm(r.z1 - r.z0) + " mm high" + floor_note);
+    if (thin(r.r0))
+      y.fail(key + ".r", "region '" + r.name + "' leaves a gap of " + mm(r.r0) + " mm to the axis" + floor_note);
+    if (b.type == Boundary::Type::Periodic || b.type == Boundary::Type::AntiPeriodic) {
+      if (thin(b.r_max - r.r1))
+        y.fail(key + ".r", "region '" + r.name + "' leaves a gap of " + mm(b.r_max - r.r1) + " mm to boundary.r_max" + floor_note);
+      if (thin(r.z0 - b.z0) || thin(b.z1 - r.z1))
+        y.fail(key + ".z", "region '" + r.name + "' leaves a thin gap to the period ends boundary.z" + floor_note);
+    }
     if (b.type == Boundary::Type::Periodic || b.type == Boundary::Type::AntiPeriodic) {
       if ((r.z0 < b.z0 - tol && r.z1 > b.z0 + tol) || (r.z0 < b.z1 - tol && r.z1 > b.z1 + tol))
         y.fail(key + ".z", "region '" + r.name + "' is cut by the periodic boundary; split it at the period ends");
@@ -152,6 +188,10 @@ void check_geometry(const YamlAccess& y, const RegionsModel& m) {
       const double ov_z = std::min(q.z1, r.z1) - std::max(q.z0, r.z0);
       if (ov_r > tol && ov_z > tol)
         y.fail(key, "region '" + r.name + "' overlaps region '" + q.name + "'");
+      // facing each other across a thin gap: -ov is the gap width
+      if ((ov_z > tol && thin(-ov_r)) || (ov_r > tol && thin(-ov_z)))
+        y.fail(key, "region '" + r.name + "' and region '" + q.name + "' are separated by a gap of " +
+                        mm(ov_z > tol ? -ov_r : -ov_z) + " mm" + floor_note);
     }
   }
 }
@@ -180,6 +220,7 @@ RegionsModel load_regions_model(const std::string& path) {
   m.file = path;
   const std::string base = std::filesystem::path(path).parent_path().string();
   y.require_map(root["materials"], "materials");
+  y.unique_keys(root["materials"], "materials");
   for (const auto& kv : root["materials"])
     m.materials.push_back(parse_material(y, kv.first.as<std::string>(), kv.second, base));
   const YAML::Node regs = root["regions"];
@@ -194,6 +235,8 @@ RegionsModel load_regions_model(const std::string& path) {
     y.allow_keys(n, "mesh", {"size", "min_size", "order", "min_angle_deg", "grading"});
     if (n["size"]) m.mesh.size = kMm * y.positive(n["size"], "mesh.size");
     if (n["min_size"]) m.mesh.min_size = kMm * y.positive(n["min_size"], "mesh.min_size");
+    if (m.mesh.size < kMinMeshSize) y.fail("mesh.size", "must be at least 0.001 mm");
+    if (m.mesh.min_size < kMinMeshSize) y.fail("mesh.min_size", "must be at least 0.001 mm");
     if (n["order"]) {
       const double o = y.number(n["order"], "mesh.order");
       if (o != 1 && o != 2) y.fail("mesh.order", "element order must be 1 or 2");
@@ -203,7 +246,10 @@ RegionsModel load_regions_model(const std::string& path) {
       m.mesh.min_angle_deg = y.positive(n["min_angle_deg"], "mesh.min_angle_deg");
       if (m.mesh.min_angle_deg > 28) y.fail("mesh.min_angle_deg", "must be <= 28 (refinement may not terminate)");
     }
-    if (n["grading"]) m.mesh.grading = y.positive(n["grading"], "mesh.grading");
+    if (n["grading"]) {
+      m.mesh.grading = y.positive(n["grading"], "mesh.grading");
+      if (m.mesh.grading < kMinGrading) y.fail("mesh.grading", "must be at least 0.05 (a finer grading meshes the whole domain finely)");
+    }
     if (m.mesh.min_size > m.mesh.size) y.fail("mesh.min_size", "must not exceed mesh.size");
   }
   check_geometry(y, m);

@@ -1,6 +1,8 @@
 #include "model/yaml_access.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <ios>
 #include <filesystem>
 #include <sstream>
 
@@ -8,6 +10,7 @@ namespace zg::model {
 
 YAML::Node YamlAccess::load() const {
   if (!std::filesystem::exists(file_)) throw InputError(file_, "", "file not found");
+  if (std::filesystem::is_directory(file_)) throw InputError(file_, "", "is a directory, not a YAML file");
   try {
     YAML::Node n = YAML::LoadFile(file_);
     if (!n.IsMap()) throw InputError(file_, "", "expected a YAML map at the top level");
@@ -18,6 +21,20 @@ YAML::Node YamlAccess::load() const {
     throw InputError(file_, "", m.str());
   } catch (const YAML::BadFile&) {
     throw InputError(file_, "", "cannot read file");
+  } catch (const std::ios_base::failure& e) {
+    throw InputError(file_, "", std::string("cannot read file: ") + e.what());
+  }
+}
+
+void YamlAccess::unique_keys(const YAML::Node& n, const std::string& key) const {
+  std::vector<std::string> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar())
+      fail(key, "keys must be plain names (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+    const std::string& k = kv.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), k) != seen.end())
+      fail(key.empty() ? k : key + "." + k, "duplicate key");
+    seen.push_back(k);
   }
 }
 
@@ -27,8 +44,9 @@ void YamlAccess::require_map(const YAML::Node& n, const std::string& key) const 
 
 void YamlAccess::allow_keys(const YAML::Node& n, const std::string& key,
                             std::initializer_list<const char*> allowed) const {
+  unique_keys(n, key);
   for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = kv.first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok = ok || k == a;
     if (!ok) {

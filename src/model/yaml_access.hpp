@@ -22,7 +22,9 @@ class YamlAccess {
     throw InputError(file_, key, what);
   }
   void require_map(const YAML::Node& n, const std::string& key) const;
-  // Every key of map `n` must be in `allowed`.
+  // Every key of map `n` must be a plain scalar and appear once.
+  void unique_keys(const YAML::Node& n, const std::string& key) const;
+  // Every key of map `n` must be in `allowed` (and unique_keys holds).
   void allow_keys(const YAML::Node& n, const std::string& key, std::initializer_list<const char*> allowed) const;
   double number(const YAML::Node& n, const std::string& key) const;
   double number_or(const YAML::Node& parent, const char* child, const std::string& path, double fallback) const;
