@@ -47,6 +47,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   }
   const bool check_forces = forces && !sys_.is_linear();
   std::vector<double> f_prev;
+  bool have_prev = false;
   for (int it = 0;; ++it) {
     const double rel = R.norm() / scale;
     rep.residual_history.push_back(rel);
@@ -57,12 +58,15 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     }
     if (check_forces && rel < 1e-4) {
       std::vector<double> f = forces(x);
-      const bool settled = !f_prev.empty() && [&] {
+      // Settled: no force moved by more than force_tol of the largest (or by a nanonewton,
+      // when every force is zero or there are no bodies).
+      const bool settled = have_prev && [&] {
         double d = 0;
         for (size_t i = 0; i < f.size(); ++i) d = std::max(d, std::abs(f[i] - f_prev[i]));
-        return d <= opt_.force_tol * std::max(max_abs(f), 1e-12);
+        return d <= std::max(opt_.force_tol * max_abs(f), 1e-9);
       }();
       f_prev = std::move(f);
+      have_prev = true;
       if (rel < opt_.residual_tol && settled) break;
     } else if (rel < opt_.residual_tol) {
       break;

@@ -1,4 +1,7 @@
 // `zgear solve MODEL.yaml --out DIR`: one magnetostatic solve of a regions model.
+#include <unistd.h>
+
+#include <cmath>
 #include <iostream>
 
 #include <fmt/core.h>
@@ -42,21 +45,25 @@ void add_solve_command(CLI::App& app) {
     opt.force_check = !args->no_check;
     opt.newton.linear_solver = solver::parse_solver_choice(args->solver);
     study::MagnetostaticStudy s(std::move(m), opt);
-    std::cerr << "zgear solve: meshing...\r" << std::flush;
+    const bool tty = isatty(2);  // a progress line only for a person watching
+    auto progress = [tty](const std::string& what) {
+      if (tty) std::cerr << "\r\033[K" << "zgear solve: " << what << std::flush;
+    };
+    progress("meshing...");
     s.setup();
-    std::cerr << fmt::format("zgear solve: {} unknowns (order {}), solving...   \r", s.result().unknowns,
-                             s.result().order)
-              << std::flush;
+    progress(fmt::format("{} unknowns (order {}), solving...", s.result().unknowns, s.result().order));
     s.solve();
-    std::cerr << "zgear solve: forces...                                 \r" << std::flush;
+    progress("forces...");
     s.compute_forces();
     report::write_solve_outputs(s, args->out);
     const auto& r = s.result();
-    std::cerr << std::string(60, ' ') << '\r';
+    if (tty) std::cerr << "\r\033[K" << std::flush;
     std::cout << fmt::format("{} unknowns, order {}, {} Newton iterations, residual {:.2e}, {:.3f} s\n",
                              r.unknowns, r.order, r.newton.iterations, r.newton.residual, r.t_total);
     for (const auto& b : r.bodies)
-      std::cout << fmt::format("  body {:<16} F_z = {:12.5f} N   (check {:12.5f} N)\n", b.name, b.fz, b.fz_check);
+      std::cout << fmt::format("  body {:<16} F_z = {:12.5f} N   ({})\n", b.name, b.fz,
+                               std::isnan(b.fz_check) ? std::string("check skipped")
+                                                      : fmt::format("check {:.5f} N", b.fz_check));
     for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
     std::cout << "wrote " << args->out << "/result.json, field.vtu, field.png\n";
   });

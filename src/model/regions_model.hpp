@@ -45,7 +45,7 @@ struct MeshSettings {
   double size = 2e-3, min_size = 2e-4;  // m
   int order = 2;
   double min_angle_deg = 25;
-  double grading = 0.3;
+  double grading = 0;  // growth of the size with distance; 0: 0.3 for order 2, 0.1 for order 1
 };
 
 struct RegionsModel {

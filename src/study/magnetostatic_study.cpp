@@ -43,7 +43,10 @@ mesh::MeshSpec mesh_spec(const model::RegionsModel& m, const StudyOptions& opt) 
   const double scale = std::pow(0.5, opt.refine);
   s.size = (opt.mesh_size > 0 ? opt.mesh_size : m.mesh.size) * scale;
   s.min_size = std::min(m.mesh.min_size * scale, s.size);
-  s.grading = m.mesh.grading;
+  // First-order elements need a gentler grading: measured on the ring test, their force
+  // error is set by the graded region around the magnets (4.8e-3 at grading 0.3, 8e-4 at 0.1).
+  const int order = opt.order > 0 ? opt.order : m.mesh.order;
+  s.grading = m.mesh.grading > 0 ? m.mesh.grading : (order == 1 ? 0.1 : 0.3);
   s.min_angle_deg = m.mesh.min_angle_deg;
   const auto& b = m.boundary;
   if (b.type == model::Boundary::Type::Periodic || b.type == model::Boundary::Type::AntiPeriodic) {
