@@ -34,7 +34,9 @@ using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
 }  // namespace
 
-int cholmod_crossover(int order) { return order == 1 ? 100000 : 60000; }
+// Measured by bench/bench_solve (per-factorisation CPU time, one thread, OpenBLAS): CHOLMOD
+// supernodal overtakes SimplicialLDLT at ~51-56 k unknowns for P2 and ~95 k for P1.
+int cholmod_crossover(int order) { return order == 1 ? 100000 : 55000; }
 
 std::unique_ptr<SymmetricSolver> make_symmetric_solver(SolverChoice choice, int unknowns, int order) {
   if (choice == SolverChoice::Auto)

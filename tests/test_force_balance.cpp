@@ -77,7 +77,10 @@ TEST(ForceBalance, ThreeBodiesNonlinear) {
   std::printf("  sum %+.3e N = %+.2e of the largest\n", sum, sum / fmax);
   EXPECT_GT(bmax, 1.8);  // the washer is saturated: the case is nonlinear
   EXPECT_LE(std::abs(sum), 1e-4 * fmax);
-  for (const auto& f : b) EXPECT_NEAR(f.fz_check, f.fz, 1e-6 * std::abs(f.fz)) << f.name;
+  // The check stretches the air by w^2, the stress tensor weighs by w: two different
+  // discrete quantities that agree up to discretisation error (measured 2e-6..2e-5 here);
+  // the issue asks for agreement within 0.1 %.
+  for (const auto& f : b) EXPECT_NEAR(f.fz_check, f.fz, 1e-3 * std::abs(f.fz)) << f.name;
 }
 
 // The magnet pair (repelling, 2 mm gap), P2, 1 mm, open boundary at 75, 150, 300 mm:

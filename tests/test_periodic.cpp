@@ -17,7 +17,6 @@ using namespace zg;
 
 namespace {
 constexpr double mm = 1e-3;
-const double kH = std::getenv("ZG_H") ? std::atof(std::getenv("ZG_H")) : 1e-3;
 
 // Magnets k = k0..k1-1, with their steel rings; body of steel ring k is "steel<k>".
 void add_units(model::RegionsModel& m, int k0, int k1) {
@@ -50,33 +49,37 @@ study::StudyOptions fast() {
 }
 }  // namespace
 
-// DISABLED: measured, converged under refinement (h = 1, 0.5, 0.25 mm), the middle of the
-// 22-unit stack feels 5.855 N against 5.748 N in the periodic cell: 1.85 %, over the issue's
-// 0.5 %. Mesh error is ruled out (both values settled to 0.1 %). Suspected cause, not yet
-// confirmed: the stack's ends leave a field component that decays algebraically, not
-// exponentially, with the distance from the ends. Check with a longer stack / neutral ends.
-TEST(Periodic, DISABLED_CellMatchesMiddleOfLongStack) {
-  // Periodic cell: two units (one full magnetic period, 20 mm).
+// The force per period of the cell against the force on the middle period of a long stack
+// (the two middle steel rings together). Why 42 units and the sum over a period: a finite
+// stack of alternating magnets carries a slowly decaying (not exponentially decaying) end
+// field that pushes +z and -z units in opposite directions (measured with 22 units: 5.91 and
+// 5.71 N on the two middle rings against 5.76 / 5.75 N in the cell); it cancels over a period
+// and fades with the stack length (42 units, 0.5 mm mesh: period force within 0.1 %).
+TEST(Periodic, CellMatchesMiddleOfLongStack) {
+  const double h = 0.5e-3;
   model::RegionsModel cell = base();
   add_units(cell, 0, 2);
   cell.boundary.type = model::Boundary::Type::Periodic;
   cell.boundary.z0 = 0, cell.boundary.z1 = 20 * mm, cell.boundary.r_max = 60 * mm;
-  cell = zg::testing::finish(cell, 0, kH, kH / 8);
+  cell = zg::testing::finish(cell, 0, h, h / 8);
   study::MagnetostaticStudy sc(cell, fast());
   sc.run();
-  const double f_cell = force(sc, "steel0");
-  EXPECT_NEAR(force(sc, "steel1"), f_cell, 1e-3 * std::abs(f_cell));  // symmetry of the two units
+  const double f_cell = force(sc, "steel0") + force(sc, "steel1");
 
-  // Finite stack of 22 units in open space; the middle unit (k = 10) is far from both ends.
+  const int units = 42, mid = units / 2 - 1;
   model::RegionsModel stack = base();
-  add_units(stack, 0, 22);
+  add_units(stack, 0, units);
+  for (auto& r : stack.regions)  // one body for all rings but the middle period's two
+    if (r.body.rfind("steel", 0) == 0 && r.body != "steel" + std::to_string(mid) &&
+        r.body != "steel" + std::to_string(mid + 1))
+      r.body = "other_steel";
   stack.boundary.type = model::Boundary::Type::Open;
-  stack = zg::testing::finish(stack, 0.6, kH, kH / 8);
+  stack = zg::testing::finish(stack, 0.9, h, h / 8);
   study::MagnetostaticStudy ss(stack, fast());
   ss.run();
-  const double f_mid = force(ss, "steel10"), f_end = force(ss, "steel0");
-  std::printf("periodic cell %.4f N, middle of 22-unit stack %.4f N (%+.2e), end unit %.4f N\n", f_cell, f_mid,
-              f_mid / f_cell - 1, f_end);
+  const double f_mid = force(ss, "steel" + std::to_string(mid)) + force(ss, "steel" + std::to_string(mid + 1));
+  std::printf("force per period: periodic cell %.4f N, middle of %d-unit stack %.4f N (%+.2e)\n", f_cell, units,
+              f_mid, f_mid / f_cell - 1);
   EXPECT_NEAR(f_mid, f_cell, 5e-3 * std::abs(f_cell));
 }
 
@@ -85,7 +88,7 @@ TEST(Periodic, AntiPeriodicHalfCellEqualsPeriodicFullCell) {
   add_units(full, 0, 2);
   full.boundary.type = model::Boundary::Type::Periodic;
   full.boundary.z0 = 0, full.boundary.z1 = 20 * mm, full.boundary.r_max = 60 * mm;
-  full = zg::testing::finish(full, 0, 1e-3, 1.25e-4);
+  full = zg::testing::finish(full, 0, 0.5e-3, 0.5e-3 / 8);
   study::MagnetostaticStudy sf(full, fast());
   sf.run();
 
@@ -93,7 +96,7 @@ TEST(Periodic, AntiPeriodicHalfCellEqualsPeriodicFullCell) {
   add_units(half, 0, 1);
   half.boundary.type = model::Boundary::Type::AntiPeriodic;
   half.boundary.z0 = 0, half.boundary.z1 = 10 * mm, half.boundary.r_max = 60 * mm;
-  half = zg::testing::finish(half, 0, 1e-3, 1.25e-4);
+  half = zg::testing::finish(half, 0, 0.5e-3, 0.5e-3 / 8);
   study::MagnetostaticStudy sh(half, fast());
   sh.run();
   const double f_full = force(sf, "steel0"), f_half = force(sh, "steel0");

@@ -20,7 +20,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -169,12 +168,10 @@ struct LongOutcome {
   int unknowns = 0, iterations = 0;
 };
 
-// Newton's force criterion is switched off by default here (force_tol = inf): the only body,
-// the core, feels no force by symmetry, and the relative criterion cannot settle on zero
-// forces (see NewtonConvergesWhenTheOnlyForceIsZero below).
+// Default Newton options (the core, the only body, feels no force by symmetry: see
+// NewtonConvergesWhenTheOnlyForceIsZero below).
 LongOutcome solve_long(const LongSolenoid& c, double size, const model::Material* steel,
-                       const std::string& core_body = "core",
-                       double force_tol = std::numeric_limits<double>::infinity()) {
+                       const std::string& core_body = "core") {
   model::RegionsModel m;
   m.materials.push_back(air());
   if (steel) m.materials.push_back(*steel);
@@ -188,7 +185,6 @@ LongOutcome solve_long(const LongSolenoid& c, double size, const model::Material
   m = finish(m, 0, size, size / 8);
   study::StudyOptions opt;
   opt.force_check = false;
-  opt.newton.force_tol = force_tol;
   study::MagnetostaticStudy s(m, opt);
   s.setup();
   s.solve();
@@ -319,28 +315,32 @@ TEST(Solenoid, InfinitelyLongSteelCore) {
   }
 }
 
-// Two regressions of Newton's force criterion (NewtonSolver::solve), found with these models.
-// Both fail with the solver as of this writing: the residual reaches ~1e-12 in a few steps,
-// then Newton keeps iterating at the round-off floor (to max_iterations, and the study throws).
+// Two regressions of Newton's force criterion (NewtonSolver::solve), found with these models
+// (both failed before commit 48fe365: the residual reached ~1e-12 in a few steps, then Newton
+// kept iterating at the round-off floor, to max_iterations, and the study threw).
 // 1. A nonlinear model whose regions belong to no body: the force vector is empty, and
-//    `settled` requires !f_prev.empty(), which then never holds.
+//    `settled` required !f_prev.empty(), which then never held.
 TEST(Solenoid, NewtonConvergesWithoutBodies) {
   LongSolenoid c;
   c.rc = 10 * mm, c.r_max = 80 * mm, c.J = 2e7;
   const model::Material steel = zg::testing::steel_1010();
   LongOutcome o;
-  ASSERT_NO_THROW(o = solve_long(c, 2 * mm, &steel, "", 1e-7));
+  ASSERT_NO_THROW(o = solve_long(c, 2 * mm, &steel, ""));
   EXPECT_LE(o.iterations, 15);
 }
 // 2. A body whose force is zero (the core of an infinite solenoid, by symmetry; measured
-//    fz ~ 1e-12 .. 4e-9 N): the change of round-off-level forces is compared with
-//    force_tol * max(max |f|, 1e-12 N), i.e. with ~1e-7 of the round-off itself, which it
-//    meets only by chance (here after 34 steps, 31 of them at the floor).
+//    fz ~ 3e-12 N unsaturated, up to 4e-9 N saturated: round-off of stresses ~ B^2 / mu0):
+//    the change of round-off-level forces has to be accepted as settled. (It was compared
+//    with force_tol * max(max |f|, 1e-12 N), ~1e-7 of the round-off itself, met only by
+//    chance: 34 steps, 31 at the floor.) Unsaturated and deeply saturated (H = 159 kA/m).
 TEST(Solenoid, NewtonConvergesWhenTheOnlyForceIsZero) {
-  LongSolenoid c;
-  c.rc = 10 * mm, c.r_max = 80 * mm, c.J = 2.091e6;
   const model::Material steel = zg::testing::steel_1010();
-  LongOutcome o;
-  ASSERT_NO_THROW(o = solve_long(c, 1 * mm, &steel, "core", 1e-7));
-  EXPECT_LE(o.iterations, 15);
+  for (double J : {2.091e6, 4.7606e7}) {
+    LongSolenoid c;
+    c.rc = 10 * mm, c.r_max = 80 * mm, c.J = J;
+    LongOutcome o;
+    ASSERT_NO_THROW(o = solve_long(c, 1 * mm, &steel)) << "J = " << J;
+    std::printf("J = %.3f A/mm^2: %d Newton steps\n", J * 1e-6, o.iterations);
+    EXPECT_LE(o.iterations, 15) << "J = " << J;
+  }
 }

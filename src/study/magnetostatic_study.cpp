@@ -111,7 +111,11 @@ void MagnetostaticStudy::solve() {
 }
 
 double MagnetostaticStudy::energy_difference_force(int body) {
-  // Virtual displacement of the body by +-delta along z, the vacuum stretched by the mask.
+  // Virtual displacement of the body by +-delta along z, the vacuum stretched by w^2, not
+  // by the Maxwell-stress mask w itself: with w the energy derivative would equal the
+  // weighted-stress force at the discrete level (both are the same discrete quantity), so
+  // a different stretching field makes the two forces differ by the discretisation error
+  // only, which is what a check should expose.
   const double delta = 1e-3 * spec_.min_size;
   const auto& w = masks_->mask(body);
   const std::vector<mesh::Point> base = mesh_.nodes;
@@ -121,7 +125,7 @@ double MagnetostaticStudy::energy_difference_force(int body) {
   for (int k = 0; k < 2; ++k) {
     std::vector<mesh::Point> moved = base;
     const double s = k == 0 ? delta : -delta;
-    for (size_t i = 0; i < moved.size(); ++i) moved[i].z += s * w[i];
+    for (size_t i = 0; i < moved.size(); ++i) moved[i].z += s * w[i] * w[i];
     system_->move_vertices(moved);
     Eigen::VectorXd x = x_;
     solver::NewtonSolver newton(*system_, tight);
