@@ -42,9 +42,9 @@ ForceMasks::ForceMasks(const MagnetostaticSystem& sys, const std::vector<int>& b
   for (size_t e = 0; e < s.elements.size(); ++e) {
     const auto& el = s.elements[e];
     double gr[3], gz[3];
-    const auto& p0 = s.nodes[el[0]];
-    const auto& p1 = s.nodes[el[1]];
-    const auto& p2 = s.nodes[el[2]];
+    const auto& p0 = s.corners[e][0];
+    const auto& p1 = s.corners[e][1];
+    const auto& p2 = s.corners[e][2];
     const double det = (p1.r - p0.r) * (p2.z - p0.z) - (p2.r - p0.r) * (p1.z - p0.z);
     gr[0] = (p1.z - p2.z) / det, gz[0] = (p2.r - p1.r) / det;
     gr[1] = (p2.z - p0.z) / det, gz[1] = (p0.r - p2.r) / det;
@@ -91,14 +91,14 @@ ForceMasks::ForceMasks(const MagnetostaticSystem& sys, const std::vector<int>& b
 std::vector<double> maxwell_stress_forces(const MagnetostaticSystem& sys, const ForceMasks& masks,
                                           const Eigen::VectorXd& x) {
   const FeSpace& s = sys.space();
-  const std::vector<double> A = sys.node_values(x);
+  const std::vector<double> A = sys.field_values(x);
   const auto& rule = triangle_rule();
   std::vector<double> F(masks.num_bodies(), 0.0);
   for (int e : masks.stress_elements()) {
     const auto& el = s.elements[e];
-    const auto& p0 = s.nodes[el[0]];
-    const auto& p1 = s.nodes[el[1]];
-    const auto& p2 = s.nodes[el[2]];
+    const auto& p0 = s.corners[e][0];
+    const auto& p1 = s.corners[e][1];
+    const auto& p2 = s.corners[e][2];
     const double det = (p1.r - p0.r) * (p2.z - p0.z) - (p2.r - p0.r) * (p1.z - p0.z);
     const double gr[3] = {(p1.z - p2.z) / det, (p2.z - p0.z) / det, (p0.z - p1.z) / det};
     const double gz[3] = {(p2.r - p1.r) / det, (p0.r - p2.r) / det, (p1.r - p0.r) / det};

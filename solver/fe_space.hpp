@@ -28,6 +28,12 @@ struct FeSpace {
   std::vector<mesh::Point> nodes;              // vertices first, then (order 2) mid-edge nodes
   int num_vertices = 0;
   std::vector<std::array<int, 6>> elements;    // nodes_per_triangle(order) used
+  // Per element: the corner coordinates its integrals use, and a sign per local node.
+  // They differ from `nodes` only for elements that wrap across a periodic end (a sliding
+  // band): such an element sees a node one period away, and with an anti-periodic field
+  // its value with the opposite sign.
+  std::vector<std::array<mesh::Point, 3>> corners;
+  std::vector<std::array<signed char, 6>> local_sign;
   std::vector<int> dof;                        // per node: unknown index, or -1 for A = 0
   std::vector<double> sign;                    // per node: +1, or -1 for anti-periodic images
   int num_dofs = 0;
@@ -40,7 +46,22 @@ struct FeSpace {
 FeSpace build_fe_space(const mesh::TriMesh& mesh, const mesh::Domain& domain,
                        const BoundarySpec& bc, int order);
 
-// Recomputes node positions after the mesh vertices moved (same topology).
+// The general form: constraints given explicitly. Per vertex: fixed (A = 0), periodic
+// master (or -1; the vertex lies one period above its master), on the outer boundary.
+// Per element corner: `wraps` periods added to the vertex's own position (band elements).
+struct ExplicitConstraints {
+  std::vector<char> fixed, outer;
+  std::vector<int> master;
+  bool antiperiodic = false;
+};
+FeSpace build_fe_space(const std::vector<mesh::Point>& vertices,
+                       const std::vector<std::array<int, 3>>& triangles,
+                       const std::vector<std::array<mesh::Point, 3>>& corners,
+                       const std::vector<std::array<int, 3>>& wraps, const ExplicitConstraints& c,
+                       int order);
+
+// Recomputes node positions after the mesh vertices moved (same topology); elements
+// take the new vertex positions as corners (unwrapped elements only).
 void move_fe_nodes(FeSpace& space, const std::vector<mesh::Point>& vertices);
 
 }  // namespace zg::solver

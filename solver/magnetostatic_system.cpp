@@ -59,8 +59,7 @@ void MagnetostaticSystem::set_physics(std::vector<RegionPhysics> physics) {
 
 MagnetostaticSystem::ElementGeometry MagnetostaticSystem::geometry(int e) const {
   ElementGeometry g;
-  const auto& el = space_.elements[e];
-  for (int k = 0; k < 3; ++k) g.r[k] = space_.nodes[el[k]].r, g.z[k] = space_.nodes[el[k]].z;
+  for (int k = 0; k < 3; ++k) g.r[k] = space_.corners[e][k].r, g.z[k] = space_.corners[e][k].z;
   const double a = g.r[1] - g.r[0], b = g.r[2] - g.r[0];  // dr/dxi, dr/deta
   const double c = g.z[1] - g.z[0], d = g.z[2] - g.z[0];  // dz/dxi, dz/deta
   g.detj = a * d - b * c;
@@ -107,6 +106,13 @@ void MagnetostaticSystem::build_pattern() {
   }
 }
 
+std::vector<double> MagnetostaticSystem::field_values(const Eigen::VectorXd& x) const {
+  std::vector<double> A(space_.nodes.size(), 0.0);
+  for (size_t i = 0; i < A.size(); ++i)
+    if (space_.dof[i] >= 0) A[i] = x[space_.dof[i]];
+  return A;
+}
+
 std::vector<double> MagnetostaticSystem::node_values(const Eigen::VectorXd& x) const {
   std::vector<double> A(space_.nodes.size(), 0.0);
   for (size_t i = 0; i < A.size(); ++i)
@@ -122,15 +128,16 @@ void MagnetostaticSystem::flux_density(int e, const std::vector<double>& A, doub
   r = g.r[0] + (g.r[1] - g.r[0]) * xi + (g.r[2] - g.r[0]) * eta;
   z = g.z[0] + (g.z[1] - g.z[0]) * xi + (g.z[2] - g.z[0]) * eta;
   const auto& el = space_.elements[e];
+  const auto& sg = space_.local_sign[e];
   double a = 0, dadr = 0, dadz = 0;
   for (int i = 0; i < npe_; ++i) {
-    const double v = A[el[i]];
+    const double v = sg[i] * A[el[i]];
     a += v * N[i];
     dadr += v * (dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0]);
     dadz += v * (dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1]);
   }
   Br = -dadz;
-  Bz = dadr + (r > 0 ? a / r : dadr);
+  Bz = dadr + (r > 1e-12 ? a / r : dadr);  // on the axis A/r -> dA/dr
 }
 
 void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const {
@@ -139,14 +146,17 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
     if (K->nonZeros() != pattern_.nonZeros()) *K = pattern_;
     std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
   }
-  const std::vector<double> A = node_values(x);
+  const std::vector<double> A = field_values(x);
   const auto& rule = triangle_rule();
   const int nq = static_cast<int>(rule.size());
   double cr[kMaxNpe], cz[kMaxNpe], re[kMaxNpe], ke[kMaxNpe * kMaxNpe];
   for (size_t e = 0; e < space_.elements.size(); ++e) {
     const ElementGeometry g = geometry(static_cast<int>(e));
     const auto& el = space_.elements[e];
+    const auto& sg = space_.local_sign[e];
     const RegionPhysics& ph = physics_[labels_[e] + 1];
+    double al[kMaxNpe];
+    for (int i = 0; i < npe_; ++i) al[i] = sg[i] * A[el[i]];
     std::fill(re, re + npe_, 0.0);
     if (K) std::fill(ke, ke + npe_ * npe_, 0.0);
     for (int q = 0; q < nq; ++q) {
@@ -161,8 +171,8 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
         const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
         cr[i] = -dz;
         cz[i] = dr + N[i] / r;
-        Br += A[el[i]] * cr[i];
-        Bz += A[el[i]] * cz[i];
+        Br += al[i] * cr[i];
+        Bz += al[i] * cz[i];
       }
       const MaterialPoint mp = evaluate(ph.law, Br, Bz);
       for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
@@ -176,13 +186,13 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
     for (int i = 0; i < npe_; ++i) {
       const int di = space_.dof[el[i]];
       if (di < 0) continue;
-      R[di] += space_.sign[el[i]] * re[i];
+      R[di] += sg[i] * re[i];
       if (!K) continue;
       for (int j = 0; j < npe_; ++j) {
         const int slot = scatter_[(e * npe_ + i) * npe_ + j];
         if (slot < 0) continue;
         const double kij = i >= j ? ke[i * npe_ + j] : ke[j * npe_ + i];
-        K->valuePtr()[slot] += space_.sign[el[i]] * space_.sign[el[j]] * kij;
+        K->valuePtr()[slot] += sg[i] * sg[j] * kij;
       }
     }
   }
@@ -213,7 +223,7 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
     for (int i = 0; i < 3; ++i) {
       if (nd[i] < 0 || space_.dof[nd[i]] < 0) continue;
       const int di = space_.dof[nd[i]];
-      R[di] += space_.sign[nd[i]] * rv[i];
+      R[di] += rv[i];
       if (!K) continue;
       for (int j = 0; j < 3; ++j) {
         if (nd[j] < 0 || space_.dof[nd[j]] < 0) continue;
@@ -222,19 +232,20 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
         const int* beg = K->innerIndexPtr() + K->outerIndexPtr()[dj];
         const int* end = K->innerIndexPtr() + K->outerIndexPtr()[dj + 1];
         const int slot = static_cast<int>(std::lower_bound(beg, end, di) - K->innerIndexPtr());
-        K->valuePtr()[slot] += space_.sign[nd[i]] * space_.sign[nd[j]] * ee[i][j];
+        K->valuePtr()[slot] += ee[i][j];
       }
     }
   }
 }
 
 double MagnetostaticSystem::energy(const Eigen::VectorXd& x) const {
-  const std::vector<double> A = node_values(x);
+  const std::vector<double> A = field_values(x);
   const auto& rule = triangle_rule();
   double total = 0;
   for (size_t e = 0; e < space_.elements.size(); ++e) {
     const ElementGeometry g = geometry(static_cast<int>(e));
     const auto& el = space_.elements[e];
+    const auto& sg = space_.local_sign[e];
     const RegionPhysics& ph = physics_[labels_[e] + 1];
     for (size_t q = 0; q < rule.size(); ++q) {
       const double* N = &refN_[q * npe_];
@@ -246,9 +257,10 @@ double MagnetostaticSystem::energy(const Eigen::VectorXd& x) const {
       for (int i = 0; i < npe_; ++i) {
         const double dr = dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0];
         const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
-        Br -= A[el[i]] * dz;
-        Bz += A[el[i]] * (dr + N[i] / r);
-        a += A[el[i]] * N[i];
+        const double v = sg[i] * A[el[i]];
+        Br -= v * dz;
+        Bz += v * (dr + N[i] / r);
+        a += v * N[i];
       }
       total += w * (evaluate(ph.law, Br, Bz).psi - ph.current_density * a);
     }

@@ -45,10 +45,15 @@ class MagnetostaticSystem {
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const;
   double energy(const Eigen::VectorXd& x) const;
 
-  // Nodal A (Wb/m) from the unknowns, applying constraints and anti-periodic signs.
+  // Nodal A (Wb/m) from the unknowns, applying constraints and anti-periodic signs (for
+  // output: what each node's own position sees).
   std::vector<double> node_values(const Eigen::VectorXd& x) const;
+  // The values elements are evaluated from: per node the value of its unknown, unsigned
+  // (an element applies its own local signs).
+  std::vector<double> field_values(const Eigen::VectorXd& x) const;
 
-  // Flux density at reference point (xi, eta) of element e, given nodal A; also returns r.
+  // Flux density at reference point (xi, eta) of element e, given field_values(); also
+  // returns the point's (r, z) in the element's own frame.
   void flux_density(int e, const std::vector<double>& A, double xi, double eta, double& Br,
                     double& Bz, double& r, double& z) const;
 

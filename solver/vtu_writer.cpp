@@ -38,8 +38,9 @@ void write_vtu(std::ostream& out, const MagnetostaticSystem& sys, const Eigen::V
   for (size_t i = 0; i < A.size(); ++i) out << 2 * M_PI * s.nodes[i].r * A[i] << '\n';
   out << "</DataArray>\n</PointData>\n<CellData Vectors=\"B_T\">\n";
   std::vector<double> br(ne), bz(ne), hr(ne), hz(ne);
+  const std::vector<double> Af = sys.field_values(x);
   for (size_t e = 0; e < ne; ++e) {
-    centroid_flux_density(sys, A, static_cast<int>(e), br[e], bz[e]);
+    centroid_flux_density(sys, Af, static_cast<int>(e), br[e], bz[e]);
     const auto mp = evaluate(sys.physics_of_element(static_cast<int>(e)).law, br[e], bz[e]);
     hr[e] = mp.Hr, hz[e] = mp.Hz;
   }

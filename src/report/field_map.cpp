@@ -30,7 +30,8 @@ void colour(double t, double& R, double& G, double& B) {
 void write_field_map_png(const std::string& path, const solver::MagnetostaticSystem& sys,
                          const Eigen::VectorXd& x, const FieldMapView& v, const std::vector<Outline>& outlines) {
   const auto& s = sys.space();
-  const std::vector<double> A = sys.node_values(x);
+  const std::vector<double> A = sys.node_values(x);        // what each node's position sees
+  const std::vector<double> Af = sys.field_values(x);      // what elements evaluate from
   // Plot area: z horizontal, r vertical; keep the aspect ratio, cap the size.
   const double wz = v.z1 - v.z0, wr = v.r1 - v.r0;
   const double px_per_m = std::min(1400 / wz, 700 / wr);
@@ -71,7 +72,7 @@ void write_field_map_png(const std::string& path, const solver::MagnetostaticSys
           psimin = std::min(psimin, sb.psi[c]), psimax = std::max(psimax, sb.psi[c]);
       }
       double Br, Bz, rr, zz;
-      sys.flux_density(static_cast<int>(e), A, xi, eta, Br, Bz, rr, zz);
+      sys.flux_density(static_cast<int>(e), Af, xi, eta, Br, Bz, rr, zz);
       sb.b = std::hypot(Br, Bz);
       bmax = std::max(bmax, sb.b);
       subs.push_back(sb);

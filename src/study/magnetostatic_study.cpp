@@ -154,14 +154,14 @@ void MagnetostaticStudy::compute_forces() {
 }
 
 double coenergy(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x) {
-  const std::vector<double> A = sys.node_values(x);
+  const std::vector<double> A = sys.field_values(x);
   const auto& s = sys.space();
   double total = 0;
   for (size_t e = 0; e < s.elements.size(); ++e) {
     const auto& el = s.elements[e];
-    const auto& p0 = s.nodes[el[0]];
-    const auto& p1 = s.nodes[el[1]];
-    const auto& p2 = s.nodes[el[2]];
+    const auto& p0 = s.corners[e][0];
+    const auto& p1 = s.corners[e][1];
+    const auto& p2 = s.corners[e][2];
     const double det = std::abs((p1.r - p0.r) * (p2.z - p0.z) - (p2.r - p0.r) * (p1.z - p0.z));
     const auto& law = sys.physics_of_element(static_cast<int>(e)).law;
     for (const auto& q : solver::triangle_rule()) {

@@ -1,0 +1,411 @@
+// Reading and validating `model: tubular_gear` files. Every check names the key it is about;
+// the radial and axial consistency checks are the ones that make an expansion always valid.
+#include "gear/gear_design.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "model/material_library.hpp"
+#include "model/yaml_access.hpp"
+
+namespace zg::gear {
+namespace {
+constexpr double kMm = 1e-3;
+constexpr double kMinFeature = 0.01 * kMm;  // the mesher works down to ~1e-3 mm; keep a margin
+constexpr double kMaxLength = 1e5 * kMm;
+
+std::string mm(double metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", metres / kMm);
+  return b;
+}
+
+std::string fmt_C(double T) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", T);
+  return b;
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& path) : y_(path), base_(std::filesystem::path(path).parent_path()) {}
+  GearDesign parse();
+
+ private:
+  // A length in mm (> 0 and >= 0.01 mm, or >= 0 when `zero_ok`), returned in metres.
+  double length(const YAML::Node& n, const std::string& key, bool zero_ok = false) const {
+    const double v = y_.number(n, key) * kMm;
+    if (zero_ok ? v < 0 : !(v > 0)) y_.fail(key, zero_ok ? "must be >= 0" : "must be > 0 (got " + n.Scalar() + ")");
+    if (v > 0 && v < kMinFeature) y_.fail(key, "is below 0.01 mm: too small to mesh");
+    if (v > kMaxLength) y_.fail(key, "is above 1e5 mm");
+    return v;
+  }
+  int count(const YAML::Node& n, const std::string& key, bool even) const {
+    const double v = y_.number(n, key);
+    if (v != std::floor(v) || v < 1 || v > 10000) y_.fail(key, "expected a whole number from 1 to 10000");
+    if (even && static_cast<int>(v) % 2 != 0)
+      y_.fail(key, "must be even: magnetisation alternates +z/-z, so a common length holds whole pole pairs (got " +
+                       n.Scalar() + ")");
+    return static_cast<int>(v);
+  }
+  GearMaterial inline_material(const YAML::Node& n, const std::string& key, const std::string& name) const;
+  GearMaterial library_material(const std::string& name, const std::string& key) const;
+  GearMaterial material(const YAML::Node& n, const std::string& key) const;
+  MagnetStack stack(const YAML::Node& n, const std::string& key, double& pitch_L) const;
+  void radii(const YAML::Node& n, const std::string& key, double& r0, double& r1) const {
+    r0 = length(n["r_inner_mm"], key + ".r_inner_mm", true);
+    r1 = length(n["r_outer_mm"], key + ".r_outer_mm");
+    if (!(r1 > r0)) y_.fail(key + ".r_outer_mm", "must exceed r_inner_mm (" + mm(r0) + " mm)");
+    if (r1 - r0 < kMinFeature) y_.fail(key + ".r_outer_mm", "radial thickness below 0.01 mm: too thin to mesh");
+  }
+  // Checks the common length given directly or through a pitch; the first one given wins.
+  void common_length(double L, const std::string& key, GearDesign& d) const {
+    if (d.L == 0) {
+      d.L = L, L_key_ = key;
+    } else if (std::abs(L - d.L) > 1e-4 * d.L) {
+      y_.fail(key, "gives a common length of " + mm(L) + " mm but " + L_key_ + " gives " + mm(d.L) + " mm");
+    }
+  }
+
+  model::YamlAccess y_;
+  std::filesystem::path base_;
+  std::map<std::string, GearMaterial> inline_;
+  mutable std::string L_key_;
+};
+
+GearMaterial Parser::inline_material(const YAML::Node& n, const std::string& key, const std::string& name) const {
+  y_.require_map(n, key);
+  GearMaterial m;
+  m.name = name;
+  const std::string type = y_.text(n["type"], key + ".type");
+  const auto density = [&](bool required) {
+    if (n["density_kg_per_m3"]) {
+      m.density = y_.number(n["density_kg_per_m3"], key + ".density_kg_per_m3");
+      if (m.density < 0 || m.density > 1e5) y_.fail(key + ".density_kg_per_m3", "expected 0 .. 1e5 kg/m^3");
+    } else if (required) {
+      y_.fail(key + ".density_kg_per_m3", "missing: masses need every material's density");
+    }
+  };
+  if (type == "magnet") {
+    y_.allow_keys(n, key, {"type", "grade", "Br_T", "mu_rec", "Hcj_kA_per_m", "alpha_Br_pct_per_C",
+                           "alpha_Hcj_pct_per_C", "T_max_C", "density_kg_per_m3"});
+    m.kind = GearMaterial::Kind::Magnet;
+    if (n["grade"]) {
+      const GearMaterial g = library_material(y_.text(n["grade"], key + ".grade"), key + ".grade");
+      if (g.kind != GearMaterial::Kind::Magnet) y_.fail(key + ".grade", "'" + g.name + "' is not a magnet grade");
+      m = g, m.name = name;
+    } else if (!n["Br_T"]) {
+      y_.fail(key + ".Br_T", "a magnet needs its remanence Br_T (or a shipped grade:)");
+    }
+    if (n["Br_T"]) m.Br = y_.positive(n["Br_T"], key + ".Br_T");
+    if (m.Br > 2.5) y_.fail(key + ".Br_T", "above 2.5 T: not a permanent magnet");
+    if (n["mu_rec"]) m.mu_rec = y_.positive(n["mu_rec"], key + ".mu_rec");
+    if (n["Hcj_kA_per_m"]) m.Hcj = 1e3 * y_.positive(n["Hcj_kA_per_m"], key + ".Hcj_kA_per_m");
+    if (n["alpha_Br_pct_per_C"]) m.alpha_Br = y_.number(n["alpha_Br_pct_per_C"], key + ".alpha_Br_pct_per_C") / 100;
+    if (n["alpha_Hcj_pct_per_C"])
+      m.alpha_Hcj = y_.number(n["alpha_Hcj_pct_per_C"], key + ".alpha_Hcj_pct_per_C") / 100;
+    if (std::abs(m.alpha_Br) > 0.05 || std::abs(m.alpha_Hcj) > 0.05)
+      y_.fail(key, "temperature coefficients beyond +-5 %/C are not plausible");
+    if (n["T_max_C"]) m.T_max_C = y_.number(n["T_max_C"], key + ".T_max_C");
+    density(!n["grade"]);
+  } else if (type == "bh_table") {
+    y_.allow_keys(n, key, {"type", "table", "file", "density_kg_per_m3"});
+    m.kind = GearMaterial::Kind::BHTable;
+    if (n["table"]) {
+      m.bh_table = y_.text(n["table"], key + ".table");
+      if (!model::shipped_bh_table(m.bh_table)) y_.fail(key + ".table", "no shipped B-H table '" + m.bh_table + "' (try aisi1010)");
+    } else if (n["file"]) {
+      std::filesystem::path p = y_.text(n["file"], key + ".file");
+      if (p.is_relative()) p = base_ / p;
+      m.bh_file = std::filesystem::absolute(p).lexically_normal().string();  // stays valid wherever the expansion goes
+      try {
+        model::load_bh_table(m.bh_file);
+      } catch (const std::exception& e) {
+        y_.fail(key + ".file", e.what());
+      }
+    } else {
+      y_.fail(key, "a bh_table material needs table: NAME or file: PATH");
+    }
+    density(true);
+  } else if (type == "linear") {
+    y_.allow_keys(n, key, {"type", "mu_r", "density_kg_per_m3"});
+    m.kind = GearMaterial::Kind::Linear;
+    m.mu_r = y_.positive(n["mu_r"], key + ".mu_r");
+    density(true);
+  } else {
+    y_.fail(key + ".type", "unknown material type '" + type + "' (magnet, bh_table, linear)");
+  }
+  return m;
+}
+
+GearMaterial Parser::library_material(const std::string& name, const std::string& key) const {
+  GearMaterial m;
+  m.name = name;
+  // Densities as in data/other-materials.csv; titanium is magnetically air (mu_r 1.00005).
+  if (name == "AISI1010") {
+    m.kind = GearMaterial::Kind::BHTable, m.bh_table = "aisi1010", m.density = 7870;
+    if (!model::shipped_bh_table(m.bh_table)) y_.fail(key, "the shipped B-H table aisi1010 is missing from " + model::data_directory());
+  } else if (name == "Ti6Al4V") {
+    m.kind = GearMaterial::Kind::Linear, m.mu_r = 1, m.density = 4430;
+  } else if (name == "air") {
+    m.kind = GearMaterial::Kind::Linear, m.mu_r = 1, m.density = 0;
+  } else {
+    try {
+      const model::MagnetGrade g = model::magnet_grade(name);
+      m.kind = GearMaterial::Kind::Magnet;
+      m.Br = g.Br_T, m.mu_rec = g.mu_rec, m.Hcj = 1e3 * g.Hcj_kA_per_m;
+      m.alpha_Br = g.alpha_Br_per_C, m.alpha_Hcj = g.alpha_Hcj_per_C, m.T_ref_C = 20, m.T_max_C = g.T_max_C;
+      m.density = g.density_kg_per_m3;
+    } catch (const std::out_of_range&) {
+      y_.fail(key, "unknown material or magnet grade '" + name +
+                       "' (shipped: the NdFeB grades of data/magnets.csv such as N48H, AISI1010, Ti6Al4V, air; "
+                       "or define it under materials:)");
+    } catch (const std::exception& e) {
+      y_.fail(key, e.what());
+    }
+  }
+  return m;
+}
+
+// A reference by name (inline `materials:` first, then the library) or a definition in place.
+GearMaterial Parser::material(const YAML::Node& n, const std::string& key) const {
+  if (!n) y_.fail(key, "missing");
+  if (n.IsMap()) return inline_material(n, key, key);
+  const std::string name = y_.text(n, key);
+  const auto it = inline_.find(name);
+  return it != inline_.end() ? it->second : library_material(name, key);
+}
+
+MagnetStack Parser::stack(const YAML::Node& n, const std::string& key, double& pitch_L) const {
+  MagnetStack s;
+  s.poles = count(n["poles"], key + ".poles", true);
+  s.magnet = material(n["magnet"], key + ".magnet");
+  if (s.magnet.kind != GearMaterial::Kind::Magnet) y_.fail(key + ".magnet", "'" + s.magnet.name + "' is not a magnet");
+  radii(n, key, s.r_inner, s.r_outer);
+  if (const YAML::Node c = n["concentrator"]) {
+    const std::string ck = key + ".concentrator";
+    y_.require_map(c, ck);
+    y_.allow_keys(c, ck, {"material", "length_mm"});
+    s.has_concentrator = true;
+    s.concentrator = material(c["material"], ck + ".material");
+    if (s.concentrator.kind == GearMaterial::Kind::Magnet) y_.fail(ck + ".material", "a concentrator is not a magnet");
+    s.concentrator_length = length(c["length_mm"], ck + ".length_mm");
+  }
+  pitch_L = n["pole_pitch_mm"] ? length(n["pole_pitch_mm"], key + ".pole_pitch_mm") * s.poles : 0;
+  return s;
+}
+
+GearDesign Parser::parse() {
+  const YAML::Node root = y_.load();
+  y_.allow_keys(root, "", {"model", "description", "temperature_C", "temperature_range_C", "scope", "mesh_quality",
+                           "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast"});
+  const std::string kind = y_.text(root["model"], "model");
+  if (kind != "tubular_gear") y_.fail("model", "expected 'tubular_gear' here (got '" + kind + "')");
+  GearDesign d;
+  d.file = y_.file();
+  if (root["description"]) d.description = y_.text(root["description"], "description");
+  if (const YAML::Node m = root["materials"]) {
+    y_.require_map(m, "materials");
+    y_.unique_keys(m, "materials");
+    for (const auto& kv : m) {
+      const std::string name = kv.first.Scalar();
+      inline_[name] = inline_material(kv.second, "materials." + name, name);
+    }
+  }
+
+  d.temperature_C = y_.number_or(root, "temperature_C", "temperature_C", 20);
+  if (d.temperature_C < -273.15) y_.fail("temperature_C", "below absolute zero");
+  d.T_lo_C = 15, d.T_hi_C = 95;  // the default study range
+  if (const YAML::Node t = root["temperature_range_C"]) {
+    if (!t.IsSequence() || t.size() != 2) y_.fail("temperature_range_C", "expected [low, high] in C");
+    d.T_lo_C = y_.number(t[0], "temperature_range_C[0]"), d.T_hi_C = y_.number(t[1], "temperature_range_C[1]");
+    if (!(d.T_hi_C > d.T_lo_C))
+      y_.fail("temperature_range_C", "reversed or empty range [" + t[0].Scalar() + ", " + t[1].Scalar() +
+                                         "]: give [low, high] with low < high");
+    if (d.T_lo_C < -273.15) y_.fail("temperature_range_C", "below absolute zero");
+  }
+  if (root["scope"]) {
+    d.scope = y_.text(root["scope"], "scope");
+    if (d.scope != "cell" && d.scope != "device") y_.fail("scope", "expected cell or device (got '" + d.scope + "')");
+  }
+  if (root["mesh_quality"]) {
+    d.mesh_quality = y_.text(root["mesh_quality"], "mesh_quality");
+    if (d.mesh_quality != "draft" && d.mesh_quality != "normal" && d.mesh_quality != "fine")
+      y_.fail("mesh_quality", "expected draft, normal or fine (got '" + d.mesh_quality + "')");
+  }
+  d.periods = count(root["periods"], "periods", false);
+  d.structural_mass = y_.number_or(root, "structural_mass_kg", "structural_mass_kg", 0);
+  if (d.structural_mass < 0 || d.structural_mass > 1e6) y_.fail("structural_mass_kg", "expected 0 .. 1e6 kg");
+  if (root["common_length_mm"]) common_length(length(root["common_length_mm"], "common_length_mm"), "common_length_mm", d);
+
+  // --- stator and housing
+  const YAML::Node st = root["stator"];
+  y_.require_map(st, "stator");
+  y_.allow_keys(st, "stator", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "housing"});
+  double L_from = 0;
+  d.stator = stack(st, "stator", L_from);
+  if (L_from > 0) common_length(L_from, "stator.pole_pitch_mm", d);
+  if (const YAML::Node h = st["housing"]) {
+    y_.require_map(h, "stator.housing");
+    y_.allow_keys(h, "stator.housing", {"material", "r_outer_mm", "length_mm", "fins"});
+    d.housing = material(h["material"], "stator.housing.material");
+    if (d.housing.kind == GearMaterial::Kind::Magnet) y_.fail("stator.housing.material", "a housing is not a magnet");
+    d.housing_r_outer = length(h["r_outer_mm"], "stator.housing.r_outer_mm");
+    if (d.housing_r_outer - d.stator.r_outer < kMinFeature)
+      y_.fail("stator.housing.r_outer_mm", "the housing must lie outside the stator magnets (r_outer " +
+                                               mm(d.stator.r_outer) + " mm)");
+    if (h["length_mm"]) d.housing_length = length(h["length_mm"], "stator.housing.length_mm");
+    if (const YAML::Node f = h["fins"]) {
+      y_.require_map(f, "stator.housing.fins");
+      y_.allow_keys(f, "stator.housing.fins", {"r_outer_mm", "fill_fraction"});
+      d.has_fins = true;
+      d.fins_r_outer = length(f["r_outer_mm"], "stator.housing.fins.r_outer_mm");
+      if (d.fins_r_outer - d.housing_r_outer < kMinFeature)
+        y_.fail("stator.housing.fins.r_outer_mm", "fins must reach beyond the housing wall (" + mm(d.housing_r_outer) + " mm)");
+      d.fins_fill = y_.positive(f["fill_fraction"], "stator.housing.fins.fill_fraction");
+      if (d.fins_fill > 1) y_.fail("stator.housing.fins.fill_fraction", "a fraction of the fin annulus: at most 1");
+      if (!d.housing.magnetically_air())
+        y_.fail("stator.housing.fins", "fins are modelled by their mass only: allowed on a non-magnetic housing only");
+    }
+  }
+
+  // --- input stage
+  const YAML::Node in = root["input"];
+  y_.require_map(in, "input");
+  y_.allow_keys(in, "input", {"teeth", "tooth_pitch_mm", "tooth", "spacer", "tube", "stroke_mm"});
+  d.teeth = count(in["teeth"], "input.teeth", false);
+  if (in["tooth_pitch_mm"]) common_length(length(in["tooth_pitch_mm"], "input.tooth_pitch_mm") * d.teeth, "input.tooth_pitch_mm", d);
+  const YAML::Node tooth = in["tooth"];
+  y_.require_map(tooth, "input.tooth");
+  y_.allow_keys(tooth, "input.tooth", {"material", "length_mm", "r_inner_mm", "r_outer_mm"});
+  d.tooth = material(tooth["material"], "input.tooth.material");
+  if (d.tooth.kind == GearMaterial::Kind::Magnet || d.tooth.magnetically_air())
+    y_.fail("input.tooth.material", "teeth must be soft magnetic (steel): they modulate the stator field");
+  d.tooth_length = length(tooth["length_mm"], "input.tooth.length_mm");
+  radii(tooth, "input.tooth", d.tooth_r_inner, d.tooth_r_outer);
+  d.spacer = in["spacer"] ? material(in["spacer"], "input.spacer") : library_material("air", "input.spacer");
+  if (d.spacer.kind == GearMaterial::Kind::Magnet) y_.fail("input.spacer", "a spacer is not a magnet");
+  if (const YAML::Node t = in["tube"]) {
+    y_.require_map(t, "input.tube");
+    y_.allow_keys(t, "input.tube", {"material", "thickness_mm", "side", "length_mm"});
+    d.tube = material(t["material"], "input.tube.material");
+    if (d.tube.kind == GearMaterial::Kind::Magnet) y_.fail("input.tube.material", "a tube is not a magnet");
+    d.tube_thickness = length(t["thickness_mm"], "input.tube.thickness_mm");
+    const std::string side = t["side"] ? y_.text(t["side"], "input.tube.side") : "outer";
+    if (side != "outer" && side != "inner") y_.fail("input.tube.side", "expected outer or inner (got '" + side + "')");
+    d.tube_outer_side = side == "outer";
+    if (t["length_mm"]) d.tube_length = length(t["length_mm"], "input.tube.length_mm");
+  }
+  if (in["stroke_mm"]) d.stroke = length(in["stroke_mm"], "input.stroke_mm");
+
+  // --- fast stage and shaft
+  const YAML::Node fa = root["fast"];
+  y_.require_map(fa, "fast");
+  y_.allow_keys(fa, "fast", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "shaft"});
+  d.fast = stack(fa, "fast", L_from);
+  if (L_from > 0) common_length(L_from, "fast.pole_pitch_mm", d);
+  if (const YAML::Node s = fa["shaft"]) {
+    y_.require_map(s, "fast.shaft");
+    y_.allow_keys(s, "fast.shaft", {"material", "r_outer_mm", "length_mm"});
+    d.shaft = material(s["material"], "fast.shaft.material");
+    if (d.shaft.kind == GearMaterial::Kind::Magnet) y_.fail("fast.shaft.material", "a shaft is not a magnet");
+    d.shaft_r_outer = length(s["r_outer_mm"], "fast.shaft.r_outer_mm");
+    if (s["length_mm"]) d.shaft_length = length(s["length_mm"], "fast.shaft.length_mm");
+  }
+  if (d.L == 0)
+    y_.fail("common_length_mm", "missing: give it, or one of input.tooth_pitch_mm, stator.pole_pitch_mm, fast.pole_pitch_mm");
+
+  // --- gearing. The teeth (N_s per L) modulate the stator's p_0-pole-pair field; the product
+  // has space harmonics |N_s -+ p_0|. The fast stage couples to the difference harmonic only
+  // if its own pole pairs p_f equal |N_s - p_0| (derivation in gear_expand.cpp); any other
+  // count averages to no net force over L: no gearing. p_f = p_0 would instead lock the fast
+  // stage to the stator's fundamental directly (N_s = 2 p_0: a 2:1 ratio in name only).
+  const int p0 = d.stator.poles / 2, pf = d.fast.poles / 2;
+  if (d.teeth == p0) y_.fail("input.teeth", "equals the stator pole pairs: the modulated field has no travelling harmonic");
+  if (pf != std::abs(d.teeth - p0))
+    y_.fail("fast.poles", "gives " + std::to_string(pf) + " pole pairs per common length; gearing needs |teeth - stator pole pairs| = |" +
+                              std::to_string(d.teeth) + " - " + std::to_string(p0) + "| = " + std::to_string(std::abs(d.teeth - p0)) +
+                              " pole pairs, i.e. fast.poles: " + std::to_string(2 * std::abs(d.teeth - p0)));
+  if (pf == p0) y_.fail("fast.poles", "equals stator.poles: the fast stage would lock to the stator field directly");
+
+  // --- axial consistency within a pitch
+  const auto pitch_check = [&](const MagnetStack& s, const std::string& key) {
+    const double tau = d.L / s.poles;
+    if (s.has_concentrator && s.concentrator_length > tau - kMinFeature)
+      y_.fail(key + ".concentrator.length_mm", "is " + mm(s.concentrator_length) + " mm, not shorter than the pole pitch " +
+                                                   mm(tau) + " mm (common length / poles): no room for the magnet");
+  };
+  pitch_check(d.stator, "stator");
+  pitch_check(d.fast, "fast");
+  if (d.tooth_length > d.tooth_pitch() - kMinFeature)
+    y_.fail("input.tooth.length_mm", "is " + mm(d.tooth_length) + " mm, not shorter than the tooth pitch " + mm(d.tooth_pitch()) +
+                                         " mm (common length / teeth): the teeth would merge into a tube");
+
+  // --- radial order from the axis: shaft, fast magnets, gap, teeth (tube), gap, stator, housing
+  const auto gap = [&](double r_in, double r_out, const std::string& key, const std::string& what) {
+    if (r_out - r_in < kMinFeature)
+      y_.fail(key, what + (r_out < r_in ? ": the stages overlap by " + mm(r_in - r_out) + " mm"
+                                        : ": the gap is " + mm(r_out - r_in) + " mm (it must be > 0)"));
+  };
+  if (fa["shaft"] && d.shaft_r_outer > d.fast.r_inner + 1e-12)
+    y_.fail("fast.shaft.r_outer_mm", "the shaft (r <= " + mm(d.shaft_r_outer) + " mm) overlaps the fast magnets (from r = " +
+                                         mm(d.fast.r_inner) + " mm)");
+  gap(d.fast.r_outer, d.tooth_r_inner, "input.tooth.r_inner_mm", "inner air gap between fast magnets and teeth");
+  gap(d.tooth_r_outer, d.stator.r_inner, "stator.r_inner_mm", "outer air gap between teeth and stator magnets");
+  if (in["tube"]) {
+    if (d.tube_outer_side)
+      gap(d.tooth_r_outer + d.tube_thickness, d.stator.r_inner, "input.tube.thickness_mm", "clearance between tube and stator");
+    else
+      gap(d.fast.r_outer, d.tooth_r_inner - d.tube_thickness, "input.tube.thickness_mm", "clearance between fast magnets and tube");
+  }
+
+  // --- lengths of the parts that run beyond the stacks (defaults: the stack lengths)
+  const auto at_least = [&](double& v, double stack, const std::string& key, const std::string& what) {
+    if (v == 0) v = stack;
+    if (v < stack - 1e-9) y_.fail(key, "is " + mm(v) + " mm, shorter than the " + what + " (" + mm(stack) + " mm)");
+  };
+  if (st["housing"]) at_least(d.housing_length, d.stator_stack_length(), "stator.housing.length_mm", "stator stack");
+  if (in["tube"]) at_least(d.tube_length, d.teeth_stack_length(), "input.tube.length_mm", "teeth stack");
+  if (fa["shaft"]) at_least(d.shaft_length, d.fast_stack_length(), "fast.shaft.length_mm", "fast stack");
+  // The fast stage travels n times the input stroke each way inside the housing.
+  if (d.stroke > 0 && st["housing"]) {
+    const double fast_len = std::max(d.shaft_length, d.fast_stack_length());
+    const double need = fast_len + 2 * std::abs(kinematic_ratio(d)) * d.stroke;
+    if (need > d.housing_length + 1e-9)
+      y_.fail("input.stroke_mm", "+-" + mm(d.stroke) + " mm at the input moves the fast stage +-" +
+                                     mm(std::abs(kinematic_ratio(d)) * d.stroke) + " mm: it needs " + mm(need) +
+                                     " mm of housing, stator.housing.length_mm is " + mm(d.housing_length) + " mm");
+  }
+
+  // --- magnets within their temperature limits over the whole range
+  for (const MagnetStack* s : {&d.stator, &d.fast}) {
+    const auto limit = [&](double T, const char* key) {
+      if (T > s->magnet.T_max_C)
+        y_.fail(key, "reaches " + fmt_C(T) + " C, above the maximum working temperature of '" + s->magnet.name + "' (" +
+                         fmt_C(s->magnet.T_max_C) + " C)");
+      if (s->magnet.Br_at(T) <= 0) y_.fail(key, "the remanence of '" + s->magnet.name + "' falls to zero at " + fmt_C(T) + " C");
+    };
+    limit(d.temperature_C, "temperature_C");
+    limit(d.T_hi_C, "temperature_range_C");
+    limit(d.T_lo_C, "temperature_range_C");
+  }
+  return d;
+}
+
+}  // namespace
+
+double GearDesign::stator_stack_length() const {
+  return periods * L + (stator.has_concentrator ? stator.concentrator_length : 0);
+}
+double GearDesign::fast_stack_length() const { return periods * L + (fast.has_concentrator ? fast.concentrator_length : 0); }
+double GearDesign::teeth_stack_length() const { return periods * L - tooth_pitch() + tooth_length; }
+
+// Shifting by L/2 moves the teeth by N_s/2 pitches (onto teeth only if N_s is even) and every
+// magnet stack by p pole pitches (reversing it if p is odd). With N_s even and p_0 odd,
+// p_f = |N_s - p_0| is odd too: the whole field reverses, A(z + L/2) = -A(z).
+bool GearDesign::antiperiodic_half_cell() const { return teeth % 2 == 0 && (stator.poles / 2) % 2 == 1; }
+
+GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
+
+}  // namespace zg::gear

@@ -1,0 +1,127 @@
+// A tubular linear magnetic gear (`model: tubular_gear`, BRIEF.md §1): three coaxial stages
+// that share one common length L along z. From the axis outwards:
+//   shaft | fast magnets | inner air gap | input teeth (in a tube) | outer air gap |
+//   stator magnets | housing (with optional fins).
+// The stator and the fast stage are stacks of axially magnetised rings alternating +z/-z
+// (like poles facing), optionally with steel flux concentrators between them; the input is a
+// stack of steel teeth separated by non-magnetic spacers. The design is read from YAML in mm
+// and held here in SI (metres, kelvin differences in C, kg).
+//
+// Position convention (shift 0 of every stage): a stator concentrator (magnet junction) is
+// centred at z = k tau_s, a fast concentrator (junction) at z = k tau_f, a spacer centre at
+// z = k lambda_s (teeth centred at (k + 1/2) lambda_s). Magnet k of a stack (between junctions
+// k and k + 1) is magnetised +z for even k. The whole pattern is then antisymmetric about
+// z = 0 (mirror z -> -z combined with reversing every magnet), so all axial forces vanish at
+// zero shift: an equilibrium, stable or not.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "model/regions_model.hpp"
+
+namespace zg::gear {
+
+// A material as the gear file names it: a shipped one (NdFeB grade from data/magnets.csv,
+// AISI1010, Ti6Al4V, air) or one defined inline. Values at the reference temperature.
+struct GearMaterial {
+  enum class Kind { Magnet, BHTable, Linear };
+  std::string name;
+  Kind kind = Kind::Linear;
+  double density = 0;          // kg/m^3
+  // magnets (values at T_ref_C; alpha are fractional per C)
+  double Br = 0, mu_rec = 1, Hcj = 0;  // T, -, A/m
+  double alpha_Br = 0, alpha_Hcj = 0, T_ref_C = 20, T_max_C = 1e9;
+  // linear
+  double mu_r = 1;
+  // B-H table: a shipped table by name, or an absolute path to a CSV file
+  std::string bh_table, bh_file;
+
+  bool magnetically_air() const { return kind == Kind::Linear && mu_r == 1.0; }
+  double Br_at(double T_C) const { return Br * (1 + alpha_Br * (T_C - T_ref_C)); }
+  double Hcj_at(double T_C) const { return Hcj * (1 + alpha_Hcj * (T_C - T_ref_C)); }
+};
+
+// A magnet stack (stator or fast stage): `poles` magnets per common length.
+struct MagnetStack {
+  int poles = 0;               // magnets per L (even)
+  GearMaterial magnet;
+  bool has_concentrator = false;
+  GearMaterial concentrator;
+  double concentrator_length = 0;  // m, one per pole pitch (between magnets)
+  double r_inner = 0, r_outer = 0; // m
+};
+
+struct GearDesign {
+  std::string file, description;
+  double temperature_C = 20;
+  double T_lo_C = 20, T_hi_C = 95;       // temperature_range_C
+  std::string scope = "cell";            // default scope: cell | device
+  std::string mesh_quality = "normal";   // draft | normal | fine
+  double L = 0;                          // m, common length of all three stages
+  int periods = 1;                       // common lengths in the device
+  double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
+
+  MagnetStack stator;
+  GearMaterial housing;                  // stator.r_outer .. housing_r_outer
+  double housing_r_outer = 0, housing_length = 0;
+  bool has_fins = false;
+  double fins_r_outer = 0, fins_fill = 0;
+
+  int teeth = 0;                         // per L
+  GearMaterial tooth, spacer, tube;
+  double tooth_length = 0, tooth_r_inner = 0, tooth_r_outer = 0;
+  double tube_thickness = 0, tube_length = 0;
+  bool tube_outer_side = true;           // tube outside the teeth (else inside)
+  double stroke = 0;                     // m, input stroke each way (0: not given)
+
+  MagnetStack fast;
+  GearMaterial shaft;
+  double shaft_r_outer = 0, shaft_length = 0;
+
+  double tooth_pitch() const { return L / teeth; }
+  double stator_pole_pitch() const { return L / stator.poles; }
+  double fast_pole_pitch() const { return L / fast.poles; }
+  double envelope_radius() const { return has_fins ? fins_r_outer : housing_r_outer; }
+  double inner_gap() const { return tooth_r_inner - fast.r_outer; }    // magnetic gaps
+  double outer_gap() const { return stator.r_inner - tooth_r_outer; }
+  // Stack lengths in the device: the stator and fast stacks are closed by a concentrator
+  // at both ends (when they have concentrators); the teeth stack holds periods * teeth teeth.
+  double stator_stack_length() const;
+  double fast_stack_length() const;
+  double teeth_stack_length() const;
+  // A periodic cell may be anti-periodic over L/2: see expand_gear.
+  bool antiperiodic_half_cell() const;
+};
+
+// Reads and validates a gear design; every problem is an InputError naming file and key.
+GearDesign load_gear_design(const std::string& path);
+
+// Kinematic gear ratio n = v_fast / v_input with the stator fixed (field modulation):
+// n = N_s / (N_s - p_0), N_s teeth and p_0 stator pole pairs per L. Negative when the
+// fast stage moves against the input (N_s < p_0). Derivation in gear_expand.cpp.
+double kinematic_ratio(const GearDesign& d);
+double kinematic_ratio(int teeth, int stator_poles);
+
+// Masses of the full device from ring volumes pi (ro^2 - ri^2) h and densities (kg).
+struct GearMasses {
+  double fast = 0;        // magnets + concentrators + shaft: the absorber's inertial mass m_a
+  double input = 0;       // teeth + spacers + tube
+  double stator = 0;      // magnets + concentrators
+  double housing = 0;     // wall + fins
+  double structural = 0;  // as given
+  double total = 0;
+};
+GearMasses gear_masses(const GearDesign& d);
+
+enum class Scope { Cell, Device };
+Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_argument otherwise
+
+// The equivalent generic model. Bodies "stator", "input", "fast"; the stage shifts (m) move
+// every region of that stage along +z. Cell: one common length L (or L/2 anti-periodic)
+// with regions that cross the period ends split and wrapped; device: the finite stacks in
+// an open boundary. Non-magnetic parts (mu_r = 1: titanium, air) are left out: the field
+// sees them as air and the masses come from gear_masses.
+model::RegionsModel expand_gear(const GearDesign& d, Scope scope, double input_shift_m = 0,
+                                double fast_shift_m = 0);
+
+}  // namespace zg::gear
