@@ -32,6 +32,7 @@ SizeField::SizeField(const MeshSpec& spec)
       for (double r : {q.r0, q.r1})
         for (double z : {q.z0, q.z1}) boxes_.push_back({r, r, z, z, spec.corner_factor * hr(q)});
   }
+  for (const auto& q : spec.size_boxes) boxes_.push_back({q.r0, q.r1, q.z0, q.z1, q.size});
   // Thin gaps between two rectangles facing each other (overlapping in r or in z): the
   // gap box between them asks for `gap_layers` elements across the gap width.
   for (size_t i = 0; i < R.size(); ++i)

@@ -33,6 +33,7 @@ struct Domain {
 struct MeshSpec {
   Domain domain;
   std::vector<Rect> rects;      // non-overlapping; the rest of the domain gets label -1
+  std::vector<Rect> size_boxes; // extra size features (label unused): e.g. a sliding line
   double size = 2e-3;           // target size in and near the rectangles (m)
   double max_size = 0;          // cap far from them (m); 0: a tenth of the domain extent
   double min_size = 2e-4;       // the size field never asks for less

@@ -28,15 +28,26 @@ MagnetostaticSystem::MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::
                                          const BoundarySpec& bc, int order,
                                          std::vector<RegionPhysics> physics)
     : space_(build_fe_space(mesh, domain, bc, order)), labels_(mesh.labels) {
+  if (bc.outer == BoundarySpec::Outer::Asymptotic && domain.kind != mesh::Domain::Kind::HalfDisk)
+    throw std::invalid_argument("the open-boundary condition needs a half-disk domain");
+  if (bc.outer != BoundarySpec::Outer::Asymptotic) space_.outer_edges.clear();
+  z_centre_ = domain.z_centre;
+  init(std::move(physics));
+}
+
+MagnetostaticSystem::MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics)
+    : space_(std::move(space)), labels_(std::move(labels)) {
+  space_.outer_edges.clear();
+  init(std::move(physics));
+}
+
+void MagnetostaticSystem::init(std::vector<RegionPhysics> physics) {
+  const int order = space_.order;
   npe_ = nodes_per_triangle(order);
   for (int l : labels_)
     if (l + 1 < 0 || l + 1 >= static_cast<int>(physics.size()))
       throw std::invalid_argument("no physics given for mesh label " + std::to_string(l));
   set_physics(std::move(physics));
-  if (bc.outer == BoundarySpec::Outer::Asymptotic && domain.kind != mesh::Domain::Kind::HalfDisk)
-    throw std::invalid_argument("the open-boundary condition needs a half-disk domain");
-  if (bc.outer != BoundarySpec::Outer::Asymptotic) space_.outer_edges.clear();
-  z_centre_ = domain.z_centre;
   const auto& rule = triangle_rule();
   for (const auto& q : rule) {
     double N[kMaxNpe], dx[kMaxNpe], de[kMaxNpe];

@@ -29,6 +29,8 @@ class MagnetostaticSystem {
   // physics[label + 1] describes the triangles of that label (label -1: background air).
   MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::Domain& domain,
                       const BoundarySpec& bc, int order, std::vector<RegionPhysics> physics);
+  // From a prepared space (e.g. sliding strips joined by a band); no open boundary.
+  MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics);
 
   const FeSpace& space() const { return space_; }
   int num_dofs() const { return space_.num_dofs; }
@@ -67,6 +69,7 @@ class MagnetostaticSystem {
     double detj;
   };
   ElementGeometry geometry(int e) const;
+  void init(std::vector<RegionPhysics> physics);
   void build_pattern();
 
   FeSpace space_;

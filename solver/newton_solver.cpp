@@ -25,6 +25,10 @@ NewtonSolver::NewtonSolver(const MagnetostaticSystem& system, NewtonOptions opti
   t_analyze_ = seconds_since(t0);
 }
 
+NewtonSolver::NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options,
+                           std::shared_ptr<SymmetricSolver> analysed)
+    : sys_(system), opt_(options), lin_(std::move(analysed)), name_(lin_->name()) {}
+
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forces) {
   using clock = std::chrono::steady_clock;
   NewtonReport rep;

@@ -42,6 +42,10 @@ using ForceFunctional = std::function<std::vector<double>(const Eigen::VectorXd&
 class NewtonSolver {
  public:
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options = {});
+  // Reuses a linear solver whose symbolic analysis was done on this system's pattern
+  // (a sliding mesh whose band kept its connectivity).
+  NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options, std::shared_ptr<SymmetricSolver> analysed);
+  std::shared_ptr<SymmetricSolver> linear_solver() const { return lin_; }
   // Solves in place from the initial guess x (warm start); x is resized if empty.
   NewtonReport solve(Eigen::VectorXd& x, const ForceFunctional& forces = {});
   const std::string& linear_solver_name() const { return name_; }
@@ -50,7 +54,7 @@ class NewtonSolver {
  private:
   const MagnetostaticSystem& sys_;
   NewtonOptions opt_;
-  std::unique_ptr<SymmetricSolver> lin_;
+  std::shared_ptr<SymmetricSolver> lin_;
   std::string name_;
   double t_analyze_ = 0;
 };

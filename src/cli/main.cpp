@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "zgear 0.1.0");
   zg::cli::add_solve_command(app);
   zg::cli::add_tva_command(app);
+  zg::cli::add_expand_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -210,6 +210,7 @@ GearDesign Parser::parse() {
     y_.unique_keys(m, "materials");
     for (const auto& kv : m) {
       const std::string name = kv.first.Scalar();
+      if (name == "gap_air") y_.fail("materials.gap_air", "reserved: the expansion names the air gaps' material so");
       inline_[name] = inline_material(kv.second, "materials." + name, name);
     }
   }

@@ -1,0 +1,186 @@
+#include "study/sliding_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/body_forces.hpp"
+#include "solver/newton_solver.hpp"
+
+namespace zg::study {
+namespace {
+
+struct Interval {
+  double lo, hi;
+};
+
+bool is_periodic(const model::RegionsModel& m) {
+  return m.boundary.type == model::Boundary::Type::Periodic || m.boundary.type == model::Boundary::Type::AntiPeriodic;
+}
+
+}  // namespace
+
+SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, const std::string& moving)
+    : model_(std::move(model)), opt_(options), moving_(moving) {
+  if (model_.body_index(moving_) < 0) throw std::invalid_argument("no body named '" + moving_ + "'");
+  if (!is_periodic(model_)) throw std::invalid_argument("the model is not periodic (open boundary)");
+  // The moving body's radial extent, and everything else's, must leave an air gap between.
+  Interval mv{1e300, -1e300};
+  for (const auto& r : model_.regions)
+    if (r.body == moving_) mv.lo = std::min(mv.lo, r.r0), mv.hi = std::max(mv.hi, r.r1);
+  double below = 0, above = model_.boundary.r_max;  // nearest other material below / above
+  for (const auto& r : model_.regions) {
+    if (r.body == moving_) continue;
+    if (r.r1 <= mv.lo) below = std::max(below, r.r1);
+    else if (r.r0 >= mv.hi) above = std::min(above, r.r0);
+    else
+      throw std::invalid_argument("region '" + r.name + "' overlaps the radial extent of body '" + moving_ +
+                                  "': no clean band around it");
+  }
+  // Bands in the middle third of each gap (none below a body that starts at the axis, none
+  // above one that reaches r_max).
+  const double R = model_.boundary.r_max;
+  std::vector<Interval> strips;
+  double lo = 0;
+  const double gap_lo = mv.lo - below, gap_hi = above - mv.hi;
+  if (mv.lo > 0) {
+    if (!(gap_lo > 0)) throw std::invalid_argument("body '" + moving_ + "' touches the material below it");
+    strips.push_back({0, below + gap_lo / 3});
+    lo = mv.lo - gap_lo / 3;
+  }
+  if (mv.hi < R) {
+    if (!(gap_hi > 0)) throw std::invalid_argument("body '" + moving_ + "' touches the material above it");
+    strips.push_back({lo, mv.hi + gap_hi / 3});
+    moving_strip_ = static_cast<int>(strips.size()) - 1;
+    strips.push_back({above - gap_hi / 3, R});
+  } else {
+    strips.push_back({lo, R});
+    moving_strip_ = static_cast<int>(strips.size()) - 1;
+  }
+  band_thickness_ = std::min(mv.lo > 0 ? gap_lo / 3 : 1e300, mv.hi < R ? gap_hi / 3 : 1e300);
+  const mesh::MeshSpec base = mesh_spec(model_, opt_);
+  const double h_band = std::min(base.size, band_thickness_);
+  for (const auto& iv : strips) {
+    mesh::MeshSpec s = base;
+    s.domain.r_min = iv.lo, s.domain.r_max = iv.hi;
+    s.rects.clear();
+    for (const auto& q : base.rects)
+      if (q.r0 >= iv.lo - 1e-12 && q.r1 <= iv.hi + 1e-12) s.rects.push_back(q);
+    for (double r : {iv.lo, iv.hi})
+      if (r > 0 && r < R) s.size_boxes.push_back({r, r, base.domain.z_min, base.domain.z_max, -1, h_band});
+    strip_specs_.push_back(s);
+  }
+  body_of_label_.assign(model_.regions.size() + 1, -1);
+  for (size_t i = 0; i < model_.regions.size(); ++i)
+    body_of_label_[i + 1] = model_.body_index(model_.regions[i].body);
+}
+
+void SlidingStudy::setup() {
+  strips_.clear();
+  for (const auto& s : strip_specs_) strips_.push_back(mesh::mesh_strip(s));
+}
+
+std::vector<double> SlidingStudy::solve_at(double shift) {
+  std::vector<double> shifts(strips_.size(), 0.0);
+  shifts[moving_strip_] = shift;
+  const mesh::SlidingMesh sm = mesh::join_strips(strips_, shifts, -1);
+  const int nv = static_cast<int>(sm.vertices.size());
+  const double R = model_.boundary.r_max, tol = 1e-9 * R;
+  solver::ExplicitConstraints ec;
+  ec.fixed.assign(nv, 0);
+  ec.outer.assign(nv, 0);
+  ec.master = sm.master;
+  ec.antiperiodic = model_.boundary.type == model::Boundary::Type::AntiPeriodic;
+  for (int i = 0; i < nv; ++i) {
+    const double r = sm.vertices[i].r;
+    ec.outer[i] = std::abs(r - R) < tol;
+    ec.fixed[i] = r < tol || ec.outer[i];
+  }
+  const int order = opt_.order > 0 ? opt_.order : model_.mesh.order;
+  solver::FeSpace space = solver::build_fe_space(sm.vertices, sm.triangles, sm.corners, sm.wraps, ec, order);
+  // Unknowns that exist at every position: vertices and the strips' own mid nodes.
+  int first_band_node = space.num_vertices;
+  for (int e = 0; e < sm.strip_triangles; ++e)
+    for (int k = 3; k < 6; ++k) first_band_node = std::max(first_band_node, space.elements[e][k] + 1);
+  int common = 0;
+  for (int i = 0; i < first_band_node; ++i) common = std::max(common, space.dof[i] + 1);
+  solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_));
+  const solver::ForceMasks masks(sys, body_of_label_, static_cast<int>(model_.bodies.size()));
+  auto it = analysed_.find(sm.topology);
+  std::unique_ptr<solver::NewtonSolver> newton;
+  if (it == analysed_.end()) {
+    newton = std::make_unique<solver::NewtonSolver>(sys, opt_.newton);
+    analysed_[sm.topology] = newton->linear_solver();
+    analyses_++;
+  } else {
+    newton = std::make_unique<solver::NewtonSolver>(sys, opt_.newton, it->second);
+  }
+  // Warm start: the previous position's values where the unknown still exists.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
+  const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
+  if (keep > 0) x.head(keep) = x_.head(keep);
+  const auto forces = [&](const Eigen::VectorXd& v) { return solver::maxwell_stress_forces(sys, masks, v); };
+  const auto rep = newton->solve(x, forces);
+  if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
+  x_ = x;
+  common_dofs_ = common;
+  unknowns_ = sys.num_dofs();
+  iterations_ += rep.iterations;
+  last_iterations_ = rep.iterations;
+  solves_ += rep.solves;
+  return solver::maxwell_stress_forces(sys, masks, x);
+}
+
+model::RegionsModel shifted_model(const model::RegionsModel& m, const std::string& body, double shift) {
+  model::RegionsModel out = m;
+  for (auto& r : out.regions)
+    if (r.body == body) r.z0 += shift, r.z1 += shift;
+  return out;
+}
+
+SweepResult sweep(const model::RegionsModel& m, const StudyOptions& opt, const std::string& moving, double from,
+                  double to, int steps, const std::function<void(int, int)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult res;
+  res.bodies = m.bodies;
+  for (int k = 0; k <= steps; ++k) res.shifts.push_back(from + (to - from) * k / std::max(steps, 1));
+  std::unique_ptr<SlidingStudy> sliding;
+  try {
+    sliding = std::make_unique<SlidingStudy>(m, opt, moving);
+  } catch (const std::invalid_argument& e) {
+    res.fallback_reason = e.what();
+  }
+  if (sliding) {
+    res.method = "sliding band";
+    sliding->setup();
+    for (size_t k = 0; k < res.shifts.size(); ++k) {
+      res.forces.push_back(sliding->solve_at(res.shifts[k]));
+      if (progress) progress(static_cast<int>(k) + 1, static_cast<int>(res.shifts.size()));
+    }
+    res.unknowns = sliding->unknowns();
+    res.analyses = sliding->analyses();
+    res.solves = sliding->solves();
+    res.newton_iterations = sliding->newton_iterations();
+  } else {
+    res.method = "re-meshed at every position";
+    StudyOptions o = opt;
+    o.force_check = false;
+    for (size_t k = 0; k < res.shifts.size(); ++k) {
+      MagnetostaticStudy s(shifted_model(m, moving, res.shifts[k]), o);
+      s.run();
+      std::vector<double> f;
+      for (const auto& b : s.result().bodies) f.push_back(b.fz);
+      res.forces.push_back(f);
+      res.unknowns = s.result().unknowns;
+      res.analyses++;
+      res.solves += s.result().newton.solves;
+      res.newton_iterations += s.result().newton.iterations;
+      if (progress) progress(static_cast<int>(k) + 1, static_cast<int>(res.shifts.size()));
+    }
+  }
+  res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace zg::study

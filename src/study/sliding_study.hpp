@@ -1,0 +1,72 @@
+// Force-shift sweeps without re-meshing noise (the motion study).
+//
+// A periodic regions model is cut, inside the air gaps between bodies, into annular
+// strips (mesh/sliding_band.hpp); each strip is meshed once and translated; a thin band in
+// each gap is re-zipped per position. Between positions that keep the band's connectivity
+// the symbolic factorisation is reused, and every position warm-starts Newton from the
+// previous one. Models without such clean gaps (or open boundaries) are swept by
+// re-meshing at every position, and the result says so.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/sliding_band.hpp"
+#include "model/regions_model.hpp"
+#include "solver/linear_solver.hpp"
+#include "study/magnetostatic_study.hpp"
+
+namespace zg::study {
+
+class SlidingStudy {
+ public:
+  // Throws std::invalid_argument with the reason when the model has no clean band around
+  // `moving` (a body) — callers fall back to re-meshing.
+  SlidingStudy(model::RegionsModel model, StudyOptions options, const std::string& moving);
+  void setup();
+  // Forces (N, per body in model order) with the moving body shifted by `shift` (m).
+  std::vector<double> solve_at(double shift);
+
+  const model::RegionsModel& model() const { return model_; }
+  int unknowns() const { return unknowns_; }
+  int analyses() const { return analyses_; }
+  int newton_iterations() const { return iterations_; }
+  int last_iterations() const { return last_iterations_; }
+  int solves() const { return solves_; }
+  double band_thickness() const { return band_thickness_; }
+
+ private:
+  model::RegionsModel model_;
+  StudyOptions opt_;
+  std::string moving_;
+  int moving_strip_ = -1;
+  std::vector<mesh::MeshSpec> strip_specs_;
+  std::vector<mesh::StripMesh> strips_;
+  std::vector<int> body_of_label_;
+  std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
+  Eigen::VectorXd x_;
+  int common_dofs_ = 0;
+  int unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
+  double band_thickness_ = 0;
+};
+
+struct SweepResult {
+  std::vector<std::string> bodies;
+  std::vector<double> shifts;               // m
+  std::vector<std::vector<double>> forces;  // [position][body], N
+  std::string method;                       // "sliding band" or "re-meshed at every position"
+  std::string fallback_reason;              // why re-meshing was needed
+  int unknowns = 0, analyses = 0, solves = 0, newton_iterations = 0;
+  double time_s = 0;
+};
+
+// Sweeps `moving` from `from` to `to` (m) in `steps` intervals (steps + 1 positions).
+// `progress` is called after each position with (done, total).
+SweepResult sweep(const model::RegionsModel& m, const StudyOptions& opt, const std::string& moving, double from,
+                  double to, int steps, const std::function<void(int, int)>& progress = {});
+
+// The model with every region of `body` moved by `shift` along z (for re-meshed sweeps).
+model::RegionsModel shifted_model(const model::RegionsModel& m, const std::string& body, double shift);
+
+}  // namespace zg::study
