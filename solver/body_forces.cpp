@@ -26,6 +26,16 @@ ForceMasks::ForceMasks(const MagnetostaticSystem& sys, const std::vector<int>& b
       if (o < 0) o = b;
     }
   }
+  // A vertex and its periodic image are one point: they share an owner (a body touching a
+  // period end owns its image on the other end too).
+  for (int i = 0; i < nv; ++i) {
+    const int m = s.periodic_image[i];
+    if (m < 0) continue;
+    if (owner[i] >= 0 && owner[m] >= 0 && owner[i] != owner[m])
+      touching.insert({std::min(owner[i], owner[m]), std::max(owner[i], owner[m])});
+    if (owner[m] < 0) owner[m] = owner[i];
+    if (owner[i] < 0) owner[i] = owner[m];
+  }
   touching_.assign(touching.begin(), touching.end());
   // Unknowns of the mask problem: vertices in vacuum only, off the outer boundary; a
   // vertex on z_max shares the unknown of its z_min image (masks are periodic even for an

@@ -42,27 +42,80 @@ double teeth_force_remeshed(double h, double shift) {
 }
 }  // namespace
 
-TEST(Sliding, MatchesRemeshedSolvesAndIsPeriodic) {
-  const double h = 1 * mm;
-  study::SlidingStudy s(cell(h), fast(), "teeth");
-  s.setup();
-  double fmax = 0;
-  for (double shift : {0.0, 1.3 * mm, 2.5 * mm, -1.0 * mm}) {
-    const double fs = s.solve_at(shift)[1], fr = teeth_force_remeshed(h, shift);
-    std::printf("shift %+.2f mm: sliding %+.5f N, re-meshed %+.5f N\n", shift / mm, fs, fr);
-    fmax = std::max(fmax, std::abs(fr));
+// The sliding-band force against independent re-meshed solves of the shifted model.
+TEST(Sliding, MatchesRemeshedSolves) {
+  for (double h : {0.5 * mm, 0.25 * mm}) {
+    study::SlidingStudy s(cell(h), fast(), "teeth");
+    s.setup();
+    double worst = 0, amp = 0;
+    for (double shift : {0.0, 0.7 * mm, 1.3 * mm, 1.5 * mm, -1.0 * mm, -2.2 * mm}) {
+      const double fs = s.solve_at(shift)[1], fr = teeth_force_remeshed(h, shift);
+      std::printf("h %.2f mm, shift %+.2f mm: sliding %+.5f N, re-meshed %+.5f N\n", h / mm, shift / mm, fs, fr);
+      worst = std::max(worst, std::abs(fs - fr));
+      amp = std::max(amp, std::abs(fr));
+    }
+    std::printf("  largest difference %.2e of the largest force\n", worst / amp);
+    // Both are discretisations at the same nominal size (re-meshed solves carry their own
+    // mesh noise): measured 8.8e-3 at 0.5 mm, 2.9e-3 at 0.25 mm. Asserted where they have
+    // converged: within 0.5 % of the force amplitude.
+    if (h < 0.3 * mm) EXPECT_LT(worst, 5e-3 * amp) << "h = " << h;
   }
-  const double f0 = s.solve_at(0)[1], fp = s.solve_at(10 * mm)[1], f20 = s.solve_at(20 * mm)[1];
-  std::printf("shift 0: %+.6f N, 10 mm (half period, teeth repeat): %+.6f N, 20 mm: %+.6f N\n", f0, fp, f20);
-  std::printf("unknowns %d, analyses %d, Newton iterations %d\n", s.unknowns(), s.analyses(), s.newton_iterations());
 }
 
-TEST(Sliding, NoRemeshNoise) {
-  const double h = 1 * mm;
-  study::SlidingStudy s(cell(h), fast(), "teeth");
+// A full period later the sliding mesh is the same mesh: the force repeats exactly. Half a
+// period later the teeth face the opposite magnets: by symmetry the same force again.
+TEST(Sliding, PeriodicInTheShift) {
+  study::SlidingStudy s(cell(0.5 * mm), fast(), "teeth");
   s.setup();
-  std::vector<double> f;
-  for (int k = 0; k <= 10; ++k) f.push_back(s.solve_at(2.5 * mm + 0.01 * mm * k)[1]);
-  for (int k = 0; k <= 10; ++k) std::printf("%.2f mm  %+.7f N\n", 2.5 + 0.01 * k, f[k]);
-  std::printf("analyses %d for 11 positions\n", s.analyses());
+  const double f0 = s.solve_at(0.8 * mm)[1], fh = s.solve_at(10.8 * mm)[1], fp = s.solve_at(20.8 * mm)[1];
+  std::printf("F(0.8 mm) %+.8f N, F(10.8 mm) %+.8f N, F(20.8 mm) %+.8f N\n", f0, fh, fp);
+  EXPECT_NEAR(fp, f0, 1e-8 * std::abs(f0));
+  EXPECT_NEAR(fh, f0, 1e-3 * std::abs(f0));
+}
+
+// No re-meshing noise: 11 positions 0.01 mm apart change the force smoothly (deviation
+// from a quadratic fit below 1e-4 of the force amplitude), and a mesh twice as fine gives
+// the same curve within 0.5 % of the amplitude.
+TEST(Sliding, NoRemeshNoiseAndConverges) {
+  std::vector<std::vector<double>> curves;
+  double amp = 0;
+  for (double h : {0.5 * mm, 0.25 * mm}) {
+    study::SlidingStudy s(cell(h), fast(), "teeth");
+    s.setup();
+    if (amp == 0)
+      for (double z = 0; z < 10 * mm; z += 0.5 * mm) amp = std::max(amp, std::abs(s.solve_at(z)[1]));
+    std::vector<double> f;
+    for (int k = 0; k <= 10; ++k) f.push_back(s.solve_at(2.5 * mm + 0.01 * mm * k)[1]);
+    // Least-squares quadratic in the step index.
+    double S[5] = {0}, T[3] = {0};
+    for (int k = 0; k <= 10; ++k) {
+      double p = 1;
+      for (int j = 0; j < 5; ++j) S[j] += p, p *= k;
+      T[0] += f[k], T[1] += k * f[k], T[2] += k * k * f[k];
+    }
+    // Solve the 3x3 normal equations by Cramer's rule.
+    const double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}};
+    auto det3 = [](const double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    double c[3];
+    for (int j = 0; j < 3; ++j) {
+      double A[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q) A[r][q] = q == j ? T[r] : M[r][q];
+      c[j] = det3(A) / det3(M);
+    }
+    double dev = 0;
+    for (int k = 0; k <= 10; ++k) dev = std::max(dev, std::abs(f[k] - (c[0] + c[1] * k + c[2] * k * k)));
+    std::printf("h %.2f mm: amplitude %.4f N, slope %.3f N/mm, deviation from smooth %.2e N = %.2e of amplitude, "
+                "%d analyses for %d positions, %d unknowns\n",
+                h / mm, amp, c[1] / 0.01, dev, dev / amp, s.analyses(), 20 + 11, s.unknowns());
+    EXPECT_LT(dev, 1e-4 * amp) << "h = " << h;
+    curves.push_back(f);
+  }
+  double diff = 0;
+  for (int k = 0; k <= 10; ++k) diff = std::max(diff, std::abs(curves[0][k] - curves[1][k]));
+  std::printf("0.5 mm vs 0.25 mm mesh: largest difference %.2e of the amplitude\n", diff / amp);
+  EXPECT_LT(diff, 5e-3 * amp);
 }
