@@ -13,10 +13,13 @@ class EigenBackedSolver : public SymmetricSolver {
   explicit EigenBackedSolver(std::string name) : name_(std::move(name)) {}
   void analyze(const Eigen::SparseMatrix<double>& lower) override { f_.analyzePattern(lower); }
   void factorize(const Eigen::SparseMatrix<double>& lower) override {
+    factorized_ = false;
     f_.factorize(lower);
     if (f_.info() != Eigen::Success)
       throw std::runtime_error(name_ + ": factorisation failed (matrix not positive definite?)");
+    factorized_ = true;
   }
+  bool factorized() const override { return factorized_; }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
     Eigen::VectorXd x = f_.solve(b);
     if (f_.info() != Eigen::Success) throw std::runtime_error(name_ + ": solve failed");
@@ -27,6 +30,7 @@ class EigenBackedSolver : public SymmetricSolver {
  private:
   std::string name_;
   Factor f_;
+  bool factorized_ = false;
 };
 
 using Cholmod = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;

@@ -20,6 +20,7 @@ class SymmetricSolver {
   virtual void factorize(const Eigen::SparseMatrix<double>& lower) = 0;
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
   virtual std::string name() const = 0;
+  virtual bool factorized() const = 0;  // holds a numeric factorisation
 };
 
 enum class SolverChoice { Auto, Cholmod, EigenLDLT };

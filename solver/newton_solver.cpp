@@ -41,7 +41,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   auto t0 = clock::now();
   sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
   const double scale = R.norm();
-  sys_.assemble(x, R, &K);
+  bool use_chord = opt_.chord_steps && lin_->factorized() && !sys_.is_linear();
+  bool have_K = !use_chord;
+  sys_.assemble(x, R, use_chord ? nullptr : &K);
   rep.time_assemble += seconds_since(t0);
   if (scale == 0) {  // no sources: the field is zero
     x.setZero();
@@ -82,14 +84,40 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       rep.message = m.str();
       return rep;
     }
-    t0 = clock::now();
-    lin_->factorize(K);
-    rep.time_factorize += seconds_since(t0);
+    // Chord step: reuse the factorisation already held (the previous position's Jacobian
+    // of the same pattern) while it keeps cutting the residual fast; else a Newton step.
+    const bool chord = use_chord;
+    if (!chord) {
+      if (!have_K) {
+        t0 = clock::now();
+        sys_.assemble(x, R, &K);
+        rep.time_assemble += seconds_since(t0);
+      }
+      t0 = clock::now();
+      lin_->factorize(K);
+      rep.time_factorize += seconds_since(t0);
+      rep.factorizations++;
+    }
     t0 = clock::now();
     const Eigen::VectorXd dx = lin_->solve(-R);
     rep.time_solve += seconds_since(t0);
     rep.iterations++;
     rep.solves++;
+    if (chord) {
+      const Eigen::VectorXd xt = x + dx;
+      t0 = clock::now();
+      sys_.assemble(xt, Rt, nullptr);
+      rep.time_assemble += seconds_since(t0);
+      if (Rt.norm() < 0.25 * R.norm()) {
+        x = xt;
+        std::swap(R, Rt);
+        have_K = false;
+      } else {
+        use_chord = false;  // too slow (or worse): refactorise at the current point
+        have_K = false;
+      }
+      continue;
+    }
     // Step, with a backtracking line search on the energy when the residual grows.
     double t = 1;
     double pi0 = std::nan("");
@@ -108,6 +136,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         x = xt;
         std::swap(R, Rt);
         std::swap(K, Kt);
+        have_K = true;
         break;
       }
       t *= 0.5;

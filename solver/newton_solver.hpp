@@ -23,11 +23,15 @@ struct NewtonOptions {
   double residual_tol = 1e-9;  // ||R|| / ||sources||
   double force_tol = 1e-7;     // change of any force / largest force, between iterates
   SolverChoice linear_solver = SolverChoice::Auto;
+  // Start with chord steps on a factorisation the linear solver already holds (a sweep's
+  // previous position), refactorising as soon as they stop cutting the residual 4-fold.
+  bool chord_steps = false;
 };
 
 struct NewtonReport {
   bool converged = false;
-  int iterations = 0;                     // Newton steps (= numeric factorisations)
+  int iterations = 0;                     // steps (Newton and chord)
+  int factorizations = 0;                 // numeric factorisations
   int solves = 0;
   std::vector<double> residual_history;   // relative residual at each iterate
   double residual = 0;

@@ -114,7 +114,9 @@ std::vector<double> SlidingStudy::solve_at(double shift) {
     analysed_[sm.topology] = newton->linear_solver();
     analyses_++;
   } else {
-    newton = std::make_unique<solver::NewtonSolver>(sys, opt_.newton, it->second);
+    solver::NewtonOptions o = opt_.newton;
+    o.chord_steps = true;  // same pattern as a previous position: its factorisation is a good chord
+    newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
   }
   // Warm start: the previous position's values where the unknown still exists.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
