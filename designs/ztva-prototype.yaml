@@ -21,9 +21,10 @@ common_length_mm: 98
 # input.stroke_mm) and for the end caps.
 periods: 3
 # Bearings, Teflon bushings, two end caps, rod end and fasteners: not modelled as geometry.
-# Set to the rest of the published 9.3 kg total (the computed parts come to 8.44 kg):
-# ~0.87 kg, plausible for two titanium end caps (~0.3 kg) plus bushings, rod end and bolts.
-structural_mass_kg: 0.8652
+# Set to the rest of the published 9.3 kg total: the computed parts come to 8.433 kg (fast
+# 3.300, input 1.372, stator 2.404, housing 1.357), leaving 0.867 kg, plausible for two
+# titanium end caps (~0.3 kg) plus bushings, rod end and bolts.
+structural_mass_kg: 0.8669
 stator:
   # 12 poles per 98 mm: 6 pole pairs, so that teeth - p_0 = 7 - 6 = 1 fast pole pair and
   # n = 7 / (7 - 6) = 7 (the BRIEF's example for n = 7). Pole pitch 8.167 mm = a 7.167 mm

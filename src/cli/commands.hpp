@@ -10,6 +10,7 @@ void add_solve_command(CLI::App& app);   // generic regions model: one magnetost
 void add_tva_command(CLI::App& app);     // absorber dynamics on a host structure (issue 4)
 void add_expand_command(CLI::App& app);  // gear design -> equivalent regions model (issue 3)
 void add_sweep_command(CLI::App& app);   // force-shift curves, sliding band or re-meshed
+void add_analyze_command(CLI::App& app); // gear figures of a tubular gear (issue 3)
 // export (issue 4) joins once the gear analysis (issue 3) exists.
 
 }  // namespace zg::cli

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   zg::cli::add_tva_command(app);
   zg::cli::add_expand_command(app);
   zg::cli::add_sweep_command(app);
+  zg::cli::add_analyze_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -30,8 +30,11 @@ SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, cons
   for (const auto& r : model_.regions)
     if (r.body == moving_) mv.lo = std::min(mv.lo, r.r0), mv.hi = std::max(mv.hi, r.r1);
   double below = 0, above = model_.boundary.r_max;  // nearest other material below / above
+  // Passive regions (air without a body, e.g. mesh-size aids in a gap) do not obstruct a
+  // band: they only lend their mesh size to the strips they overlap.
+  auto passive = [&](const model::Region& r) { return r.body.empty(); };
   for (const auto& r : model_.regions) {
-    if (r.body == moving_) continue;
+    if (r.body == moving_ || passive(r)) continue;
     if (r.r1 <= mv.lo) below = std::max(below, r.r1);
     else if (r.r0 >= mv.hi) above = std::min(above, r.r0);
     else
@@ -65,8 +68,15 @@ SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, cons
     mesh::MeshSpec s = base;
     s.domain.r_min = iv.lo, s.domain.r_max = iv.hi;
     s.rects.clear();
-    for (const auto& q : base.rects)
-      if (q.r0 >= iv.lo - 1e-12 && q.r1 <= iv.hi + 1e-12) s.rects.push_back(q);
+    for (size_t i = 0; i < base.rects.size(); ++i) {
+      const auto& q = base.rects[i];
+      if (q.r0 >= iv.lo - 1e-12 && q.r1 <= iv.hi + 1e-12) {
+        s.rects.push_back(q);
+      } else if (passive(model_.regions[i]) && q.r1 > iv.lo && q.r0 < iv.hi) {
+        const double h = q.size > 0 ? q.size : base.size;
+        s.size_boxes.push_back({std::max(q.r0, iv.lo), std::min(q.r1, iv.hi), q.z0, q.z1, -1, h});
+      }
+    }
     for (double r : {iv.lo, iv.hi})
       if (r > 0 && r < R) s.size_boxes.push_back({r, r, base.domain.z_min, base.domain.z_max, -1, h_band});
     strip_specs_.push_back(s);
