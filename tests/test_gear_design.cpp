@@ -209,6 +209,14 @@ TEST(GearDesign, CellExpansionConservesMaterialUnderShifts) {
           if (r.body == "stator" && r.has_magnetization) vol[1] += v;
           if (r.body == "input") steel_in += v;
         }
+        // No two interfaces a hair apart (the mesher would chase a 1e-17 m sliver).
+        std::vector<double> zs;
+        for (const auto& r : m.regions) zs.push_back(r.z0), zs.push_back(r.z1);
+        std::sort(zs.begin(), zs.end());
+        for (size_t i = 1; i < zs.size(); ++i)
+          if (zs[i] != zs[i - 1]) {
+            ASSERT_GT(zs[i] - zs[i - 1], 1e-7) << name << " near z = " << zs[i];
+          }
         const double per = P / g.L;  // 1, or 1/2 for an anti-periodic half cell
         const double c_f = g.fast.has_concentrator ? g.fast.concentrator_length : 0;
         const double c_s = g.stator.has_concentrator ? g.stator.concentrator_length : 0;

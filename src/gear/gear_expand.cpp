@@ -114,12 +114,34 @@ class Expander {
     if (std::abs(r - period_) < snap_) return period_;
     return r;
   }
+  void merge_coordinates(model::RegionsModel& m) const;
   void add(model::RegionsModel& m, const Part& p, const std::string& body, const std::string& suffix, double z0, double z1);
 
   const GearDesign& d_;
   Scope scope_;
   double period_ = 0, snap_ = 0, mesh_size_ = 0;
 };
+
+// Interfaces that meet across the period end come from different formulas (the last magnet's
+// end, poles * tau - c/2, against the first concentrator's wrapped start, L - c/2) and may
+// differ in the last bit: a 1e-17 m sliver the mesher would try to resolve. Every z within
+// 1 nm of another (far below any feature or the snap distance) is made the same number,
+// the period ends exactly.
+void Expander::merge_coordinates(model::RegionsModel& m) const {
+  std::vector<double*> zs;
+  for (auto& g : m.regions) zs.push_back(&g.z0), zs.push_back(&g.z1);
+  std::sort(zs.begin(), zs.end(), [](const double* a, const double* b) { return *a < *b; });
+  constexpr double kSame = 1e-9;
+  for (size_t i = 0; i < zs.size();) {
+    size_t j = i + 1;
+    while (j < zs.size() && *zs[j] - *zs[j - 1] < kSame) ++j;
+    double v = *zs[i];
+    for (double end : {0.0, period_})
+      if (std::abs(*zs[i] - end) < kSame || std::abs(*zs[j - 1] - end) < kSame) v = end;
+    for (size_t k = i; k < j; ++k) *zs[k] = v;
+    i = j;
+  }
+}
 
 void Expander::add(model::RegionsModel& m, const Part& p, const std::string& body, const std::string& suffix, double z0,
                    double z1) {
@@ -220,6 +242,7 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   place(stator, "stator", 0, m);
   place(input, "input", input_shift, m);
   place(fast, "fast", fast_shift, m);
+  merge_coordinates(m);
 
   // --- the two air gaps as labelled air (no body), fine enough for `layers` elements across:
   // the force masks vary there, and a sliding band can later live in them.

@@ -1,0 +1,91 @@
+// `zgear export GEAR.yaml --out ztva.yaml`: the Z-TVA parameters of a gear, from its analysis.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/core.h>
+
+#include "cli/commands.hpp"
+#include "common/input_error.hpp"
+#include "gear/gear_analysis.hpp"
+#include "report/atomic_file.hpp"
+#include "tva/ztva_parameters.hpp"
+
+namespace zg::cli {
+
+void add_export_command(CLI::App& app) {
+  struct Args {
+    std::string design, out, stiffness = "effective";
+    double zeta = std::nan(""), c_a = std::nan(""), friction = 0;
+    int input_steps = 56;
+    double fast_step_mm = 0.7;
+    bool no_temperature = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = app.add_subcommand(
+      "export",
+      "Z-TVA parameters of a gear design, from `analyze`'s figures: n (kinematic), k_a (the\n"
+      "effective, describing-function stiffness at the working amplitude by default, or the local\n"
+      "one at the stable equilibrium), m_a, k_in, f_n, stall force and its temperature slope,\n"
+      "masses, envelope, and the damping and input friction, which zgear does not compute (eddy\n"
+      "currents, bearings): give --zeta or --c-a. Writes YAML or JSON by the --out extension;\n"
+      "the file is the --absorber input of `zgear tva`.");
+  c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
+  c->add_option("--out", a->out, "output file (.yaml or .json)")->required();
+  c->add_option("--zeta", a->zeta, "fast-stage damping ratio (damper to the stator)")->check(CLI::Range(0.0, 0.999));
+  c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m)")->check(CLI::PositiveNumber);
+  c->add_option("--friction-N", a->friction, "Coulomb friction force of the input bearings (N)")->check(CLI::Range(0.0, 1e6));
+  c->add_option("--stiffness", a->stiffness, "effective | local")->check(CLI::IsMember({"effective", "local"}));
+  c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
+  c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
+  c->add_flag("--no-temperature", a->no_temperature, "skip the stall force over temperature");
+  c->callback([a] {
+    const std::string ext = a->out.size() > 5 ? a->out.substr(a->out.find_last_of('.') + 1) : "";
+    if (ext != "yaml" && ext != "yml" && ext != "json")
+      throw InputError(a->out, "--out", "expected a .yaml or .json file name");
+    if (std::isnan(a->zeta) == std::isnan(a->c_a))
+      throw InputError(a->design, "--zeta/--c-a", "give exactly one of --zeta and --c-a (eddy damping is not computed)");
+    const gear::GearDesign d = gear::load_gear_design(a->design);
+    gear::AnalysisOptions o;
+    o.input_steps = a->input_steps;
+    o.fast_step = a->fast_step_mm * 1e-3;
+    o.temperature_sweep = !a->no_temperature;
+    const bool tty = isatty(2);
+    const gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
+      if (tty) std::cerr << "\r\033[Kzgear export: " << s << std::flush;
+    });
+    if (tty) std::cerr << "\r\033[K" << std::flush;
+    const double k = a->stiffness == "effective" ? g.k_a_effective : g.k_a;
+    if (!(k > 0)) throw std::runtime_error(a->design + ": the gear has no positive fast-stage stiffness to export");
+    tva::ZtvaParameters p;
+    p.name = d.description.empty() ? d.file : d.description;
+    p.source = fmt::format("zgear analyze of {} ({} scope, {} k_a at {:.2f} mm fast-stage amplitude)", d.file, g.scope,
+                           a->stiffness, g.working_amplitude * 1e3);
+    p.n = g.ratio_kinematic;
+    p.k_a = k;
+    p.m_a = g.masses.fast;
+    p.zeta = std::isnan(a->zeta) ? a->c_a / (2 * std::sqrt(k * g.masses.fast)) : a->zeta;
+    p.k_in = g.k_input;
+    p.f_n = std::sqrt(k / g.masses.fast) / (2 * M_PI);
+    p.stall_force = g.stall_force;
+    p.stall_force_reference_temperature = d.temperature_C;
+    p.stall_force_slope = g.stall_slope_N_per_C;
+    p.temperature = d.temperature_C;
+    p.structural_mass = g.masses.total - g.masses.fast;
+    p.envelope.outer_diameter = 2 * d.envelope_radius();
+    if (d.housing_length > 0) p.envelope.length = d.housing_length;
+    if (d.stroke > 0) p.input_stroke = d.stroke, p.fast_stroke = d.stroke * g.ratio_kinematic;
+    p.friction_force = a->friction;
+    tva::validate_ztva_parameters(p, a->out);
+    const auto parent = std::filesystem::path(a->out).parent_path();
+    if (!parent.empty()) report::ensure_directory(parent.string());
+    tva::write_ztva_parameters(p, a->out);
+    std::cout << fmt::format("n {:.3f}, k_a {:.2f} N/mm ({}), m_a {:.3f} kg, f_n {:.2f} Hz, zeta {:.3f}, stall {:.0f} N\n",
+                             p.n, p.k_a * 1e-3, a->stiffness, p.m_a, *p.f_n, p.zeta, *p.stall_force);
+    std::cout << "wrote " << a->out << "\n";
+  });
+}
+
+}  // namespace zg::cli

@@ -1,0 +1,62 @@
+// `zgear export`: a gear design's analysis becomes a Z-TVA parameter file that `zgear tva`
+// reads; bad requests fail before any work, with no output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tva/ztva_parameters.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = "timeout 300 " + std::string(ZGEAR_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+}  // namespace
+
+TEST(ExportCli, GearToAbsorberFileReadByTva) {
+  const fs::path dir = fs::temp_directory_path() / "zgear_export_test";
+  fs::remove_all(dir);
+  const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  const fs::path out = dir / "n4.yaml";
+  ASSERT_EQ(run("export " + design + " --out " + out.string() +
+                    " --zeta 0.1 --input-steps 16 --fast-step 3 --no-temperature",
+                dir.string() + ".log"),
+            0)
+      << slurp(dir.string() + ".log");
+  const auto p = zg::tva::read_ztva_parameters(out.string());
+  EXPECT_DOUBLE_EQ(p.n, 4.0);  // kinematic ratio of 4 teeth and 3 stator pole pairs: 4 / (4 - 3)
+  EXPECT_GT(p.k_a, 0);
+  EXPECT_NEAR(p.zeta, 0.1, 1e-12);
+  // f_n is consistent with the exported k_a and m_a.
+  ASSERT_TRUE(p.f_n.has_value());
+  EXPECT_NEAR(*p.f_n, std::sqrt(p.k_a / p.m_a) / (2 * M_PI), 1e-6 * *p.f_n);
+  const std::string host = std::string(ZGEAR_SOURCE_DIR) + "/designs/host-cror-engine.yaml";
+  EXPECT_EQ(run("tva --host " + host + " --absorber " + out.string() + " --out " + (dir / "tva").string(),
+                dir.string() + ".log2"),
+            0)
+      << slurp(dir.string() + ".log2");
+  EXPECT_TRUE(fs::exists(dir / "tva" / "tva.json"));
+}
+
+TEST(ExportCli, RefusesMissingDampingAndBadExtensionWithoutOutput) {
+  const fs::path dir = fs::temp_directory_path() / "zgear_export_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  EXPECT_EQ(run("export " + design + " --out " + (dir / "a.yaml").string(), (dir / "log1").string()), 2);
+  EXPECT_NE(slurp(dir / "log1").find("--zeta"), std::string::npos);
+  EXPECT_EQ(run("export " + design + " --out " + (dir / "a.txt").string() + " --zeta 0.1", (dir / "log2").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "a.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "a.txt"));
+}
