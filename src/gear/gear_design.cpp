@@ -325,9 +325,9 @@ GearDesign Parser::parse() {
   const int p0 = d.stator.poles / 2, pf = d.fast.poles / 2;
   if (d.teeth == p0) y_.fail("input.teeth", "equals the stator pole pairs: the modulated field has no travelling harmonic");
   if (pf != std::abs(d.teeth - p0))
-    y_.fail("fast.poles", "gives " + std::to_string(pf) + " pole pairs per common length; gearing needs |teeth - stator pole pairs| = |" +
+    y_.fail("fast.poles", "gives " + std::to_string(pf) + " pole pair(s) per common length; gearing needs |teeth - stator pole pairs| = |" +
                               std::to_string(d.teeth) + " - " + std::to_string(p0) + "| = " + std::to_string(std::abs(d.teeth - p0)) +
-                              " pole pairs, i.e. fast.poles: " + std::to_string(2 * std::abs(d.teeth - p0)));
+                              " pole pair(s), i.e. fast.poles: " + std::to_string(2 * std::abs(d.teeth - p0)));
   if (pf == p0) y_.fail("fast.poles", "equals stator.poles: the fast stage would lock to the stator field directly");
 
   // --- axial consistency within a pitch

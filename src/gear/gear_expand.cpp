@@ -119,7 +119,7 @@ class Expander {
 
   const GearDesign& d_;
   Scope scope_;
-  double period_ = 0, snap_ = 0, mesh_size_ = 0;
+  double period_ = 0, snap_ = 0;  // cell length (L or L/2), snap distance (m)
 };
 
 // Interfaces that meet across the period end come from different formulas (the last magnet's
@@ -234,7 +234,9 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   m.file = d_.file + " (expanded)";
   m.mesh.size = size;
   m.mesh.grading = grading;
-  m.mesh.min_size = std::min(size / 20, feature / 4);
+  // The floor stays below 0.05 mm so that the loader (which refuses features under
+  // min_size / 10) accepts every feature the gear loader allows (>= 0.01 mm).
+  m.mesh.min_size = std::min({size / 20, feature / 4, 0.05e-3});
   m.mesh.order = 2;
   // The regions loader refuses slivers below min_size / 10: snap just above that.
   snap_ = 0.11 * m.mesh.min_size;
