@@ -22,7 +22,7 @@ nlohmann::json figures_json(const gear::GearDesign& d, const gear::GearFigures& 
   nlohmann::json j;
   j["design"] = d.file;
   j["gear_ratio"] = {{"kinematic", g.ratio_kinematic},
-                     {"displacement", nullptr},
+                     {"displacement", or_null(g.ratio_displacement, g.ratio_displacement != 0)},
                      {"force", g.ratio_force},
                      {"stiffness", or_null(g.ratio_stiffness, g.ratio_stiffness > 0)},
                      {"stiffness_effective", or_null(g.ratio_stiffness_effective, g.ratio_stiffness_effective > 0)}};
@@ -54,6 +54,7 @@ std::string figures_markdown(const gear::GearDesign& d, const gear::GearFigures&
   std::string s = fmt::format("# Gear analysis: {}\n\n{}\n\n| quantity | value |\n|---|---|\n", d.file, d.description);
   auto row = [&](const std::string& q, const std::string& v) { s += "| " + q + " | " + v + " |\n"; };
   row("gear ratio, kinematic", fmt::format("{:.3f}", g.ratio_kinematic));
+  row("gear ratio, displacement (d x_fast* / d s_input)", fmt::format("{:.3f}", g.ratio_displacement));
   row("gear ratio, force (stall input / stall fast)", fmt::format("{:.3f}", g.ratio_force));
   row("gear ratio, sqrt(k_in / k_a) local / effective", fmt::format("{:.3f} / {:.3f}", g.ratio_stiffness, g.ratio_stiffness_effective));
   row("stall force (input, fast locked)", fmt::format("{:.1f} N at {:.3f} mm", g.stall_force, g.stall_shift * 1e3));

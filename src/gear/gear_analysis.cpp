@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <fmt/core.h>
 
 #include "study/sliding_study.hpp"
@@ -161,6 +162,59 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
     g.notes.push_back("the fast-stage curve has no stable equilibrium");
   }
   g.cogging_fast = ripple_beyond_fundamental(g.fast_curve);
+  // Displacement ratio (the paper's Fig. 12): hold the input at +-delta, find the fast
+  // stage's equilibrium near the one at zero by secant iterations on solves, n = dx*/ds.
+  if (!eq_fast.empty()) {
+    const double delta = opt.input_amplitude;
+    double xs[2];
+    bool ok = true;
+    for (int side = 0; side < 2 && ok; ++side) {
+      const double s_in = side == 0 ? -delta : delta;
+      say(fmt::format("fast equilibrium with the input at {:+.2f} mm", s_in * 1e3));
+      auto F = [&](double x) { return in.solve_at(std::map<std::string, double>{{"input", s_in}, {"fast", x}})[i_fast]; };
+      // Bracket a stable crossing (F > 0 below, F <= 0 above) nearest the kinematic
+      // prediction, stepping outwards; then the Illinois variant of regula falsi.
+      const double xp = g.fast_equilibrium + g.ratio_kinematic * s_in, step = 0.5e-3;
+      double a = 0, b = 0, fa = 0, fb = 0;
+      bool found = false;
+      for (int k = 0; k < 24 && !found; ++k) {
+        for (int dir : {1, -1}) {
+          const double lo = xp + dir * k * step - (dir < 0 ? step : 0), hi = lo + step;
+          const double flo = F(lo), fhi = F(hi);
+          if (flo > 0 && fhi <= 0) {
+            a = lo, b = hi, fa = flo, fb = fhi, found = true;
+            break;
+          }
+        }
+      }
+      double x1 = 0.5 * (a + b);
+      if (found) {
+        int side_kept = 0;
+        for (int it = 0; it < 40 && b - a > 1e-7; ++it) {
+          x1 = (a * fb - b * fa) / (fb - fa);
+          const double f1 = F(x1);
+          if (f1 > 0) {
+            a = x1, fa = f1;
+            if (side_kept == -1) fb *= 0.5;
+            side_kept = -1;
+          } else {
+            b = x1, fb = f1;
+            if (side_kept == 1) fa *= 0.5;
+            side_kept = 1;
+          }
+          if (std::abs(f1) < 1e-9 * std::max(1.0, g.fast_stall_force)) break;
+        }
+      }
+      ok = found;
+      xs[side] = x1;
+    }
+    if (ok) {
+      g.ratio_displacement = (xs[1] - xs[0]) / (2 * delta);
+      g.fast_equilibrium_at_input = {xs[0], xs[1]};
+    } else {
+      g.notes.push_back("displacement ratio: the fast-stage equilibrium search did not converge");
+    }
+  }
   g.ratio_force = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
   if (g.k_a > 0 && g.k_input > 0) g.ratio_stiffness = std::sqrt(g.k_input / g.k_a);
   if (g.k_a_effective > 0 && g.k_input > 0) g.ratio_stiffness_effective = std::sqrt(g.k_input / g.k_a_effective);
@@ -196,7 +250,6 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
     }
     g.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
   }
-  g.notes.push_back("displacement ratio (fast equilibrium vs input position) not computed yet: it needs both stages moved together");
   g.notes.push_back("demagnetisation margins not computed yet");
   g.notes.push_back("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
   g.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

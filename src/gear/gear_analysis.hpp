@@ -20,6 +20,8 @@ struct ForceCurve {
 struct GearFigures {
   // Gear ratio: kinematic (counts); force ratio at stall; sqrt(k_in / k_a) (local and effective).
   double ratio_kinematic = 0, ratio_force = 0, ratio_stiffness = 0, ratio_stiffness_effective = 0;
+  double ratio_displacement = 0;                       // d x_fast* / d s_input (0: not found)
+  std::vector<double> fast_equilibrium_at_input;       // x* (m) with the input at -/+ amplitude
   double stall_force = 0, stall_shift = 0, fast_stall_force = 0;      // N, m
   double k_input = 0, input_equilibrium = 0;                            // N/m, m
   double k_a = 0, fast_equilibrium = 0;                                 // local, at the real stable point

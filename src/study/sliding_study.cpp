@@ -80,6 +80,12 @@ SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, cons
     for (double r : {iv.lo, iv.hi})
       if (r > 0 && r < R) s.size_boxes.push_back({r, r, base.domain.z_min, base.domain.z_max, -1, h_band});
     strip_specs_.push_back(s);
+    std::vector<std::string> bodies;
+    for (const auto& q : s.rects) {
+      const std::string& b = model_.regions[q.label].body;
+      if (!b.empty() && std::find(bodies.begin(), bodies.end(), b) == bodies.end()) bodies.push_back(b);
+    }
+    strip_bodies_.push_back(bodies);
   }
   body_of_label_.assign(model_.regions.size() + 1, -1);
   for (size_t i = 0; i < model_.regions.size(); ++i)
@@ -91,9 +97,21 @@ void SlidingStudy::setup() {
   for (const auto& s : strip_specs_) strips_.push_back(mesh::mesh_strip(s));
 }
 
-std::vector<double> SlidingStudy::solve_at(double shift) {
+std::vector<double> SlidingStudy::solve_at(double shift) { return solve_at({{moving_, shift}}); }
+
+std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& body_shifts) {
   std::vector<double> shifts(strips_.size(), 0.0);
-  shifts[moving_strip_] = shift;
+  for (size_t k = 0; k < strips_.size(); ++k) {
+    bool first = true;
+    for (const auto& b : strip_bodies_[k]) {
+      const auto it = body_shifts.find(b);
+      const double v = it == body_shifts.end() ? 0.0 : it->second;
+      if (!first && v != shifts[k])
+        throw std::invalid_argument("bodies sharing a strip must move together (" + b + ")");
+      shifts[k] = v, first = false;
+    }
+  }
+  const double shift = body_shifts.count(moving_) ? body_shifts.at(moving_) : 0.0;
   const mesh::SlidingMesh sm = mesh::join_strips(strips_, shifts, -1);
   const int nv = static_cast<int>(sm.vertices.size());
   const double R = model_.boundary.r_max, tol = 1e-9 * R;

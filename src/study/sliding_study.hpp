@@ -27,6 +27,9 @@ class SlidingStudy {
   void setup();
   // Forces (N, per body in model order) with the moving body shifted by `shift` (m).
   std::vector<double> solve_at(double shift);
+  // Several bodies shifted (m): each strip moves with the bodies in it, so a body may be
+  // shifted if every body sharing its strip gets the same shift (std::invalid_argument if not).
+  std::vector<double> solve_at(const std::map<std::string, double>& shifts);
 
   const model::RegionsModel& model() const { return model_; }
   int unknowns() const { return unknowns_; }
@@ -43,6 +46,7 @@ class SlidingStudy {
   int moving_strip_ = -1;
   std::vector<mesh::MeshSpec> strip_specs_;
   std::vector<mesh::StripMesh> strips_;
+  std::vector<std::vector<std::string>> strip_bodies_;
   std::vector<int> body_of_label_;
   std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
   Eigen::VectorXd x_;
