@@ -5,6 +5,7 @@
 
 #include "model/material_library.hpp"
 #include "model/regions_model.hpp"
+#include "solver/vtu_writer.hpp"
 #include "study/magnetostatic_study.hpp"
 
 namespace zg::testing {
@@ -62,6 +63,19 @@ inline model::RegionsModel finish(model::RegionsModel m, double radius, double s
   m.mesh.min_size = min_size;
   m.mesh.order = order;
   return m;
+}
+
+// Largest element-centroid |B| (T) over the elements of the given label.
+inline double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {
+  const auto A = sys.field_values(x);
+  double bmax = 0;
+  for (size_t e = 0; e < sys.space().elements.size(); ++e) {
+    if (sys.labels()[e] != label) continue;
+    double br, bz;
+    solver::centroid_flux_density(sys, A, static_cast<int>(e), br, bz);
+    bmax = std::max(bmax, std::hypot(br, bz));
+  }
+  return bmax;
 }
 
 }  // namespace zg::testing

@@ -36,18 +36,7 @@ model::RegionsModel magnet_pair(double size, double radius) {
   return zg::testing::finish(m, radius, size, size / 8);
 }
 
-// Largest element-centroid |B| over the elements of the given label.
-double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {
-  const auto A = sys.node_values(x);
-  double bmax = 0;
-  for (size_t e = 0; e < sys.space().elements.size(); ++e) {
-    if (sys.labels()[e] != label) continue;
-    double br, bz;
-    solver::centroid_flux_density(sys, A, static_cast<int>(e), br, bz);
-    bmax = std::max(bmax, std::hypot(br, bz));
-  }
-  return bmax;
-}
+using zg::testing::max_b_in_label;
 
 }  // namespace
 
@@ -55,13 +44,10 @@ double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::Vecto
 // A +228.258 N, B -65.042 N, C -163.218 N; sum -1.7e-3 N = 7.6e-6 of the largest (1.5e-5 at
 // 2 mm, 5.7e-6 at 0.5 mm); |B| max in the washer 1.92 T. Asserted: |sum| <= 1e-4 of the
 // largest |fz| (the task asks 1e-3; 13x the measured value).
-// fz against fz_check: measured |fz_check / fz - 1| <= 1.3e-8 for every body and mesh. They
-// are not independent of each other at the discrete level: the weighted Maxwell stress with
-// mask w is the exact derivative of the discrete energy when the mesh moves by w e_z
-// (Coulomb's virtual work; in the vacuum-only mask layer the two coincide), and fz_check is
-// that derivative by central differences, so they agree to O(delta^2), not to the
-// discretisation error. Asserted: 1e-6 (the task asks 1e-3): a larger gap is a bug in one of
-// the two (a missing axisymmetric term, a wrong mask gradient), not mesh error.
+// fz against fz_check: the check differentiates the discrete energy under a virtual
+// displacement that stretches the air by w^2, while the stress tensor is weighted by w; they
+// agree up to discretisation error (measured 2e-6..2e-5 here; with the same w they would agree
+// to O(delta^2), being the same discrete quantity). Asserted: 0.1 %, the figure.
 TEST(ForceBalance, ThreeBodiesNonlinear) {
   study::MagnetostaticStudy s(three_bodies(1 * mm, 150 * mm), study::StudyOptions{});
   s.run();

@@ -31,18 +31,7 @@ model::RegionsModel saturated_model(double size = 1 * mm) {
   return zg::testing::finish(m, 150 * mm, size, size / 8);
 }
 
-// Largest element-centroid |B| over the elements of the given label.
-double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {
-  const auto A = sys.node_values(x);
-  double bmax = 0;
-  for (size_t e = 0; e < sys.space().elements.size(); ++e) {
-    if (sys.labels()[e] != label) continue;
-    double br, bz;
-    solver::centroid_flux_density(sys, A, static_cast<int>(e), br, bz);
-    bmax = std::max(bmax, std::hypot(br, bz));
-  }
-  return bmax;
-}
+using zg::testing::max_b_in_label;
 
 }  // namespace
 
