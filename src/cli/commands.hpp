@@ -11,6 +11,7 @@ void add_tva_command(CLI::App& app);     // absorber dynamics on a host structur
 void add_expand_command(CLI::App& app);  // gear design -> equivalent regions model (issue 3)
 void add_sweep_command(CLI::App& app);   // force-shift curves, sliding band or re-meshed
 void add_analyze_command(CLI::App& app); // gear figures of a tubular gear (issue 3)
+void add_validate_command(CLI::App& app); // computed vs measured prototype figures
 void add_export_command(CLI::App& app);  // Z-TVA parameters from a gear analysis (issue 4)
 
 }  // namespace zg::cli

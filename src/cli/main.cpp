@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   zg::cli::add_expand_command(app);
   zg::cli::add_sweep_command(app);
   zg::cli::add_analyze_command(app);
+  zg::cli::add_validate_command(app);
   zg::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
