@@ -31,6 +31,7 @@ void add_analyze_command(CLI::App& app) {
   struct Args {
     std::string design, out;
     int input_steps = 56;
+    std::string mesh;
     double fast_step_mm = 0.7, amplitude_mm = 1.0;
     bool no_temperature = false;
   };
@@ -45,13 +46,16 @@ void add_analyze_command(CLI::App& app) {
       "curves.png, stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
+  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
+      ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a->amplitude_mm, "input amplitude defining the working amplitude (mm)")
       ->check(CLI::Range(1e-3, 100.0));
   c->add_flag("--no-temperature", a->no_temperature, "skip the stall force over temperature");
   c->callback([a] {
-    const gear::GearDesign d = gear::load_gear_design(a->design);
+    gear::GearDesign d = gear::load_gear_design(a->design);
+    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
     gear::AnalysisOptions o;
     o.input_steps = a->input_steps;
     o.fast_step = a->fast_step_mm * 1e-3;

@@ -20,6 +20,7 @@ void add_export_command(CLI::App& app) {
     std::string design, out, stiffness = "effective";
     double zeta = std::nan(""), c_a = std::nan(""), friction = 0;
     int input_steps = 56;
+    std::string mesh;
     double fast_step_mm = 0.7;
     bool no_temperature = false;
   };
@@ -38,6 +39,8 @@ void add_export_command(CLI::App& app) {
   c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m)")->check(CLI::PositiveNumber);
   c->add_option("--friction-N", a->friction, "Coulomb friction force of the input bearings (N)")->check(CLI::Range(0.0, 1e6));
   c->add_option("--stiffness", a->stiffness, "effective | local")->check(CLI::IsMember({"effective", "local"}));
+  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
+      ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
   c->add_flag("--no-temperature", a->no_temperature, "skip the stall force over temperature");
@@ -47,7 +50,8 @@ void add_export_command(CLI::App& app) {
       throw InputError(a->out, "--out", "expected a .yaml or .json file name");
     if (std::isnan(a->zeta) == std::isnan(a->c_a))
       throw InputError(a->design, "--zeta/--c-a", "give exactly one of --zeta and --c-a (eddy damping is not computed)");
-    const gear::GearDesign d = gear::load_gear_design(a->design);
+    gear::GearDesign d = gear::load_gear_design(a->design);
+    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
     gear::AnalysisOptions o;
     o.input_steps = a->input_steps;
     o.fast_step = a->fast_step_mm * 1e-3;

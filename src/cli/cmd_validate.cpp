@@ -21,6 +21,7 @@ void add_validate_command(CLI::App& app) {
   struct Args {
     std::string design, out, measured;
     int input_steps = 56;
+    std::string mesh;
     double fast_step_mm = 0.7;
     bool strict = false;
   };
@@ -35,6 +36,8 @@ void add_validate_command(CLI::App& app) {
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--measured", a->measured, "measured figures (default: the shipped prototype's)");
+  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
+      ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
   c->add_flag("--strict", a->strict, "exit 1 if any figure is outside its tolerance");
@@ -46,7 +49,8 @@ void add_validate_command(CLI::App& app) {
     } catch (const YAML::Exception& e) {
       throw InputError(mfile, "", std::string("cannot read measured figures: ") + e.what());
     }
-    const gear::GearDesign d = gear::load_gear_design(a->design);
+    gear::GearDesign d = gear::load_gear_design(a->design);
+    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
     gear::AnalysisOptions o;
     o.input_steps = a->input_steps;
     o.fast_step = a->fast_step_mm * 1e-3;
