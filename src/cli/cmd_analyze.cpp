@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
@@ -30,10 +31,7 @@ void write_curve(const std::string& path, const gear::ForceCurve& c, const std::
 void add_analyze_command(CLI::App& app) {
   struct Args {
     std::string design, out;
-    int input_steps = 56;
-    std::string mesh;
-    double fast_step_mm = 0.7, amplitude_mm = 1.0;
-    bool no_temperature = false;
+    GearAnalysisArgs analysis;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -46,26 +44,10 @@ void add_analyze_command(CLI::App& app) {
       "curves.png, stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
-  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
-      ->check(CLI::IsMember({"draft", "normal", "fine"}));
-  c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
-  c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
-  c->add_option("--input-amplitude", a->amplitude_mm, "input amplitude defining the working amplitude (mm)")
-      ->check(CLI::Range(1e-3, 100.0));
-  c->add_flag("--no-temperature", a->no_temperature, "skip the stall force over temperature");
+  add_gear_analysis_options(c, a->analysis);
   c->callback([a] {
-    gear::GearDesign d = gear::load_gear_design(a->design);
-    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
-    gear::AnalysisOptions o;
-    o.input_steps = a->input_steps;
-    o.fast_step = a->fast_step_mm * 1e-3;
-    o.input_amplitude = a->amplitude_mm * 1e-3;
-    o.temperature_sweep = !a->no_temperature;
-    const bool tty = isatty(2);
-    const gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
-      if (tty) std::cerr << "\r\033[Kzgear analyze: " << s << std::flush;
-    });
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    gear::GearDesign d;
+    const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "analyze", d);
     report::ensure_directory(a->out);
     write_curve(a->out + "/input_curve.csv", g.input_curve, "F_input_N");
     write_curve(a->out + "/fast_curve.csv", g.fast_curve, "F_fast_N");

@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
 #include "common/input_error.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
@@ -19,10 +20,7 @@ void add_export_command(CLI::App& app) {
   struct Args {
     std::string design, out, stiffness = "effective";
     double zeta = std::nan(""), c_a = std::nan(""), friction = 0;
-    int input_steps = 56;
-    std::string mesh;
-    double fast_step_mm = 0.7;
-    bool no_temperature = false;
+    GearAnalysisArgs analysis;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -39,28 +37,15 @@ void add_export_command(CLI::App& app) {
   c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m)")->check(CLI::PositiveNumber);
   c->add_option("--friction-N", a->friction, "Coulomb friction force of the input bearings (N)")->check(CLI::Range(0.0, 1e6));
   c->add_option("--stiffness", a->stiffness, "effective | local")->check(CLI::IsMember({"effective", "local"}));
-  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
-      ->check(CLI::IsMember({"draft", "normal", "fine"}));
-  c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
-  c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
-  c->add_flag("--no-temperature", a->no_temperature, "skip the stall force over temperature");
+  add_gear_analysis_options(c, a->analysis);
   c->callback([a] {
     const std::string ext = a->out.size() > 5 ? a->out.substr(a->out.find_last_of('.') + 1) : "";
     if (ext != "yaml" && ext != "yml" && ext != "json")
       throw InputError(a->out, "--out", "expected a .yaml or .json file name");
     if (std::isnan(a->zeta) == std::isnan(a->c_a))
       throw InputError(a->design, "--zeta/--c-a", "give exactly one of --zeta and --c-a (eddy damping is not computed)");
-    gear::GearDesign d = gear::load_gear_design(a->design);
-    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
-    gear::AnalysisOptions o;
-    o.input_steps = a->input_steps;
-    o.fast_step = a->fast_step_mm * 1e-3;
-    o.temperature_sweep = !a->no_temperature;
-    const bool tty = isatty(2);
-    const gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
-      if (tty) std::cerr << "\r\033[Kzgear export: " << s << std::flush;
-    });
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    gear::GearDesign d;
+    const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "export", d);
     const double k = a->stiffness == "effective" ? g.k_a_effective : g.k_a;
     if (!(k > 0)) throw std::runtime_error(a->design + ": the gear has no positive fast-stage stiffness to export");
     tva::ZtvaParameters p;

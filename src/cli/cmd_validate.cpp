@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
 #include "common/input_error.hpp"
 #include "gear/gear_analysis.hpp"
 #include "model/material_library.hpp"
@@ -20,9 +21,7 @@ namespace zg::cli {
 void add_validate_command(CLI::App& app) {
   struct Args {
     std::string design, out, measured;
-    int input_steps = 56;
-    std::string mesh;
-    double fast_step_mm = 0.7;
+    GearAnalysisArgs analysis;
     bool strict = false;
   };
   auto a = std::make_shared<Args>();
@@ -36,10 +35,7 @@ void add_validate_command(CLI::App& app) {
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--measured", a->measured, "measured figures (default: the shipped prototype's)");
-  c->add_option("--mesh", a->mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
-      ->check(CLI::IsMember({"draft", "normal", "fine"}));
-  c->add_option("--input-steps", a->input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
-  c->add_option("--fast-step", a->fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
+  add_gear_analysis_options(c, a->analysis);
   c->add_flag("--strict", a->strict, "exit 1 if any figure is outside its tolerance");
   c->callback([a] {
     const std::string mfile = a->measured.empty() ? model::data_directory() + "/prototype-measured.yaml" : a->measured;
@@ -49,16 +45,8 @@ void add_validate_command(CLI::App& app) {
     } catch (const YAML::Exception& e) {
       throw InputError(mfile, "", std::string("cannot read measured figures: ") + e.what());
     }
-    gear::GearDesign d = gear::load_gear_design(a->design);
-    if (!a->mesh.empty()) d.mesh_quality = a->mesh;
-    gear::AnalysisOptions o;
-    o.input_steps = a->input_steps;
-    o.fast_step = a->fast_step_mm * 1e-3;
-    const bool tty = isatty(2);
-    const gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
-      if (tty) std::cerr << "\r\033[Kzgear validate: " << s << std::flush;
-    });
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    gear::GearDesign d;
+    const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "validate", d);
     const std::pair<const char*, double> computed[] = {
         {"stall_force_N", g.stall_force},
         {"k_a_N_per_mm", g.k_a_effective * 1e-3},

@@ -1,0 +1,36 @@
+#include "cli/gear_analysis_options.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+namespace zg::cli {
+
+void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
+  c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
+      ->check(CLI::IsMember({"draft", "normal", "fine"}));
+  c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
+  c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
+  c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")
+      ->check(CLI::Range(1e-3, 100.0));
+  c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
+}
+
+gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
+                                    const std::string& command, gear::GearDesign& d) {
+  d = gear::load_gear_design(design_path);
+  if (!a.mesh.empty()) d.mesh_quality = a.mesh;
+  gear::AnalysisOptions o;
+  o.input_steps = a.input_steps;
+  o.fast_step = a.fast_step_mm * 1e-3;
+  o.input_amplitude = a.amplitude_mm * 1e-3;
+  o.temperature_sweep = !a.no_temperature;
+  const bool tty = isatty(2);  // a progress line only for a person watching
+  gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
+    if (tty) std::cerr << "\r\033[Kzgear " << command << ": " << s << std::flush;
+  });
+  if (tty) std::cerr << "\r\033[K" << std::flush;
+  return g;
+}
+
+}  // namespace zg::cli

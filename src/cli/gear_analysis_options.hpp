@@ -1,0 +1,24 @@
+// The options shared by the commands that analyse a gear (analyze, validate, export), and the
+// run itself with its progress line.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+
+namespace zg::cli {
+
+struct GearAnalysisArgs {
+  std::string mesh;  // preset overriding the design's, or empty
+  int input_steps = 56;
+  double fast_step_mm = 0.7, amplitude_mm = 1.0;
+  bool no_temperature = false;
+};
+
+void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);
+
+// Loads the design (with the mesh override) and analyses it; `command` names the progress line.
+gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
+                                    const std::string& command, gear::GearDesign& design);
+
+}  // namespace zg::cli
