@@ -1,0 +1,59 @@
+// `zgear sweep`: a periodic model with air gaps around the moving body slides through the
+// band; an open model is re-meshed per position, and sweep.json says which and why.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = "timeout 300 " + std::string(ZGEAR_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+int csv_rows(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) ++n;
+  return n - 1;
+}
+}  // namespace
+
+TEST(SweepCli, SlidingBandAndRemeshFallbackAreReported) {
+  const fs::path dir = fs::temp_directory_path() / "zgear_sweep_cli";
+  fs::remove_all(dir);
+  const std::string src = ZGEAR_SOURCE_DIR;
+  ASSERT_EQ(run("sweep " + src + "/designs/examples/sliding-teeth-cell.yaml --move teeth --from 0 --to 1 --steps 4 --mesh-size 1 --out " +
+                    (dir / "band").string(),
+                dir.string() + "-1.log"),
+            0);
+  const auto band = read_json(dir / "band" / "sweep.json");
+  EXPECT_EQ(band["method"], "sliding band");
+  EXPECT_EQ(csv_rows(dir / "band" / "sweep.csv"), 5);
+  EXPECT_TRUE(fs::exists(dir / "band" / "sweep.png"));
+  ASSERT_EQ(run("sweep " + src + "/designs/examples/two-rings.yaml --move B --from 0 --to 2 --steps 2 --out " +
+                    (dir / "remesh").string(),
+                dir.string() + "-2.log"),
+            0);
+  const auto rem = read_json(dir / "remesh" / "sweep.json");
+  EXPECT_EQ(rem["method"], "re-meshed at every position");
+  EXPECT_NE(rem["fallback_reason"].get<std::string>().find("not periodic"), std::string::npos);
+  EXPECT_EQ(csv_rows(dir / "remesh" / "sweep.csv"), 3);
+  // An unknown body is refused, naming the option, with no output.
+  EXPECT_EQ(run("sweep " + src + "/designs/examples/two-rings.yaml --move nosuch --from 0 --to 1 --out " +
+                    (dir / "bad").string(),
+                dir.string() + "-3.log"),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
