@@ -25,13 +25,21 @@ void colour(double t, double& R, double& G, double& B) {
   B = stops[i][2] + f * (stops[i + 1][2] - stops[i][2]);
 }
 
+// Local node ln of element e: a corner, or the middle of an edge between two corners.
+mesh::Point local_position(const solver::FeSpace& s, size_t e, int ln) {
+  static const int loc[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  if (ln < 3) return s.corners[e][ln];
+  const auto& a = s.corners[e][loc[ln - 3][0]];
+  const auto& b = s.corners[e][loc[ln - 3][1]];
+  return {0.5 * (a.r + b.r), 0.5 * (a.z + b.z)};
+}
+
 }  // namespace
 
 void write_field_map_png(const std::string& path, const solver::MagnetostaticSystem& sys,
                          const Eigen::VectorXd& x, const FieldMapView& v, const std::vector<Outline>& outlines) {
   const auto& s = sys.space();
-  const std::vector<double> A = sys.node_values(x);        // what each node's position sees
-  const std::vector<double> Af = sys.field_values(x);      // what elements evaluate from
+  const std::vector<double> Af = sys.field_values(x);  // elements apply their local signs
   // Plot area: z horizontal, r vertical; keep the aspect ratio, cap the size.
   const double wz = v.z1 - v.z0, wr = v.r1 - v.r0;
   const double px_per_m = std::min(1400 / wz, 700 / wr);
@@ -55,7 +63,7 @@ void write_field_map_png(const std::string& path, const solver::MagnetostaticSys
     const auto& el = s.elements[e];
     double lo_r = 1e300, hi_r = -1e300, lo_z = 1e300, hi_z = -1e300;
     for (int k = 0; k < 3; ++k) {
-      const auto& p = s.nodes[el[k]];
+      const auto& p = s.corners[e][k];
       lo_r = std::min(lo_r, p.r), hi_r = std::max(hi_r, p.r), lo_z = std::min(lo_z, p.z), hi_z = std::max(hi_z, p.z);
     }
     if (hi_r < v.r0 || lo_r > v.r1 || hi_z < v.z0 || lo_z > v.z1) continue;  // bounding boxes apart
@@ -65,8 +73,10 @@ void write_field_map_png(const std::string& path, const solver::MagnetostaticSys
       double xi = 0, eta = 0;
       for (int c = 0; c < 3; ++c) {
         const int ln = s.order == 1 ? split1[k][c] : split2[k][c];
-        const auto& p = s.nodes[el[ln]];
-        sb.r[c] = p.r, sb.z[c] = p.z, sb.psi[c] = 2 * M_PI * p.r * A[el[ln]];
+        // Positions and values as this element sees them (an element at a periodic end sees
+        // shared nodes at its own end, with its own sign).
+        const mesh::Point p = local_position(s, e, ln);
+        sb.r[c] = p.r, sb.z[c] = p.z, sb.psi[c] = 2 * M_PI * p.r * s.local_sign[e][ln] * Af[el[ln]];
         xi += bary[ln][0] / 3, eta += bary[ln][1] / 3;
         if (p.r >= v.r0 && p.r <= v.r1 && p.z >= v.z0 && p.z <= v.z1)
           psimin = std::min(psimin, sb.psi[c]), psimax = std::max(psimax, sb.psi[c]);
