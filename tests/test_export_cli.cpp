@@ -10,18 +10,13 @@
 
 #include "tva/ztva_parameters.hpp"
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = "timeout 300 " + std::string(ZGEAR_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+int run(const std::string& args, const fs::path& log) { return zg::testing::run_zgear(args, log); }
+using zg::testing::slurp;
 }  // namespace
 
 TEST(ExportCli, GearToAbsorberFileReadByTva) {

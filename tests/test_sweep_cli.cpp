@@ -9,14 +9,12 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = "timeout 300 " + std::string(ZGEAR_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
+int run(const std::string& args, const fs::path& log) { return zg::testing::run_zgear(args, log); }
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
