@@ -5,6 +5,7 @@
 // force over temperature.
 #pragma once
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct GearFigures {
   double temperature_C = 0;
   std::vector<double> temperatures_C, stall_vs_T;                       // C, N
   double stall_slope_N_per_C = 0;
+  // Demagnetisation: the worst working point of every magnet, H.M_hat (A/m, negative when
+  // opposing), against its knee -Hcj(T), over the solved positions and temperatures.
+  // margin = H.M_hat + Hcj(T) (A/m); ok when every margin >= 0. NaN: not computed.
+  double demag_min_margin = std::numeric_limits<double>::quiet_NaN();
+  bool demag_ok = true;
+  std::string demag_worst;  // which magnet, where and at what temperature
   GearMasses masses;
   ForceCurve input_curve, fast_curve;  // input moved (fast locked); fast moved (input locked)
   int unknowns = 0, solves = 0, positions = 0, analyses = 0;
