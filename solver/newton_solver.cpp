@@ -108,10 +108,14 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       t0 = clock::now();
       sys_.assemble(xt, Rt, nullptr);
       rep.time_assemble += seconds_since(t0);
-      if (Rt.norm() < 0.25 * R.norm()) {
+      // Keep a chord step that halves the residual (it cost no factorisation); if it cut
+      // less than 5-fold, refactorise for the next one.
+      const double ratio = Rt.norm() / R.norm();
+      if (ratio < 0.5) {
         x = xt;
         std::swap(R, Rt);
         have_K = false;
+        use_chord = ratio < 0.2;
       } else {
         use_chord = false;  // too slow (or worse): refactorise at the current point
         have_K = false;
@@ -122,10 +126,14 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     double t = 1;
     double pi0 = std::nan("");
     const double slope = R.dot(dx);  // directional derivative of the energy (< 0)
+    // With chord steps allowed, the next step first tries this factorisation again (a
+    // modified Newton step costs a residual and a solve, no factorisation): the Jacobian
+    // is then only needed if that fails, so it is not assembled here.
+    const bool next_chord = opt_.chord_steps && !sys_.is_linear();
     for (int cut = 0;; ++cut) {
       const Eigen::VectorXd xt = x + t * dx;
       t0 = clock::now();
-      sys_.assemble(xt, Rt, &Kt);
+      sys_.assemble(xt, Rt, next_chord ? nullptr : &Kt);
       rep.time_assemble += seconds_since(t0);
       bool accept = Rt.norm() < R.norm() || sys_.is_linear() || cut == 12;
       if (!accept) {
@@ -135,8 +143,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       if (accept) {
         x = xt;
         std::swap(R, Rt);
-        std::swap(K, Kt);
-        have_K = true;
+        if (!next_chord) std::swap(K, Kt);
+        have_K = !next_chord;
+        use_chord = next_chord;
         break;
       }
       t *= 0.5;

@@ -24,7 +24,8 @@ struct NewtonOptions {
   double force_tol = 1e-7;     // change of any force / largest force, between iterates
   SolverChoice linear_solver = SolverChoice::Auto;
   // Start with chord steps on a factorisation the linear solver already holds (a sweep's
-  // previous position), refactorising as soon as they stop cutting the residual 4-fold.
+  // previous position), refactorising when one cuts the residual less than 5-fold; after every Newton step a
+  // chord step on its factorisation is tried first (modified Newton).
   bool chord_steps = false;
 };
 

@@ -9,8 +9,8 @@ namespace zg::cli {
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
       ->check(CLI::IsMember({"draft", "normal", "fine"}));
-  c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch")->check(CLI::Range(8, 2000));
-  c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm)")->check(CLI::Range(0.01, 50.0));
+  c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
+  c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")
       ->check(CLI::Range(1e-3, 100.0));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");

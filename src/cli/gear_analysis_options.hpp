@@ -10,8 +10,8 @@ namespace zg::cli {
 
 struct GearAnalysisArgs {
   std::string mesh;  // preset overriding the design's, or empty
-  int input_steps = 56;
-  double fast_step_mm = 0.7, amplitude_mm = 1.0;
+  int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
+  double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
   bool no_temperature = false;
 };
 

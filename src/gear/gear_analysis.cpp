@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <fmt/core.h>
 
 #include "study/sliding_study.hpp"
@@ -13,84 +14,84 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Periodic linear interpolation of a uniformly sampled curve.
-double sample(const ForceCurve& c, double period, double x) {
-  const int n = static_cast<int>(c.shift.size());
-  const double h = period / n;
-  double u = std::fmod(x - c.shift[0], period);
-  if (u < 0) u += period;
-  const int i = static_cast<int>(std::floor(u / h)) % n;
-  const double t = u / h - std::floor(u / h);
-  return (1 - t) * c.force[i] + t * c.force[(i + 1) % n];
+// Sample counts per curve from the counts. Cogging between two toothed/poled parts with
+// a and b features per common length L has period L / lcm(a, b) (the energy sees |B|^2
+// and the permeance, whose harmonics are multiples of the pole and tooth counts). Three
+// samples per shortest predicted period keep that harmonic inside the interpolant's
+// exact band (N/2 - 1), with room for the one above.
+int samples_for(int harmonic, int minimum) {
+  int n = std::max(minimum, 3 * harmonic + 2);
+  return (n + 3) / 4 * 4;
 }
 
-// Stable equilibria (F = 0, dF/dx < 0) of a periodic curve, with the local slope there from
-// a quadratic through the three points around the crossing.
-struct Equilibrium {
-  double x, slope;
+// The three-point parabola through F(x0 - d), F(x0), F(x0 + d): its vertex and value.
+double parabola_peak(double fm, double f0, double fp, double x0, double d, double& x_at) {
+  const double curv = fm - 2 * f0 + fp;
+  if (!(std::abs(curv) > 0)) return x_at = x0, f0;
+  const double t = std::clamp(0.5 * (fm - fp) / curv, -1.0, 1.0);
+  x_at = x0 + t * d;
+  return f0 + 0.25 * (fp - fm) * t;
+}
+
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxx = 0, sxy = 0;
+  for (size_t k = 0; k < x.size(); ++k) sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
+  return sxx > 0 ? sxy / sxx : 0;
+}
+
+// The worst magnet working point seen by a study, kept with where it happened.
+struct DemagRecord {
+  double margin = std::numeric_limits<double>::infinity();
+  std::string where;
+  void take(const study::SlidingStudy& s, const std::string& stage, double T_C) {
+    const auto& w = s.worst_magnet_margin();
+    if (w.margin < margin)
+      margin = w.margin, where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region,
+                                             stage, w.shift * 1e3, T_C, w.field * 1e-3);
+  }
 };
-std::vector<Equilibrium> stable_points(const ForceCurve& c, double period) {
-  std::vector<Equilibrium> out;
-  const int n = static_cast<int>(c.shift.size());
-  const double h = period / n;
-  for (int i = 0; i < n; ++i) {
-    const double f0 = c.force[i], f1 = c.force[(i + 1) % n];
-    if (!(f0 > 0 && f1 <= 0)) continue;
-    const double t = f0 / (f0 - f1);
-    const double fm = c.force[(i + n - 1) % n], f2 = c.force[(i + 2) % n];
-    // Slope at the crossing: average of centred differences at i and i + 1, weighted.
-    const double s0 = (f1 - fm) / (2 * h), s1 = (f2 - f0) / (2 * h);
-    out.push_back({c.shift[0] + (i + t) * h, (1 - t) * s0 + t * s1});
-  }
-  return out;
-}
 
-// Amplitude of the ripple left after removing the mean and the fundamental harmonic.
-double ripple_beyond_fundamental(const ForceCurve& c) {
-  const int n = static_cast<int>(c.force.size());
-  double a = 0, b = 0, mean = 0;
-  for (int i = 0; i < n; ++i) {
-    const double th = 2 * kPi * i / n;
-    mean += c.force[i] / n;
-    a += 2 * c.force[i] * std::cos(th) / n;
-    b += 2 * c.force[i] * std::sin(th) / n;
+// The stable equilibrium a stage released at x0 settles into: step along the force (which
+// points to the next stable zero) by F/k, at most max_step, until the sign changes; then
+// regula falsi (Illinois) inside the bracket F(a) > 0 >= F(b).
+double stable_root(const std::function<double(double)>& F, double x0, double k, double max_step, double ftol,
+                   double xtol, bool& ok) {
+  ok = false;
+  double a = x0, fa = F(a);
+  if (std::abs(fa) < ftol) return ok = true, a;
+  double b = a, fb = fa;
+  for (int it = 0; it < 200; ++it) {
+    const double dir = fb > 0 ? 1 : -1;
+    const double step = std::min(max_step, std::abs(fb) / std::max(k, 1e-30));
+    a = b, fa = fb;
+    b = a + dir * step, fb = F(b);
+    if (std::abs(fb) < ftol) return ok = true, b;
+    if ((fa > 0) != (fb > 0)) break;
+    if (it == 199) return b;
   }
-  double lo = 1e300, hi = -1e300;
-  for (int i = 0; i < n; ++i) {
-    const double th = 2 * kPi * i / n;
-    const double r = c.force[i] - mean - a * std::cos(th) - b * std::sin(th);
-    lo = std::min(lo, r), hi = std::max(hi, r);
-  }
-  return 0.5 * (hi - lo);
-}
-
-// Largest |F| of a unimodal peak near x_guess: golden-section search on actual solves.
-double refine_peak(const std::function<double(double)>& absf, double a, double b, double& x_at, int evals) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = absf(c), fd = absf(d);
-  for (int k = 0; k < evals; ++k) {
-    if (fc > fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = absf(c);
+  if (fa < 0) std::swap(a, b), std::swap(fa, fb);  // now F(a) > 0 > F(b)
+  int kept = 0;
+  double x = 0.5 * (a + b);
+  for (int it = 0; it < 60; ++it) {
+    x = (a * fb - b * fa) / (fb - fa);
+    const double f = F(x);
+    if (std::abs(f) < ftol || std::abs(b - a) < xtol) return ok = true, x;
+    if (f > 0) {
+      a = x, fa = f;
+      if (kept == -1) fb *= 0.5;
+      kept = -1;
     } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = absf(d);
+      b = x, fb = f;
+      if (kept == 1) fa *= 0.5;
+      kept = 1;
     }
   }
-  x_at = fc > fd ? c : d;
-  return std::max(fc, fd);
+  return x;
 }
 
 }  // namespace
-
-double describing_stiffness(const ForceCurve& c, double period, double xe, double X) {
-  const int m = 256;
-  double s = 0;
-  for (int k = 0; k < m; ++k) {
-    const double t = 2 * kPi * (k + 0.5) / m;
-    s += sample(c, period, xe + X * std::sin(t)) * std::sin(t);
-  }
-  return -(2 * kPi / m) * s / (kPi * X);
-}
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
                          const std::function<void(const std::string&)>& progress) {
@@ -108,38 +109,53 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
   const int i_in = cell.body_index("input"), i_fast = cell.body_index("fast");
   study::StudyOptions so;
   so.force_check = false;
+  DemagRecord demag;
 
-  // Input curve over one tooth pitch, the fast stage locked.
+  // --- Input curve over one tooth pitch, the fast stage locked.
   const double ls = d.tooth_pitch();
+  const int n_in = opt.input_steps > 0 ? opt.input_steps
+                                       : samples_for(std::lcm(d.teeth, d.stator.poles) / d.teeth, 24);
   study::SlidingStudy in(cell, so, "input");
   in.setup();
-  for (int k = 0; k < opt.input_steps; ++k) {
-    const double s = ls * k / opt.input_steps;
-    say(fmt::format("input curve {}/{}", k + 1, opt.input_steps));
+  for (int k = 0; k < n_in; ++k) {
+    const double s = ls * k / n_in;
+    say(fmt::format("input curve {}/{}", k + 1, n_in));
     g.input_curve.shift.push_back(s);
     g.input_curve.force.push_back(per_device * in.solve_at(s)[i_in]);
   }
-  // Stall: the grid's largest |F|, then a golden-section search on solves around it.
-  int kmax = 0;
-  for (int k = 0; k < opt.input_steps; ++k)
-    if (std::abs(g.input_curve.force[k]) > std::abs(g.input_curve.force[kmax])) kmax = k;
-  const double h = ls / opt.input_steps;
+  const TrigInterpolant fin(g.input_curve, ls);
+  g.gearing_force_input = fin.harmonic_amplitude(1);
+  g.cogging_input = fin.ripple_without(1);
+  // Stall: the interpolant's peak, confirmed by solves: a parabola through three solves
+  // a small step apart (its vertex error is O(step^4)), then one solve at the vertex.
   say("stall force search");
-  g.stall_force = refine_peak([&](double s) { return per_device * std::abs(in.solve_at(s)[i_in]); },
-                              g.input_curve.shift[kmax] - h, g.input_curve.shift[kmax] + h, g.stall_shift, 8);
-  const auto eq_in = stable_points(g.input_curve, ls);
+  double s_peak = 0;
+  peak_abs(fin, s_peak);
+  const double dstep = ls / 48;
+  auto stall_near = [&](study::SlidingStudy& st, double s0, double& s_at) {
+    const double fm = std::abs(st.solve_at(s0 - dstep)[i_in]), f0 = std::abs(st.solve_at(s0)[i_in]),
+                 fp = std::abs(st.solve_at(s0 + dstep)[i_in]);
+    return per_device * parabola_peak(fm, f0, fp, s0, dstep, s_at);
+  };
+  stall_near(in, s_peak, g.stall_shift);
+  const std::vector<double> f_stall = in.solve_at(g.stall_shift);
+  g.stall_force = per_device * std::abs(f_stall[i_in]);
+  // Force ratio at stall, as a bench holding both stages measures it: the input's force
+  // over the force the fast stage's lock carries, in the same configuration.
+  if (std::abs(f_stall[i_fast]) > 0) g.ratio_force = std::abs(f_stall[i_in] / f_stall[i_fast]);
+  const auto eq_in = stable_points(fin);
   if (!eq_in.empty()) {
-    auto best = *std::min_element(eq_in.begin(), eq_in.end(), [](auto& a, auto& b) { return std::abs(a.x) < std::abs(b.x); });
-    g.input_equilibrium = best.x;
-    g.k_input = -best.slope;
+    const Equilibrium e = nearest(eq_in, 0.0, ls);
+    g.input_equilibrium = e.x, g.k_input = -e.slope;
   } else {
     g.notes.push_back("the input curve has no stable equilibrium");
   }
-  g.cogging_input = ripple_beyond_fundamental(g.input_curve);
+  demag.take(in, "input", d.temperature_C);
 
-  // Fast curve over one fast pole-pair pitch, the input locked.
+  // --- Fast curve over one fast pole-pair pitch, the input locked.
   const double lf = 2 * d.L / d.fast.poles;
-  const int nf = std::max(16, static_cast<int>(std::ceil(lf / opt.fast_step)));
+  const int h_fast = 2 * std::max(std::lcm(d.fast.poles, d.teeth), std::lcm(d.fast.poles, d.stator.poles)) / d.fast.poles;
+  const int nf = opt.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf / opt.fast_step))) : samples_for(h_fast, 24);
   study::SlidingStudy fs(cell, so, "fast");
   fs.setup();
   for (int k = 0; k < nf; ++k) {
@@ -148,99 +164,88 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
     g.fast_curve.shift.push_back(x);
     g.fast_curve.force.push_back(per_device * fs.solve_at(x)[i_fast]);
   }
-  for (double f : g.fast_curve.force) g.fast_stall_force = std::max(g.fast_stall_force, std::abs(f));
-  const auto eq_fast = stable_points(g.fast_curve, lf);
+  const TrigInterpolant ffast(g.fast_curve, lf);
+  double x_fast_peak = 0;
+  g.fast_stall_force = peak_abs(ffast, x_fast_peak);
+  g.gearing_force_fast = ffast.harmonic_amplitude(1);
+  g.k_a_gearing = 2 * kPi / lf * g.gearing_force_fast;
+  g.cogging_fast = ffast.ripple_without(1);
+  // Periods of the largest ripple harmonics.
+  auto dominant_period = [](const TrigInterpolant& f) {
+    int best = 0;
+    for (int k = 2; k <= f.max_harmonic(); ++k)
+      if (best == 0 || f.harmonic_amplitude(k) > f.harmonic_amplitude(best)) best = k;
+    return best > 0 ? f.period() / best : 0.0;
+  };
+  g.cogging_period_input = dominant_period(fin);
+  g.cogging_period_fast = dominant_period(ffast);
+  const auto eq_fast = stable_points(ffast);
   if (!eq_fast.empty()) {
-    // The real stable point nearest the nominal (zero) position, on the periodic curve.
-    auto dist = [&](double x) { return std::min(std::fmod(std::abs(x), lf), lf - std::fmod(std::abs(x), lf)); };
-    auto best = *std::min_element(eq_fast.begin(), eq_fast.end(), [&](auto& a, auto& b) { return dist(a.x) < dist(b.x); });
-    g.fast_equilibrium = best.x;
-    g.k_a = -best.slope;
-    g.working_amplitude = g.ratio_kinematic * opt.input_amplitude;
-    g.k_a_effective = describing_stiffness(g.fast_curve, lf, best.x, g.working_amplitude);
+    const Equilibrium e = nearest(eq_fast, 0.0, lf);
+    g.fast_equilibrium = e.x, g.k_a = -e.slope;
+    g.working_amplitude = std::abs(g.ratio_kinematic) * opt.input_amplitude;
+    g.k_a_effective = describing_stiffness(ffast, e.x, g.working_amplitude);
   } else {
     g.notes.push_back("the fast-stage curve has no stable equilibrium");
   }
-  g.cogging_fast = ripple_beyond_fundamental(g.fast_curve);
-  // Displacement ratio (the paper's Fig. 12): hold the input at +-delta, find the fast
-  // stage's equilibrium near the one at zero by secant iterations on solves, n = dx*/ds.
+  demag.take(fs, "fast", d.temperature_C);
+
+  // --- Displacement ratio (the paper's Fig. 12): hold the input at -a, 0, +a, find the fast
+  // stage's stable equilibrium near the kinematic prediction x*(0) + n s, and fit the slope.
+  // The stage is released at the prediction and settles along its force (stable_root).
+  const int before_displacement = in.positions();
+  int displacement_positions = 0;
   if (!eq_fast.empty()) {
-    const double delta = opt.input_amplitude;
-    double xs[2];
+    // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
+    const double a = opt.input_amplitude, ftol = 1e-6 * std::max(1.0, g.fast_stall_force) / per_device;
+    const double xtol = 1e-5 * std::abs(g.ratio_kinematic) * a;
+    std::vector<double> s_in = {-a, 0.0, a}, x_eq = {0, g.fast_equilibrium, 0};
     bool ok = true;
-    for (int side = 0; side < 2 && ok; ++side) {
-      const double s_in = side == 0 ? -delta : delta;
-      say(fmt::format("fast equilibrium with the input at {:+.2f} mm", s_in * 1e3));
-      auto F = [&](double x) { return in.solve_at(std::map<std::string, double>{{"input", s_in}, {"fast", x}})[i_fast]; };
-      // Bracket a stable crossing (F > 0 below, F <= 0 above) nearest the kinematic
-      // prediction, stepping outwards; then the Illinois variant of regula falsi.
-      const double xp = g.fast_equilibrium + g.ratio_kinematic * s_in, step = 0.5e-3;
-      double a = 0, b = 0, fa = 0, fb = 0;
-      bool found = false;
-      for (int k = 0; k < 24 && !found; ++k) {
-        for (int dir : {1, -1}) {
-          const double lo = xp + dir * k * step - (dir < 0 ? step : 0), hi = lo + step;
-          const double flo = F(lo), fhi = F(hi);
-          if (flo > 0 && fhi <= 0) {
-            a = lo, b = hi, fa = flo, fb = fhi, found = true;
-            break;
-          }
-        }
-      }
-      double x1 = 0.5 * (a + b);
-      if (found) {
-        int side_kept = 0;
-        for (int it = 0; it < 40 && b - a > 1e-7; ++it) {
-          x1 = (a * fb - b * fa) / (fb - fa);
-          const double f1 = F(x1);
-          if (f1 > 0) {
-            a = x1, fa = f1;
-            if (side_kept == -1) fb *= 0.5;
-            side_kept = -1;
-          } else {
-            b = x1, fb = f1;
-            if (side_kept == 1) fa *= 0.5;
-            side_kept = 1;
-          }
-          if (std::abs(f1) < 1e-9 * std::max(1.0, g.fast_stall_force)) break;
-        }
-      }
-      ok = found;
-      xs[side] = x1;
+    for (int side : {0, 2}) {
+      say(fmt::format("fast equilibrium with the input at {:+.2f} mm", s_in[side] * 1e3));
+      auto F = [&](double x) {
+        return in.solve_at(std::map<std::string, double>{{"input", s_in[side]}, {"fast", x}})[i_fast];
+      };
+      const double x0 = g.fast_equilibrium + g.ratio_kinematic * s_in[side];
+      const double k = std::max(g.k_a, g.k_a_gearing) / per_device;
+      bool conv = false;
+      x_eq[side] = stable_root(F, x0, k, g.cogging_period_fast > 0 ? g.cogging_period_fast / 4 : lf / 16, ftol,
+                               xtol, conv);
+      ok = ok && conv;
     }
     if (ok) {
-      g.ratio_displacement = (xs[1] - xs[0]) / (2 * delta);
-      g.fast_equilibrium_at_input = {xs[0], xs[1]};
+      g.ratio_displacement = least_squares_slope(s_in, x_eq);
+      g.fast_equilibrium_at_input = {x_eq[0], x_eq[2]};
     } else {
       g.notes.push_back("displacement ratio: the fast-stage equilibrium search did not converge");
     }
   }
-  g.ratio_force = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
+  displacement_positions = in.positions() - before_displacement;
+  g.ratio_force_gearing = g.gearing_force_fast > 0 ? g.gearing_force_input / g.gearing_force_fast : 0;
+  g.ratio_force_peaks = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
   if (g.k_a > 0 && g.k_input > 0) g.ratio_stiffness = std::sqrt(g.k_input / g.k_a);
   if (g.k_a_effective > 0 && g.k_input > 0) g.ratio_stiffness_effective = std::sqrt(g.k_input / g.k_a_effective);
+  if (g.k_a_gearing > 0 && g.k_input > 0) g.ratio_stiffness_gearing = std::sqrt(g.k_input / g.k_a_gearing);
   if (g.k_a > 0) g.natural_frequency = std::sqrt(g.k_a / g.masses.fast) / (2 * kPi);
   if (g.k_a_effective > 0) g.natural_frequency_effective = std::sqrt(g.k_a_effective / g.masses.fast) / (2 * kPi);
-  g.unknowns = std::max(in.unknowns(), fs.unknowns());
-  g.solves = in.solves() + fs.solves();
-  g.analyses = in.analyses() + fs.analyses();
-  g.positions = opt.input_steps + 8 + nf;
 
-  // Stall force over temperature: Br(T) in the magnets, the same search at each temperature.
+  // --- Stall force over temperature: the magnets' Br(T), Hcj(T) on the same meshes (the
+  // analyses stay valid), a parabola of solves around the stall shift at each temperature;
+  // the fast stage at its own force peak too, for the magnets' working points.
   if (opt.temperature_sweep && opt.temperature_points >= 2) {
     for (int k = 0; k < opt.temperature_points; ++k) {
       GearDesign dt = d;
       dt.temperature_C = d.T_lo_C + (d.T_hi_C - d.T_lo_C) * k / (opt.temperature_points - 1);
       say(fmt::format("stall force at {:.0f} C", dt.temperature_C));
-      study::SlidingStudy st(expand_gear(dt, Scope::Cell), so, "input");
-      st.setup();
-      double xs;
-      const double f = refine_peak([&](double s) { return per_device * std::abs(st.solve_at(s)[i_in]); },
-                                   g.stall_shift - h, g.stall_shift + h, xs, 6);
+      const auto materials = expand_gear(dt, Scope::Cell).materials;
+      in.set_materials(materials), fs.set_materials(materials);
+      in.reset_magnet_margin(), fs.reset_magnet_margin();
+      double s_at = 0;
       g.temperatures_C.push_back(dt.temperature_C);
-      g.stall_vs_T.push_back(f);
-      g.solves += st.solves();
+      g.stall_vs_T.push_back(stall_near(in, g.stall_shift, s_at));
+      fs.solve_at(x_fast_peak);
+      demag.take(in, "input", dt.temperature_C), demag.take(fs, "fast", dt.temperature_C);
     }
-    // Least-squares slope.
     double mt = 0, mf = 0, stt = 0, stf = 0;
     const int n = static_cast<int>(g.temperatures_C.size());
     for (int k = 0; k < n; ++k) mt += g.temperatures_C[k] / n, mf += g.stall_vs_T[k] / n;
@@ -249,9 +254,28 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
       stf += (g.temperatures_C[k] - mt) * (g.stall_vs_T[k] - mf);
     }
     g.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
+  } else {
+    g.notes.push_back("stall force over temperature not computed (--no-temperature); demagnetisation margins at " +
+                      fmt::format("{:.0f} C only", d.temperature_C));
   }
-  g.notes.push_back("demagnetisation margins not computed yet");
-  g.notes.push_back("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+  if (std::isfinite(demag.margin)) {
+    g.demag_min_margin = demag.margin;
+    g.demag_ok = demag.margin >= 0;
+    g.demag_worst = demag.where;
+    if (!g.demag_ok) g.notes.push_back("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
+  } else {
+    g.notes.push_back("demagnetisation margins not computed: no magnet material gives Hcj");
+  }
+  g.notes.push_back(fmt::format("positions solved: input curve {}, stall search 4, fast curve {}, displacement ratio {}, "
+                                "temperatures {}", n_in, nf, displacement_positions,
+                                in.positions() + fs.positions() - n_in - 4 - nf - displacement_positions));
+  g.unknowns = std::max(in.unknowns(), fs.unknowns());
+  g.solves = in.solves() + fs.solves();
+  g.analyses = in.analyses() + fs.analyses();
+  g.positions = in.positions() + fs.positions();
+  g.newton_iterations = in.newton_iterations() + fs.newton_iterations();
+  g.notes.push_back(
+      "cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
   g.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return g;
 }

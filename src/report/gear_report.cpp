@@ -1,5 +1,7 @@
 #include "report/gear_report.hpp"
 
+#include <cmath>
+
 #include <fmt/core.h>
 
 namespace zg::report {
@@ -11,8 +13,16 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["gear_ratio"] = {{"kinematic", g.ratio_kinematic},
                      {"displacement", or_null(g.ratio_displacement, g.ratio_displacement != 0)},
                      {"force", g.ratio_force},
-                     {"stiffness", or_null(g.ratio_stiffness, g.ratio_stiffness > 0)},
-                     {"stiffness_effective", or_null(g.ratio_stiffness_effective, g.ratio_stiffness_effective > 0)}};
+                     {"force_gearing_harmonics", g.ratio_force_gearing},
+                     {"force_from_peaks", g.ratio_force_peaks},
+                     {"stiffness", or_null(g.ratio_stiffness_effective, g.ratio_stiffness_effective > 0)},
+                     {"stiffness_local", or_null(g.ratio_stiffness, g.ratio_stiffness > 0)},
+                     {"stiffness_gearing", or_null(g.ratio_stiffness_gearing, g.ratio_stiffness_gearing > 0)},
+                     {"definitions",
+                      "kinematic N_s/(N_s - p0); displacement (x*(+a) - x*(-a))/2a at input amplitude a; force: "
+                      "input / fast-stage force in the stall configuration (_gearing_harmonics: first-harmonic "
+                      "amplitudes of the two curves; _from_peaks: stall / fast stall); stiffness sqrt(k_in / "
+                      "k_a_effective), _local with k_a at the stable point, _gearing with k_a of the first harmonic"}};
   j["stall_force_N"] = g.stall_force;
   j["stall_shift_mm"] = g.stall_shift * 1e3;
   j["fast_stall_force_N"] = g.fast_stall_force;
@@ -21,6 +31,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["k_a_N_per_mm"] = g.k_a * 1e-3;
   j["fast_equilibrium_mm"] = g.fast_equilibrium * 1e3;
   j["k_a_effective_N_per_mm"] = g.k_a_effective * 1e-3;
+  j["k_a_gearing_N_per_mm"] = g.k_a_gearing * 1e-3;
+  j["gearing_force_N"] = {{"input", g.gearing_force_input}, {"fast", g.gearing_force_fast}};
   j["working_amplitude_mm"] = g.working_amplitude * 1e3;
   j["mass_kg"] = {{"fast", g.masses.fast},       {"input", g.masses.input},           {"stator", g.masses.stator},
                   {"housing", g.masses.housing}, {"structural", g.masses.structural}, {"total", g.masses.total}};
@@ -30,9 +42,18 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["stall_force_vs_temperature"] = {{"temperature_C", g.temperatures_C}, {"stall_force_N", g.stall_vs_T}};
   j["stall_force_slope_N_per_C"] = g.stall_slope_N_per_C;
   j["cogging_N"] = {{"input", g.cogging_input}, {"fast", g.cogging_fast}};
-  j["demagnetisation"] = {{"min_margin_kA_per_m", nullptr}, {"ok", nullptr}, {"note", "not computed yet"}};
-  j["model"] = {{"scope", g.scope}, {"unknowns", g.unknowns}, {"solves", g.solves},
-                {"positions", g.positions}, {"symbolic_analyses", g.analyses}, {"time_s", g.time_s}};
+  j["cogging_period_mm"] = {{"input", g.cogging_period_input * 1e3}, {"fast", g.cogging_period_fast * 1e3}};
+  const bool demag = std::isfinite(g.demag_min_margin);
+  j["demagnetisation"] = {{"min_margin_kA_per_m", or_null(g.demag_min_margin * 1e-3, demag)},
+                          {"ok", demag ? nlohmann::json(g.demag_ok) : nlohmann::json(nullptr)},
+                          {"worst", g.demag_worst}};
+  j["model"] = {{"scope", g.scope},
+                {"unknowns", g.unknowns},
+                {"solves", g.solves},
+                {"positions", g.positions},
+                {"newton_iterations", g.newton_iterations},
+                {"symbolic_analyses", g.analyses},
+                {"time_s", g.time_s}};
   j["notes"] = g.notes;
   return j;
 }
@@ -42,20 +63,28 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   auto row = [&](const std::string& q, const std::string& v) { s += "| " + q + " | " + v + " |\n"; };
   row("gear ratio, kinematic", fmt::format("{:.3f}", g.ratio_kinematic));
   row("gear ratio, displacement (d x_fast* / d s_input)", fmt::format("{:.3f}", g.ratio_displacement));
-  row("gear ratio, force (stall input / stall fast)", fmt::format("{:.3f}", g.ratio_force));
-  row("gear ratio, sqrt(k_in / k_a) local / effective", fmt::format("{:.3f} / {:.3f}", g.ratio_stiffness, g.ratio_stiffness_effective));
+  row("gear ratio, force at stall (gearing harmonics; raw peaks)",
+      fmt::format("{:.3f} ({:.3f}; {:.3f})", g.ratio_force, g.ratio_force_gearing, g.ratio_force_peaks));
+  row("gear ratio, sqrt(k_in / k_a) effective / local / gearing",
+      fmt::format("{:.3f} / {:.3f} / {:.3f}", g.ratio_stiffness_effective, g.ratio_stiffness, g.ratio_stiffness_gearing));
   row("stall force (input, fast locked)", fmt::format("{:.1f} N at {:.3f} mm", g.stall_force, g.stall_shift * 1e3));
   row("fast-stage stall force", fmt::format("{:.1f} N", g.fast_stall_force));
   row("input stiffness k_in", fmt::format("{:.1f} N/mm (equilibrium {:.3f} mm)", g.k_input * 1e-3, g.input_equilibrium * 1e3));
   row("fast-stage stiffness k_a, local", fmt::format("{:.2f} N/mm (equilibrium {:.2f} mm)", g.k_a * 1e-3, g.fast_equilibrium * 1e3));
   row("fast-stage stiffness k_a, effective", fmt::format("{:.2f} N/mm at {:.2f} mm amplitude", g.k_a_effective * 1e-3, g.working_amplitude * 1e3));
+  row("fast-stage stiffness of the gearing harmonic alone", fmt::format("{:.2f} N/mm", g.k_a_gearing * 1e-3));
   row("natural frequency, local / effective", fmt::format("{:.2f} / {:.2f} Hz", g.natural_frequency, g.natural_frequency_effective));
   row("masses fast / input / stator / housing / structural / total",
       fmt::format("{:.3f} / {:.3f} / {:.3f} / {:.3f} / {:.3f} / {:.3f} kg", g.masses.fast, g.masses.input, g.masses.stator,
                   g.masses.housing, g.masses.structural, g.masses.total));
-  row("cogging input / fast", fmt::format("{:.1f} / {:.1f} N", g.cogging_input, g.cogging_fast));
+  row("cogging input / fast (largest period)", fmt::format("{:.1f} N ({:.2f} mm) / {:.1f} N ({:.2f} mm)", g.cogging_input,
+                                                            g.cogging_period_input * 1e3, g.cogging_fast, g.cogging_period_fast * 1e3));
+  if (std::isfinite(g.demag_min_margin))
+    row("demagnetisation: least margin to the knee", fmt::format("{:.0f} kA/m ({}) — {}", g.demag_min_margin * 1e-3,
+                                                                   g.demag_ok ? "ok" : "LOST", g.demag_worst));
   row("stall force slope", fmt::format("{:.2f} N/C", g.stall_slope_N_per_C));
-  row("model", fmt::format("{} scope, {} unknowns, {} solves, {:.1f} s", g.scope, g.unknowns, g.solves, g.time_s));
+  row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
+                           g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
   return s;

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "solver/body_forces.hpp"
+#include "solver/magnet_working_points.hpp"
 #include "solver/newton_solver.hpp"
 
 namespace zg::study {
@@ -97,6 +100,12 @@ void SlidingStudy::setup() {
   for (const auto& s : strip_specs_) strips_.push_back(mesh::mesh_strip(s));
 }
 
+void SlidingStudy::set_materials(std::vector<model::Material> materials) {
+  if (materials.size() != model_.materials.size())
+    throw std::invalid_argument("set_materials: the material list must match the model's");
+  model_.materials = std::move(materials);
+}
+
 std::vector<double> SlidingStudy::solve_at(double shift) { return solve_at({{moving_, shift}}); }
 
 std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& body_shifts) {
@@ -137,29 +146,76 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   const solver::ForceMasks masks(sys, body_of_label_, static_cast<int>(model_.bodies.size()));
   auto it = analysed_.find(sm.topology);
   std::unique_ptr<solver::NewtonSolver> newton;
+  // Chord steps throughout: on a reused analysis the previous position's factorisation
+  // starts the iteration; on a new one each Newton factorisation serves the next steps.
+  solver::NewtonOptions o = opt_.newton;
+  o.chord_steps = true;
   if (it == analysed_.end()) {
-    newton = std::make_unique<solver::NewtonSolver>(sys, opt_.newton);
+    newton = std::make_unique<solver::NewtonSolver>(sys, o);
     analysed_[sm.topology] = newton->linear_solver();
+    analysed_order_.push_back(sm.topology);
     analyses_++;
+    // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the
+    // most recent few, which is what a sweep back and forth over a period revisits.
+    while (analysed_order_.size() > kKeptAnalyses) {
+      analysed_.erase(analysed_order_.front());
+      analysed_order_.pop_front();
+    }
   } else {
-    solver::NewtonOptions o = opt_.newton;
-    o.chord_steps = true;  // same pattern as a previous position: its factorisation is a good chord
     newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
   }
   // Warm start: the previous position's values where the unknown still exists.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
   const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
   if (keep > 0) x.head(keep) = x_.head(keep);
+  // The band's own mid-edge unknowns are new at every re-connection: start them at the mean
+  // of their edge's ends (exact for a field linear along the edge) rather than at zero,
+  // which would make the first residual larger than a cold start's.
+  const solver::FeSpace& fe = sys.space();
+  if (keep > 0 && fe.order == 2) {
+    static constexpr int kEnds[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+    for (size_t e = sm.strip_triangles; e < fe.elements.size(); ++e) {
+      const auto& el = fe.elements[e];
+      const auto& sg = fe.local_sign[e];
+      for (int k = 0; k < 3; ++k) {
+        const int dm = fe.dof[el[3 + k]];
+        if (dm < keep) continue;  // kept, or A = 0
+        const int a = kEnds[k][0], b = kEnds[k][1], da = fe.dof[el[a]], db = fe.dof[el[b]];
+        const double va = da >= 0 ? sg[a] * x[da] : 0.0, vb = db >= 0 ? sg[b] * x[db] : 0.0;
+        x[dm] = sg[3 + k] * 0.5 * (va + vb);
+      }
+    }
+  }
   const auto forces = [&](const Eigen::VectorXd& v) { return solver::maxwell_stress_forces(sys, masks, v); };
   const auto rep = newton->solve(x, forces);
   if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
+  record_magnet_margins(sys, x, shift);
+  if (std::getenv("ZGEAR_DEBUG_NEWTON")) {
+    std::fprintf(stderr, "\n[%d it, %d fact, keep %d/%d]", rep.iterations, rep.factorizations, keep, (int)x.size());
+    for (double r : rep.residual_history) std::fprintf(stderr, " %.1e", r);
+  }
   x_ = x;
   common_dofs_ = common;
   unknowns_ = sys.num_dofs();
   iterations_ += rep.iterations;
   last_iterations_ = rep.iterations;
   solves_ += rep.solves;
+  positions_++;
   return solver::maxwell_stress_forces(sys, masks, x);
+}
+
+void SlidingStudy::record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x,
+                                         double shift) {
+  const std::vector<double> h = solver::magnet_field_along_magnetisation(sys, x);
+  for (size_t e = 0; e < h.size(); ++e) {
+    const int label = sys.labels()[e];
+    if (label < 0 || !std::isfinite(h[e])) continue;
+    const model::Region& reg = model_.regions[label];
+    const double hcj = model_.material_of(reg).Hcj;
+    if (!(hcj > 0)) continue;
+    const double margin = h[e] + hcj;
+    if (margin < worst_margin_.margin) worst_margin_ = {margin, h[e], reg.name, shift};
+  }
 }
 
 model::RegionsModel shifted_model(const model::RegionsModel& m, const std::string& body, double shift) {

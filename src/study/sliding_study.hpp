@@ -7,6 +7,8 @@
 // previous one. Models without such clean gaps (or open boundaries) are swept by
 // re-meshing at every position, and the result says so.
 #pragma once
+#include <deque>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,15 +33,34 @@ class SlidingStudy {
   // shifted if every body sharing its strip gets the same shift (std::invalid_argument if not).
   std::vector<double> solve_at(const std::map<std::string, double>& shifts);
 
+  // New material data for the same regions (e.g. magnets at another temperature): the
+  // meshes, band topologies and their analyses stay valid.
+  void set_materials(std::vector<model::Material> materials);
+  void reset_magnet_margin() { worst_margin_ = MagnetMargin{}; }
+
   const model::RegionsModel& model() const { return model_; }
   int unknowns() const { return unknowns_; }
   int analyses() const { return analyses_; }
   int newton_iterations() const { return iterations_; }
   int last_iterations() const { return last_iterations_; }
   int solves() const { return solves_; }
+  int positions() const { return positions_; }
   double band_thickness() const { return band_thickness_; }
 
+  // The worst magnet working point over every position solved so far: the least
+  // H . M_hat + Hcj (A/m) over magnets whose material gives Hcj (margin +inf if none).
+  struct MagnetMargin {
+    double margin = std::numeric_limits<double>::infinity();  // A/m, negative: demagnetised
+    double field = 0;                                          // H . M_hat there (A/m)
+    std::string region;
+    double shift = 0;  // m, of the moving body
+  };
+  const MagnetMargin& worst_magnet_margin() const { return worst_margin_; }
+
  private:
+  void record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, double shift);
+  static constexpr size_t kKeptAnalyses = 6;
+
   model::RegionsModel model_;
   StudyOptions opt_;
   std::string moving_;
@@ -49,9 +70,11 @@ class SlidingStudy {
   std::vector<std::vector<std::string>> strip_bodies_;
   std::vector<int> body_of_label_;
   std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
+  std::deque<std::string> analysed_order_;                                      // oldest first
+  MagnetMargin worst_margin_;
   Eigen::VectorXd x_;
   int common_dofs_ = 0;
-  int unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
+  int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
   double band_thickness_ = 0;
 };
 

@@ -1,0 +1,20 @@
+// Where each permanent magnet works on its recoil line: the field component along its own
+// magnetisation, H . M_hat (A/m). It is negative where the magnet is opposed; the magnet
+// demagnetises irreversibly where it falls below the knee (about -Hcj). The worst point is
+// a local one (an edge next to an opposing pole), so the post-operation works per element;
+// it takes the element's mean (quadrature-weighted), not a point value, because at a sharp
+// corner of a magnet the point field is singular and would grow without bound under mesh
+// refinement while the demagnetised volume it stands for shrinks to nothing.
+#pragma once
+#include <Eigen/Dense>
+#include <vector>
+
+#include "solver/magnetostatic_system.hpp"
+
+namespace zg::solver {
+
+// Per element: the mean of H . M_hat over the element (A/m); +infinity for elements that are
+// not magnets.
+std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& sys, const Eigen::VectorXd& x);
+
+}  // namespace zg::solver
