@@ -13,6 +13,10 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")
       ->check(CLI::Range(1e-3, 100.0));
+  c->add_option("--scope", a.scope,
+                 "cell: the periodic cell only; device: also the full finite device's stall force (re-meshed, "
+                 "open boundary) and how far the cell is from it (default: the design's scope)")
+      ->check(CLI::IsMember({"cell", "device"}));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
 }
 
@@ -25,6 +29,7 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   o.fast_step = a.fast_step_mm * 1e-3;
   o.input_amplitude = a.amplitude_mm * 1e-3;
   o.temperature_sweep = !a.no_temperature;
+  o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   const bool tty = isatty(2);  // a progress line only for a person watching
   gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
     if (tty) std::cerr << "\r\033[Kzgear " << command << ": " << s << std::flush;

@@ -13,6 +13,7 @@ struct GearAnalysisArgs {
   int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
   double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
   bool no_temperature = false;
+  std::string scope;  // cell | device, overriding the design's
 };
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <fmt/core.h>
 
+#include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
 namespace zg::gear {
@@ -274,8 +275,36 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
   g.analyses = in.analyses() + fs.analyses();
   g.positions = in.positions() + fs.positions();
   g.newton_iterations = in.newton_iterations() + fs.newton_iterations();
-  g.notes.push_back(
-      "cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+  if (opt.device) {
+    // The finite device in its open boundary, re-meshed per position (no sliding band: the
+    // boundary is not periodic). Three solves around the cell's stall shift, a parabola.
+    say("device: stall force (re-meshed solves)");
+    const auto td = std::chrono::steady_clock::now();
+    const double dd = ls / 24;
+    double f[3];
+    for (int k = 0; k < 3; ++k) {
+      say(fmt::format("device: stall force, solve {}/3", k + 1));
+      study::MagnetostaticStudy dev(expand_gear(d, Scope::Device, g.stall_shift + (k - 1) * dd, 0), so);
+      dev.run();
+      const auto& r = dev.result();
+      f[k] = 0;
+      for (const auto& b : r.bodies)
+        if (b.name == "input") f[k] = std::abs(b.fz);
+      g.device_unknowns = r.unknowns;
+      g.device_solves += r.newton.solves;
+    }
+    g.device_stall_force = parabola_peak(f[0], f[1], f[2], g.stall_shift, dd, g.device_stall_shift);
+    g.device_done = true;
+    g.device_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - td).count();
+    g.scope = "cell + device";
+    g.notes.push_back(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off "
+                                  "(end effects); every other figure is the cell's",
+                                  g.device_stall_force, g.stall_force,
+                                  100 * (g.stall_force - g.device_stall_force) / g.device_stall_force));
+  } else {
+    g.notes.push_back(
+        "cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+  }
   g.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return g;
 }

@@ -43,6 +43,11 @@ struct GearFigures {
   GearMasses masses;
   ForceCurve input_curve, fast_curve;  // input moved (fast locked); fast moved (input locked)
   int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
+  // Full finite device (open boundary, real stack lengths and ends), when asked: its stall
+  // force from re-meshed solves around the cell's stall shift, and how far the cell is off.
+  bool device_done = false;
+  double device_stall_force = 0, device_stall_shift = 0, device_time_s = 0;
+  int device_unknowns = 0, device_solves = 0;
   double time_s = 0;
   std::string scope = "cell";
   std::vector<std::string> notes;  // what was not computed, and why
@@ -56,6 +61,7 @@ struct AnalysisOptions {
   double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch
   double input_amplitude = 1e-3; // m: the working amplitude is the fast-stage amplitude n times this
   bool temperature_sweep = true;
+  bool device = false;           // also the full device's stall force (scope device)
   int temperature_points = 3;
 };
 

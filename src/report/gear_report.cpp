@@ -47,6 +47,13 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["demagnetisation"] = {{"min_margin_kA_per_m", or_null(g.demag_min_margin * 1e-3, demag)},
                           {"ok", demag ? nlohmann::json(g.demag_ok) : nlohmann::json(nullptr)},
                           {"worst", g.demag_worst}};
+  if (g.device_done)
+    j["device"] = {{"stall_force_N", g.device_stall_force},
+                   {"stall_shift_mm", g.device_stall_shift * 1e3},
+                   {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
+                   {"unknowns", g.device_unknowns},
+                   {"solves", g.device_solves},
+                   {"time_s", g.device_time_s}};
   j["model"] = {{"scope", g.scope},
                 {"unknowns", g.unknowns},
                 {"solves", g.solves},
@@ -68,6 +75,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("gear ratio, sqrt(k_in / k_a) effective / local / gearing",
       fmt::format("{:.3f} / {:.3f} / {:.3f}", g.ratio_stiffness_effective, g.ratio_stiffness, g.ratio_stiffness_gearing));
   row("stall force (input, fast locked)", fmt::format("{:.1f} N at {:.3f} mm", g.stall_force, g.stall_shift * 1e3));
+  if (g.device_done)
+    row("stall force, full device (re-meshed, open boundary)",
+        fmt::format("{:.1f} N at {:.3f} mm (cell {:+.2f} % off; {} unknowns, {:.1f} s)", g.device_stall_force,
+                    g.device_stall_shift * 1e3, 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force,
+                    g.device_unknowns, g.device_time_s));
   row("fast-stage stall force", fmt::format("{:.1f} N", g.fast_stall_force));
   row("input stiffness k_in", fmt::format("{:.1f} N/mm (equilibrium {:.3f} mm)", g.k_input * 1e-3, g.input_equilibrium * 1e3));
   row("fast-stage stiffness k_a, local", fmt::format("{:.2f} N/mm (equilibrium {:.2f} mm)", g.k_a * 1e-3, g.fast_equilibrium * 1e3));
