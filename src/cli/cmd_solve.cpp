@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "gear/any_model.hpp"
 #include "model/regions_model.hpp"
 #include "report/solve_report.hpp"
 #include "study/magnetostatic_study.hpp"
@@ -27,7 +28,7 @@ void add_solve_command(CLI::App& app) {
       "Writes DIR/result.json (forces per body by the weighted Maxwell stress tensor and by\n"
       "an energy difference, co-energy, mesh and solver figures, timings), DIR/field.vtu\n"
       "(ParaView) and DIR/field.png (|B| map with flux lines).");
-  c->add_option("model", args->model, "regions model (YAML)")->required();
+  c->add_option("model", args->model, "regions model, or gear design (model: tubular_gear; its periodic cell is used, or its device with scope: device)")->required();
   c->add_option("--out", args->out, "output directory")->required();
   c->add_option("--mesh-size", args->mesh_size_mm, "global mesh size (mm), overrides the model's")
       ->check(CLI::Range(1e-3, 1e6));
@@ -37,7 +38,7 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
   c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
   c->callback([args] {
-    model::RegionsModel m = model::load_regions_model(args->model);
+    model::RegionsModel m = gear::load_regions_or_gear(args->model);
     study::StudyOptions opt;
     opt.mesh_size = args->mesh_size_mm * 1e-3;
     opt.refine = args->refine;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "gear/any_model.hpp"
 #include "common/input_error.hpp"
 #include "model/regions_model.hpp"
 #include "report/atomic_file.hpp"
@@ -32,7 +33,7 @@ void add_sweep_command(CLI::App& app) {
       "noise), symbolic factorisations are reused and Newton warm-starts. Other models are\n"
       "re-meshed at every position, and the output says so. Writes DIR/sweep.csv (shift_mm,\n"
       "F_<body>_N), DIR/sweep.json (method, unknowns, analyses, solves, time) and DIR/sweep.png.");
-  c->add_option("model", a->model, "regions model (YAML)")->required();
+  c->add_option("model", a->model, "regions model, or gear design (model: tubular_gear; its periodic cell is used, or its device with scope: device)")->required();
   c->add_option("--move", a->body, "the body to move")->required();
   c->add_option("--from", a->from, "first shift (mm)")->required();
   c->add_option("--to", a->to, "last shift (mm)")->required();
@@ -41,7 +42,7 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
   c->callback([a] {
-    const model::RegionsModel m = model::load_regions_model(a->model);
+    const model::RegionsModel m = gear::load_regions_or_gear(a->model);
     if (m.body_index(a->body) < 0) throw InputError(a->model, "--move", "no body named '" + a->body + "'");
     if (!std::isfinite(a->from) || !std::isfinite(a->to) || std::abs(a->from) > 1e6 || std::abs(a->to) > 1e6)
       throw InputError(a->model, "--from/--to", "shifts must be finite numbers of mm");

@@ -1,0 +1,17 @@
+#include "gear/any_model.hpp"
+
+#include "model/yaml_access.hpp"
+
+namespace zg::gear {
+
+model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope) {
+  const model::YamlAccess y(path);
+  const YAML::Node root = y.load();
+  if (root.IsMap() && root["model"] && root["model"].IsScalar() && root["model"].Scalar() == "tubular_gear") {
+    const GearDesign d = load_gear_design(path);
+    return expand_gear(d, parse_scope(scope.empty() ? d.scope : scope));
+  }
+  return model::load_regions_model(path);
+}
+
+}  // namespace zg::gear
