@@ -1,6 +1,8 @@
 #include "solver/magnet_working_points.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <limits>
 
 #include "solver/reference_element.hpp"
@@ -25,6 +27,37 @@ std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& 
       wsum += q.weight * r;
     }
     out[e] = sum / wsum;
+  }
+  return out;
+}
+
+std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
+                                                      double fraction) {
+  const std::vector<double> h = magnet_field_along_magnetisation(sys, x);
+  std::map<int, std::vector<std::pair<double, double>>> by_label;  // (field, volume)
+  const auto& corners = sys.space().corners;
+  for (size_t e = 0; e < h.size(); ++e) {
+    if (!std::isfinite(h[e])) continue;
+    const auto& c = corners[e];
+    const double area = 0.5 * std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
+    const double volume = 2 * 3.14159265358979323846 * area * (c[0].r + c[1].r + c[2].r) / 3;
+    by_label[sys.labels()[e]].push_back({h[e], volume});
+  }
+  std::vector<MagnetWorkingPoint> out;
+  for (auto& [label, v] : by_label) {
+    std::sort(v.begin(), v.end());
+    double total = 0;
+    for (const auto& p : v) total += p.second;
+    double acc = 0;
+    MagnetWorkingPoint w{label, v.back().first, total};
+    for (const auto& p : v) {
+      acc += p.second;
+      if (acc >= fraction * total) {
+        w.field = p.first;
+        break;
+      }
+    }
+    out.push_back(w);
   }
   return out;
 }

@@ -17,4 +17,16 @@ namespace zg::solver {
 // not magnets.
 std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& sys, const Eigen::VectorXd& x);
 
+// Per region label with magnets: the working point that all but `fraction` of the region's
+// volume stays above (the volume-weighted quantile of the element means). A knee crossed
+// only in a vanishing corner volume does not lose the magnet; a quantile converges under
+// refinement where the minimum over elements would not.
+struct MagnetWorkingPoint {
+  int label = -1;
+  double field = 0;   // H . M_hat (A/m) at the quantile
+  double volume = 0;  // m^3, the ring's
+};
+std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
+                                                      double fraction);
+
 }  // namespace zg::solver

@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "study/magnetostatic_study.hpp"
+#include "gear/gear_equilibrium.hpp"
 #include "study/sliding_study.hpp"
 
 namespace zg::gear {
@@ -34,13 +35,6 @@ double parabola_peak(double fm, double f0, double fp, double x0, double d, doubl
   return f0 + 0.25 * (fp - fm) * t;
 }
 
-double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-  double sxx = 0, sxy = 0;
-  for (size_t k = 0; k < x.size(); ++k) sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
-  return sxx > 0 ? sxy / sxx : 0;
-}
 
 // The worst magnet working point seen by a study, kept with where it happened.
 struct DemagRecord {
@@ -53,44 +47,6 @@ struct DemagRecord {
                                              stage, w.shift * 1e3, T_C, w.field * 1e-3);
   }
 };
-
-// The stable equilibrium a stage released at x0 settles into: step along the force (which
-// points to the next stable zero) by F/k, at most max_step, until the sign changes; then
-// regula falsi (Illinois) inside the bracket F(a) > 0 >= F(b).
-double stable_root(const std::function<double(double)>& F, double x0, double k, double max_step, double ftol,
-                   double xtol, bool& ok) {
-  ok = false;
-  double a = x0, fa = F(a);
-  if (std::abs(fa) < ftol) return ok = true, a;
-  double b = a, fb = fa;
-  for (int it = 0; it < 200; ++it) {
-    const double dir = fb > 0 ? 1 : -1;
-    const double step = std::min(max_step, std::abs(fb) / std::max(k, 1e-30));
-    a = b, fa = fb;
-    b = a + dir * step, fb = F(b);
-    if (std::abs(fb) < ftol) return ok = true, b;
-    if ((fa > 0) != (fb > 0)) break;
-    if (it == 199) return b;
-  }
-  if (fa < 0) std::swap(a, b), std::swap(fa, fb);  // now F(a) > 0 > F(b)
-  int kept = 0;
-  double x = 0.5 * (a + b);
-  for (int it = 0; it < 60; ++it) {
-    x = (a * fb - b * fa) / (fb - fa);
-    const double f = F(x);
-    if (std::abs(f) < ftol || std::abs(b - a) < xtol) return ok = true, x;
-    if (f > 0) {
-      a = x, fa = f;
-      if (kept == -1) fb *= 0.5;
-      kept = -1;
-    } else {
-      b = x, fb = f;
-      if (kept == 1) fa *= 0.5;
-      kept = 1;
-    }
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -200,23 +156,13 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
     // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
     const double a = opt.input_amplitude, ftol = 1e-6 * std::max(1.0, g.fast_stall_force) / per_device;
     const double xtol = 1e-5 * std::abs(g.ratio_kinematic) * a;
-    std::vector<double> s_in = {-a, 0.0, a}, x_eq = {0, g.fast_equilibrium, 0};
-    bool ok = true;
-    for (int side : {0, 2}) {
-      say(fmt::format("fast equilibrium with the input at {:+.2f} mm", s_in[side] * 1e3));
-      auto F = [&](double x) {
-        return in.solve_at(std::map<std::string, double>{{"input", s_in[side]}, {"fast", x}})[i_fast];
-      };
-      const double x0 = g.fast_equilibrium + g.ratio_kinematic * s_in[side];
-      const double k = std::max(g.k_a, g.k_a_gearing) / per_device;
-      bool conv = false;
-      x_eq[side] = stable_root(F, x0, k, g.cogging_period_fast > 0 ? g.cogging_period_fast / 4 : lf / 16, ftol,
-                               xtol, conv);
-      ok = ok && conv;
-    }
-    if (ok) {
-      g.ratio_displacement = least_squares_slope(s_in, x_eq);
-      g.fast_equilibrium_at_input = {x_eq[0], x_eq[2]};
+    say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
+    const FastEquilibria fe =
+        fast_equilibria(in, i_fast, g.ratio_kinematic, g.fast_equilibrium, a, std::max(g.k_a, g.k_a_gearing) / per_device,
+                        g.cogging_period_fast > 0 ? g.cogging_period_fast / 4 : lf / 16, ftol, xtol);
+    if (fe.ok) {
+      g.ratio_displacement = fe.ratio;
+      g.fast_equilibrium_at_input = {fe.x_minus, fe.x_plus};
     } else {
       g.notes.push_back("displacement ratio: the fast-stage equilibrium search did not converge");
     }

@@ -46,7 +46,10 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   const bool demag = std::isfinite(g.demag_min_margin);
   j["demagnetisation"] = {{"min_margin_kA_per_m", or_null(g.demag_min_margin * 1e-3, demag)},
                           {"ok", demag ? nlohmann::json(g.demag_ok) : nlohmann::json(nullptr)},
-                          {"worst", g.demag_worst}};
+                          {"worst", g.demag_worst},
+                          {"definition",
+                           "least H.M_hat + Hcj(T) over magnets, positions solved and temperatures; H.M_hat is "
+                           "the value all but 0.5 % of a magnet's volume stays above (element means)"}};
   if (g.device_done)
     j["device"] = {{"stall_force_N", g.device_stall_force},
                    {"stall_shift_mm", g.device_stall_shift * 1e3},

@@ -206,15 +206,13 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
 
 void SlidingStudy::record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x,
                                          double shift) {
-  const std::vector<double> h = solver::magnet_field_along_magnetisation(sys, x);
-  for (size_t e = 0; e < h.size(); ++e) {
-    const int label = sys.labels()[e];
-    if (label < 0 || !std::isfinite(h[e])) continue;
-    const model::Region& reg = model_.regions[label];
+  for (const auto& w : solver::magnet_working_points(sys, x, kDemagVolumeFraction)) {
+    if (w.label < 0) continue;
+    const model::Region& reg = model_.regions[w.label];
     const double hcj = model_.material_of(reg).Hcj;
     if (!(hcj > 0)) continue;
-    const double margin = h[e] + hcj;
-    if (margin < worst_margin_.margin) worst_margin_ = {margin, h[e], reg.name, shift};
+    const double margin = w.field + hcj;
+    if (margin < worst_margin_.margin) worst_margin_ = {margin, w.field, reg.name, shift};
   }
 }
 

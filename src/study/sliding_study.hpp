@@ -48,7 +48,10 @@ class SlidingStudy {
   double band_thickness() const { return band_thickness_; }
 
   // The worst magnet working point over every position solved so far: the least
-  // H . M_hat + Hcj (A/m) over magnets whose material gives Hcj (margin +inf if none).
+  // H . M_hat + Hcj (A/m) over magnets whose material gives Hcj (margin +inf if none),
+  // H . M_hat taken where all but kDemagVolumeFraction of each magnet's volume stays above
+  // (solver::magnet_working_points: corner singularities do not count as a lost magnet).
+  static constexpr double kDemagVolumeFraction = 0.005;
   struct MagnetMargin {
     double margin = std::numeric_limits<double>::infinity();  // A/m, negative: demagnetised
     double field = 0;                                          // H . M_hat there (A/m)

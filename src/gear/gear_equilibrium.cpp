@@ -1,0 +1,79 @@
+#include "gear/gear_equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace zg::gear {
+
+double stable_root(const std::function<double(double)>& F, double x0, double k, double max_step, double ftol,
+                   double xtol, bool& ok) {
+  ok = false;
+  double a = x0, fa = F(a);
+  if (std::abs(fa) < ftol) return ok = true, a;
+  double b = a, fb = fa;
+  for (int it = 0; it < 200; ++it) {
+    const double dir = fb > 0 ? 1 : -1;
+    const double step = std::min(max_step, std::abs(fb) / std::max(k, 1e-30));
+    a = b, fa = fb;
+    b = a + dir * step, fb = F(b);
+    if (std::abs(fb) < ftol) return ok = true, b;
+    if ((fa > 0) != (fb > 0)) break;
+    if (it == 199) return b;
+  }
+  if (fa < 0) std::swap(a, b), std::swap(fa, fb);  // now F(a) > 0 > F(b)
+  int kept = 0;
+  double x = 0.5 * (a + b);
+  for (int it = 0; it < 60; ++it) {
+    x = (a * fb - b * fa) / (fb - fa);
+    const double f = F(x);
+    if (std::abs(f) < ftol || std::abs(b - a) < xtol) return ok = true, x;
+    if (f > 0) {
+      a = x, fa = f;
+      if (kept == -1) fb *= 0.5;
+      kept = -1;
+    } else {
+      b = x, fb = f;
+      if (kept == 1) fa *= 0.5;
+      kept = 1;
+    }
+  }
+  return x;
+}
+
+
+FastEquilibria fast_equilibria(study::SlidingStudy& st, int i_fast, double n, double x_ref, double a, double k_cell,
+                               double max_step, double ftol, double xtol) {
+  FastEquilibria out;
+  const int before = st.positions();
+  double x[2];
+  bool ok[2];
+  for (int side = 0; side < 2; ++side) {
+    const double s = side == 0 ? -a : a;
+    auto F = [&](double xf) { return st.solve_at(std::map<std::string, double>{{"input", s}, {"fast", xf}})[i_fast]; };
+    x[side] = stable_root(F, x_ref + n * s, k_cell, max_step, ftol, xtol, ok[side]);
+  }
+  out.ok = ok[0] && ok[1];
+  out.x_minus = x[0], out.x_plus = x[1];
+  out.ratio = (x[1] - x[0]) / (2 * a);
+  out.positions = st.positions() - before;
+  return out;
+}
+
+FastEquilibria displacement_ratio(const GearDesign& d, double a) {
+  const model::RegionsModel cell = expand_gear(d, Scope::Cell);
+  study::StudyOptions so;
+  so.force_check = false;
+  study::SlidingStudy st(cell, so, "input");
+  st.setup();
+  const int i_fast = cell.body_index("fast");
+  const double lf = 2 * d.L / d.fast.poles, h = lf / 200;
+  auto F = [&](double xf) { return st.solve_at(std::map<std::string, double>{{"input", 0.0}, {"fast", xf}})[i_fast]; };
+  const double k = -(F(h) - F(-h)) / (2 * h), f_quarter = std::abs(F(lf / 4));
+  if (!(k > 0)) return FastEquilibria{};
+  const double n = kinematic_ratio(d);
+  return fast_equilibria(st, i_fast, n, 0.0, a, k, lf / 16, 1e-6 * f_quarter, 1e-5 * std::abs(n) * a);
+}
+
+}  // namespace zg::gear
