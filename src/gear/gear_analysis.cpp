@@ -147,14 +147,17 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
   }
   demag.take(fs, "fast", d.temperature_C);
 
-  // --- Displacement ratio (the paper's Fig. 12): hold the input at -a, 0, +a, find the fast
-  // stage's stable equilibrium near the kinematic prediction x*(0) + n s, and fit the slope.
+  // --- Displacement ratio (the paper's Fig. 12): hold the input at -S and +S (the stroke),
+  // find the fast stage's stable equilibrium near the kinematic prediction x*(0) + n s, and
+  // take the slope. Over a stroke the fast stage's residual cogging wobble averages out.
   // The stage is released at the prediction and settles along its force (stable_root).
   const int before_displacement = in.positions();
   int displacement_positions = 0;
   if (!eq_fast.empty()) {
     // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
-    const double a = opt.input_amplitude, ftol = 1e-6 * std::max(1.0, g.fast_stall_force) / per_device;
+    const double a = opt.displacement_span > 0 ? opt.displacement_span : d.stroke > 0 ? d.stroke : 5e-3;
+    g.displacement_span = a;
+    const double ftol = 1e-6 * std::max(1.0, g.fast_stall_force) / per_device;
     const double xtol = 1e-5 * std::abs(g.ratio_kinematic) * a;
     say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
     const FastEquilibria fe =

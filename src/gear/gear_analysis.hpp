@@ -20,8 +20,9 @@ struct GearFigures {
   // their raw peaks; sqrt(k_in / k_a) with k_a effective, local and of the gearing harmonic.
   double ratio_kinematic = 0, ratio_force = 0, ratio_force_gearing = 0, ratio_force_peaks = 0;
   double ratio_stiffness = 0, ratio_stiffness_effective = 0, ratio_stiffness_gearing = 0;
-  double ratio_displacement = 0;                       // (x*(+a) - x*(-a)) / 2a (0: not found)
-  std::vector<double> fast_equilibrium_at_input;       // x* (m) with the input at -/+ amplitude
+  double ratio_displacement = 0;                       // (x*(+S) - x*(-S)) / 2S (0: not found)
+  double displacement_span = 0;                        // S (m)
+  std::vector<double> fast_equilibrium_at_input;       // x* (m) with the input at -/+ S
   double stall_force = 0, stall_shift = 0, fast_stall_force = 0;      // N, m
   double k_input = 0, input_equilibrium = 0;                            // N/m, m
   double k_a = 0, fast_equilibrium = 0;                                 // local, at the real stable point
@@ -60,6 +61,9 @@ struct AnalysisOptions {
   int input_steps = 0;           // over one tooth pitch
   double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch
   double input_amplitude = 1e-3; // m: the working amplitude is the fast-stage amplitude n times this
+  // m: the displacement ratio is the slope of x*(s) between s = -span and +span; 0: the
+  // design's input stroke (5 mm if it gives none), as in the paper's static test (Fig. 12).
+  double displacement_span = 0;
   bool temperature_sweep = true;
   bool device = false;           // also the full device's stall force (scope device)
   int temperature_points = 3;

@@ -19,10 +19,11 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                      {"stiffness_local", or_null(g.ratio_stiffness, g.ratio_stiffness > 0)},
                      {"stiffness_gearing", or_null(g.ratio_stiffness_gearing, g.ratio_stiffness_gearing > 0)},
                      {"definitions",
-                      "kinematic N_s/(N_s - p0); displacement (x*(+a) - x*(-a))/2a at input amplitude a; force: "
+                      "kinematic N_s/(N_s - p0); displacement (x*(+S) - x*(-S))/2S over the input stroke S; force: "
                       "input / fast-stage force in the stall configuration (_gearing_harmonics: first-harmonic "
                       "amplitudes of the two curves; _from_peaks: stall / fast stall); stiffness sqrt(k_in / "
                       "k_a_effective), _local with k_a at the stable point, _gearing with k_a of the first harmonic"}};
+  j["displacement_span_mm"] = g.displacement_span * 1e3;
   j["stall_force_N"] = g.stall_force;
   j["stall_shift_mm"] = g.stall_shift * 1e3;
   j["fast_stall_force_N"] = g.fast_stall_force;
@@ -72,7 +73,8 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   std::string s = fmt::format("# Gear analysis: {}\n\n{}\n\n| quantity | value |\n|---|---|\n", d.file, d.description);
   auto row = [&](const std::string& q, const std::string& v) { s += "| " + q + " | " + v + " |\n"; };
   row("gear ratio, kinematic", fmt::format("{:.3f}", g.ratio_kinematic));
-  row("gear ratio, displacement (d x_fast* / d s_input)", fmt::format("{:.3f}", g.ratio_displacement));
+  row("gear ratio, displacement (fast equilibria over the input stroke)",
+      fmt::format("{:.3f} (input at -/+ {:.1f} mm)", g.ratio_displacement, g.displacement_span * 1e3));
   row("gear ratio, force at stall (gearing harmonics; raw peaks)",
       fmt::format("{:.3f} ({:.3f}; {:.3f})", g.ratio_force, g.ratio_force_gearing, g.ratio_force_peaks));
   row("gear ratio, sqrt(k_in / k_a) effective / local / gearing",

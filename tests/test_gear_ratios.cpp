@@ -1,0 +1,57 @@
+// Gear ratios and stiffnesses from the FEM against field-modulation kinematics (issue 3,
+// tests 1 and 2). The independent reference is the kinematic ratio n = N_s / (N_s - p0),
+// from the counts alone, and energy conservation of an ideal gear: F_in = n F_fast and
+// k_in = n^2 k_a. They hold for the FEM where the fast stage's cogging on the teeth is weak
+// against the gearing: the shipped n = 5, 7 and 9 designs cancel its main harmonic with
+// fast concentrators 6.27 mm long (designs/ztva-prototype.yaml explains the choice).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+#include "gear/gear_equilibrium.hpp"
+
+using namespace zg;
+
+namespace {
+const std::string kDesigns = std::string(ZGEAR_SOURCE_DIR) + "/designs/";
+}  // namespace
+
+// Test 1 (n = 5 and 9; n = 7 below): hold the input at the ends of its stroke -/+S, let the
+// fast stage settle, n = (x*(+S) - x*(-S)) / 2S, within 1 % of the kinematic ratio.
+TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
+  for (const char* name : {"gear-n5-low-cogging.yaml", "gear-n9-low-cogging.yaml"}) {
+    gear::GearDesign d = gear::load_gear_design(kDesigns + name);
+    d.mesh_quality = "draft";
+    const double n = gear::kinematic_ratio(d);
+    const gear::FastEquilibria e = gear::displacement_ratio(d, d.stroke);
+    std::printf("%s: kinematic %.3f, displacement %.4f (x* %.4f / %.4f mm, %d solves)\n", name, n, e.ratio,
+                e.x_minus / mm, e.x_plus / mm, e.positions);
+    ASSERT_TRUE(e.ok) << name;
+    EXPECT_NEAR(e.ratio, n, 0.01 * n) << name;
+  }
+}
+
+// Tests 1 and 2 on the prototype (n = 7): displacement ratio over the +-6 mm stroke within 1 % of 7, force ratio
+// at stall within 3 % of 7, stiffness ratio sqrt(k_in / k_a_effective) within the measured
+// 6.8 +- 0.8, and k_in within 10 % of n^2 k_a (measured 2080 vs 49 x 45 = 2205 N/mm).
+TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
+  gear::GearDesign d = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
+  d.mesh_quality = "draft";
+  gear::AnalysisOptions o;
+  o.temperature_sweep = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  const double n = g.ratio_kinematic;
+  std::printf("prototype: n kinematic %.3f, displacement %.4f, force %.4f, stiffness %.4f (local %.4f); "
+              "k_in %.1f N/mm, k_a %.2f N/mm (n^2 k_a %.1f), k_a effective %.2f N/mm; %d positions, %.1f s\n",
+              n, g.ratio_displacement, g.ratio_force, g.ratio_stiffness_effective, g.ratio_stiffness,
+              g.k_input * 1e-3, g.k_a * 1e-3, n * n * g.k_a * 1e-3, g.k_a_effective * 1e-3, g.positions, g.time_s);
+  EXPECT_DOUBLE_EQ(n, 7.0);
+  EXPECT_NEAR(g.ratio_displacement, n, 0.01 * n);
+  EXPECT_NEAR(g.ratio_force, n, 0.03 * n);
+  EXPECT_NEAR(g.ratio_stiffness_effective, 6.8, 0.8);
+  EXPECT_NEAR(g.k_input, n * n * g.k_a, 0.10 * g.k_input);
+}
