@@ -5,3 +5,7 @@ foreach(src ${ZGEAR_BENCHES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE zgear_core)
 endforeach()
+# bench_optimize: the optimiser's headers, the source tree (designs/) and the zgear executable.
+target_link_libraries(bench_optimize PRIVATE zgear_optimize)
+target_compile_definitions(bench_optimize PRIVATE ZGEAR_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
+add_dependencies(bench_optimize zgear)

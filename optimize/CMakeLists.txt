@@ -1,1 +1,6 @@
-# optimize/: NLopt sizing of gears (issue 5). Not built yet.
+# optimize/: NLopt sizing of gears and batch runs (issue 5), with their command-line commands.
+# Kept out of src/ so that zgear_core (which globs src/) stays free of the optimiser.
+file(GLOB_RECURSE ZGEAR_OPTIMIZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(zgear_optimize STATIC ${ZGEAR_OPTIMIZE_SOURCES})
+target_include_directories(zgear_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(zgear_optimize PUBLIC zgear_core NLopt::nlopt_cxx)

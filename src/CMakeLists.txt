@@ -8,5 +8,5 @@ target_link_libraries(zgear_core PUBLIC zgear_solver zgear_mesh yaml-cpp nlohman
   CLI11::CLI11 fmt::fmt PkgConfig::CAIRO NLopt::nlopt_cxx)
 
 add_executable(zgear cli/main.cpp)
-target_link_libraries(zgear PRIVATE zgear_core)
+target_link_libraries(zgear PRIVATE zgear_core zgear_optimize)  # zgear_optimize: optimize/
 set_target_properties(zgear PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -2,7 +2,7 @@
 file(GLOB ZGEAR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(zgear_tests ${ZGEAR_TESTS})
 target_include_directories(zgear_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(zgear_tests PRIVATE zgear_core GTest::gtest_main)
+target_link_libraries(zgear_tests PRIVATE zgear_core zgear_optimize GTest::gtest_main)
 target_compile_definitions(zgear_tests PRIVATE
   ZGEAR_EXE="$<TARGET_FILE:zgear>" ZGEAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(zgear_tests zgear)

@@ -29,7 +29,7 @@ TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
     const double n = gear::kinematic_ratio(d);
     const gear::FastEquilibria e = gear::displacement_ratio(d, d.stroke);
     std::printf("%s: kinematic %.3f, displacement %.4f (x* %.4f / %.4f mm, %d solves)\n", name, n, e.ratio,
-                e.x_minus / mm, e.x_plus / mm, e.positions);
+                e.x_minus * 1e3, e.x_plus * 1e3, e.positions);
     ASSERT_TRUE(e.ok) << name;
     EXPECT_NEAR(e.ratio, n, 0.01 * n) << name;
   }

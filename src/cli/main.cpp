@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "cli/commands.hpp"
+#include "cli/optimize_commands.hpp"  // optimize/cli/
 #include "common/input_error.hpp"
 
 namespace {
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   zg::cli::add_analyze_command(app);
   zg::cli::add_validate_command(app);
   zg::cli::add_export_command(app);
+  zg::cli::add_optimize_command(app);
+  zg::cli::add_batch_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -30,6 +30,8 @@ std::string fmt_C(double T) {
 class Parser {
  public:
   explicit Parser(const std::string& path) : y_(path), base_(std::filesystem::path(path).parent_path()) {}
+  // An already loaded document; `name` stands for its file in messages and anchors relative paths.
+  Parser(const YAML::Node& root, const std::string& name) : Parser(name) { root_ = root, in_memory_ = true; }
   GearDesign parse();
 
  private:
@@ -72,6 +74,8 @@ class Parser {
   std::filesystem::path base_;
   std::map<std::string, GearMaterial> inline_;
   mutable std::string L_key_;
+  YAML::Node root_;  // the document, when in_memory_ (else the file is loaded)
+  bool in_memory_ = false;
 };
 
 GearMaterial Parser::inline_material(const YAML::Node& n, const std::string& key, const std::string& name) const {
@@ -197,7 +201,8 @@ MagnetStack Parser::stack(const YAML::Node& n, const std::string& key, double& p
 }
 
 GearDesign Parser::parse() {
-  const YAML::Node root = y_.load();
+  if (in_memory_ && !root_.IsMap()) y_.fail("", "expected a YAML map at the top level");
+  const YAML::Node root = in_memory_ ? root_ : y_.load();
   y_.allow_keys(root, "", {"model", "description", "temperature_C", "temperature_range_C", "scope", "mesh_quality",
                            "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast"});
   const std::string kind = y_.text(root["model"], "model");
@@ -408,5 +413,8 @@ double GearDesign::teeth_stack_length() const { return periods * L - tooth_pitch
 bool GearDesign::antiperiodic_half_cell() const { return teeth % 2 == 0 && (stator.poles / 2) % 2 == 1; }
 
 GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
+GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors) {
+  return Parser(root, name_for_errors).parse();
+}
 
 }  // namespace zg::gear

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "model/regions_model.hpp"
 
 namespace zg::gear {
@@ -95,6 +97,9 @@ struct GearDesign {
 
 // Reads and validates a gear design; every problem is an InputError naming file and key.
 GearDesign load_gear_design(const std::string& path);
+// The same for a document already in memory (e.g. an optimiser's candidate): `name_for_errors`
+// names it in messages, and relative file paths inside resolve against its directory.
+GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors);
 
 // Kinematic gear ratio n = v_fast / v_input with the stator fixed (field modulation):
 // n = N_s / (N_s - p_0), N_s teeth and p_0 stator pole pairs per L. Negative when the
