@@ -37,11 +37,14 @@ void add_analyze_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "analyze",
       "Gear figures of a tubular gear design (model: tubular_gear), from force-shift curves of its\n"
-      "periodic cell through the sliding band: stall force (searched), fast-stage stall force,\n"
-      "k_in and k_a at the real stable equilibria, effective k_a at the working amplitude,\n"
-      "gear ratio (kinematic, force, stiffness), cogging, masses, natural frequency, stall force\n"
-      "over temperature. Writes DIR/report.json, report.md, input_curve.csv, fast_curve.csv,\n"
-      "curves.png, stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
+      "periodic cell through the sliding band (no re-meshing): stall force (searched), fast-stage\n"
+      "stall force, k_in and k_a at the real stable equilibria, effective k_a at the working\n"
+      "amplitude, gear ratio four ways (kinematic, displacement over the stroke, force at stall,\n"
+      "stiffness), cogging of each stage, masses, natural frequency, stall force over temperature,\n"
+      "demagnetisation margins; with --scope device also the full device's stall force (re-meshed,\n"
+      "open boundary) and the cell's distance from it. Writes DIR/report.json, report.md,\n"
+      "input_curve.csv, fast_curve.csv, curves.png, stall_vs_temperature.png and DIR/stall_field/\n"
+      "(field.png, field.vtu).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   add_gear_analysis_options(c, a->analysis);

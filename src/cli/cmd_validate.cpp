@@ -46,9 +46,12 @@ void add_validate_command(CLI::App& app) {
       throw InputError(mfile, "", std::string("cannot read measured figures: ") + e.what());
     }
     gear::GearDesign d;
+    // The measured stall force is the real device's: validate against the full device's
+    // (the cell's is ~5 % higher: no ends), unless --scope cell is asked for.
+    if (a->analysis.scope.empty()) a->analysis.scope = "device";
     const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "validate", d);
     const std::pair<const char*, double> computed[] = {
-        {"stall_force_N", g.stall_force},
+        {"stall_force_N", g.device_done ? g.device_stall_force : g.stall_force},
         {"k_a_N_per_mm", g.k_a_effective * 1e-3},
         {"k_input_N_per_mm", g.k_input * 1e-3},
         {"gear_ratio_stiffness", g.ratio_stiffness_effective},
