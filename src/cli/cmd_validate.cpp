@@ -53,7 +53,7 @@ void add_validate_command(CLI::App& app) {
     const std::pair<const char*, double> computed[] = {
         {"stall_force_N", g.device_done ? g.device_stall_force : g.stall_force},
         {"k_a_N_per_mm", g.k_a_effective * 1e-3},
-        {"k_input_N_per_mm", g.k_input * 1e-3},
+        {"k_input_N_per_mm", (g.device_done && g.device_k_input > 0 ? g.device_k_input : g.k_input) * 1e-3},
         {"gear_ratio_stiffness", g.ratio_stiffness_effective},
         {"natural_frequency_Hz", g.natural_frequency_effective},
         {"fast_mass_kg", g.masses.fast},

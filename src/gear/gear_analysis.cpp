@@ -243,13 +243,30 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
       g.device_solves += r.newton.solves;
     }
     g.device_stall_force = parabola_peak(f[0], f[1], f[2], g.stall_shift, dd, g.device_stall_shift);
+    // k_in of the device: two solves at -/+ dd about the input's stable point, scaled against
+    // the cell's interpolant over the same interval (which cancels the curvature error of the
+    // central difference, leaving the device-to-cell ratio).
+    if (g.k_input > 0) {
+      double fk[2] = {0, 0};
+      for (int k = 0; k < 2; ++k) {
+        say(fmt::format("device: input stiffness, solve {}/2", k + 1));
+        study::MagnetostaticStudy dev(expand_gear(d, Scope::Device, g.input_equilibrium + (2 * k - 1) * dd, 0), so);
+        dev.run();
+        for (const auto& b : dev.result().bodies)
+          if (b.name == "input") fk[k] = b.fz;
+        g.device_solves += dev.result().newton.solves;
+      }
+      const double cell_diff = fin.value(g.input_equilibrium + dd) - fin.value(g.input_equilibrium - dd);
+      if (cell_diff != 0) g.device_k_input = g.k_input * (fk[1] - fk[0]) / cell_diff;
+    }
     g.device_done = true;
     g.device_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - td).count();
     g.scope = "cell + device";
     g.notes.push_back(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off "
-                                  "(end effects); every other figure is the cell's",
+                                  "(end effects); device k_in {:.1f} N/mm; every other figure is the cell's",
                                   g.device_stall_force, g.stall_force,
-                                  100 * (g.stall_force - g.device_stall_force) / g.device_stall_force));
+                                  100 * (g.stall_force - g.device_stall_force) / g.device_stall_force,
+                                  g.device_k_input * 1e-3));
   } else {
     g.notes.push_back(
         "cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");

@@ -48,6 +48,7 @@ struct GearFigures {
   // force from re-meshed solves around the cell's stall shift, and how far the cell is off.
   bool device_done = false;
   double device_stall_force = 0, device_stall_shift = 0, device_time_s = 0;
+  double device_k_input = 0;  // N/m
   int device_unknowns = 0, device_solves = 0;
   double time_s = 0;
   std::string scope = "cell";

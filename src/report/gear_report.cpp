@@ -54,6 +54,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   if (g.device_done)
     j["device"] = {{"stall_force_N", g.device_stall_force},
                    {"stall_shift_mm", g.device_stall_shift * 1e3},
+                   {"k_input_N_per_mm", g.device_k_input * 1e-3},
                    {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
                    {"unknowns", g.device_unknowns},
                    {"solves", g.device_solves},
@@ -82,8 +83,9 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("stall force (input, fast locked)", fmt::format("{:.1f} N at {:.3f} mm", g.stall_force, g.stall_shift * 1e3));
   if (g.device_done)
     row("stall force, full device (re-meshed, open boundary)",
-        fmt::format("{:.1f} N at {:.3f} mm (cell {:+.2f} % off; {} unknowns, {:.1f} s)", g.device_stall_force,
-                    g.device_stall_shift * 1e3, 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force,
+        fmt::format("{:.1f} N at {:.3f} mm (cell {:+.2f} % off; k_in {:.1f} N/mm; {} unknowns, {:.1f} s)",
+                    g.device_stall_force, g.device_stall_shift * 1e3,
+                    100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3,
                     g.device_unknowns, g.device_time_s));
   row("fast-stage stall force", fmt::format("{:.1f} N", g.fast_stall_force));
   row("input stiffness k_in", fmt::format("{:.1f} N/mm (equilibrium {:.3f} mm)", g.k_input * 1e-3, g.input_equilibrium * 1e3));
