@@ -168,6 +168,21 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
   const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
   if (keep > 0) x.head(keep) = x_.head(keep);
+  // Along a sweep (the same strips moving on, a step at most twice the last one) the common
+  // unknowns are extrapolated linearly from the two previous positions: the start is then
+  // second-order close instead of first-order.
+  if (keep > 0 && x_prev_.size() >= keep && shifts_prev_.size() == shifts.size()) {
+    double step = 0, last = 0;
+    bool line = true;
+    for (size_t k = 0; k < shifts.size(); ++k) {
+      const double a = shifts[k] - shifts_last_[k], b = shifts_last_[k] - shifts_prev_[k];
+      if (a == 0 && b == 0) continue;
+      if (step == 0 && last == 0) step = a, last = b;
+      else line = line && std::abs(a - step) < 1e-12 && std::abs(b - last) < 1e-12;
+    }
+    if (line && last != 0 && step * last > 0 && std::abs(step) <= 2 * std::abs(last))
+      x.head(keep) += (step / last) * (x_.head(keep) - x_prev_.head(keep));
+  }
   // The band's own mid-edge unknowns are new at every re-connection: start them at the mean
   // of their edge's ends (exact for a field linear along the edge) rather than at zero,
   // which would make the first residual larger than a cold start's.
@@ -194,6 +209,10 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     std::fprintf(stderr, "\n[%d it, %d fact, keep %d/%d]", rep.iterations, rep.factorizations, keep, (int)x.size());
     for (double r : rep.residual_history) std::fprintf(stderr, " %.1e", r);
   }
+  if (x_.size() >= common) x_prev_ = x_.head(common);
+  else x_prev_.resize(0);
+  shifts_prev_ = shifts_last_;
+  shifts_last_ = shifts;
   x_ = x;
   common_dofs_ = common;
   unknowns_ = sys.num_dofs();

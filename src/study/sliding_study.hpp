@@ -75,7 +75,8 @@ class SlidingStudy {
   std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
-  Eigen::VectorXd x_;
+  Eigen::VectorXd x_, x_prev_;                    // last solution; common part of the one before
+  std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   int common_dofs_ = 0;
   int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
   double band_thickness_ = 0;
