@@ -1,0 +1,211 @@
+// `zgear batch FILE... --jobs N --out DIR`: each input is a gear design (analysed) or a sizing
+// spec (optimised), run as a child process of this same executable, N at a time. Processes, not
+// threads: a crash, a Newton failure or an exit in one item cannot take the others down, and the
+// solver stays single-threaded in each (main.cpp's thread policy is in the inherited environment).
+// DIR/<item>/done is written last, atomically, after a successful child: a re-run skips those
+// items, so a killed batch resumes where it stopped.
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "cli/optimize_commands.hpp"
+#include "report/atomic_file.hpp"
+#include "sizing_spec.hpp"
+
+namespace zg::cli {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Item {
+  std::string file, name, kind;  // kind: analyze | optimize
+  std::string status = "pending", error;
+  int exit_code = 0;
+  double time_s = 0;
+  nlohmann::json figures = nlohmann::json::object();
+  Clock::time_point started;
+};
+
+std::string kind_of(const std::string& file) {
+  try {
+    return opt::is_sizing_spec(YAML::LoadFile(file)) ? "optimize" : "analyze";
+  } catch (const std::exception&) {
+    return "analyze";  // unreadable: the child says why, in the usual words
+  }
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    const auto p = line.find_last_of('\r');  // progress lines overwritten in place
+    if (p != std::string::npos) line = line.substr(p + 1);
+    if (line.find_first_not_of(" \t\033[K") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+}
+
+// Key figures from the item's report.json (an analysis or a sizing report).
+nlohmann::json key_figures(const Item& it, const fs::path& dir) {
+  const nlohmann::json r = read_json(dir / "report.json");
+  nlohmann::json f = nlohmann::json::object();
+  if (!r.is_object()) return f;
+  if (it.kind == "analyze") {
+    f["stall_force_N"] = r.value("stall_force_N", 0.0);
+    f["natural_frequency_Hz"] = r.value("natural_frequency_effective_Hz", 0.0);
+    if (r.contains("mass_kg")) f["total_mass_kg"] = r["mass_kg"].value("total", 0.0), f["fast_mass_kg"] = r["mass_kg"].value("fast", 0.0);
+  } else if (r.contains("best") && r["best"].contains("figures")) {
+    const auto& b = r["best"]["figures"];
+    f["stall_force_N"] = b.value("stall_force_hot_N", 0.0);
+    f["natural_frequency_Hz"] = b.value("natural_frequency_Hz", 0.0);
+    f["total_mass_kg"] = b.value("total_mass_kg", 0.0), f["fast_mass_kg"] = b.value("fast_mass_kg", 0.0);
+  }
+  return f;
+}
+
+pid_t launch(const Item& it, const fs::path& dir, const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"zgear", it.kind, it.file, "--out", dir.string()};
+  if (it.kind == "analyze") args.insert(args.end(), extra.begin(), extra.end());
+  const pid_t pid = fork();
+  if (pid != 0) return pid;  // parent (or -1)
+  // Child: die with the batch (a killed batch leaves no orphan solving on), log everything.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  const int fd = open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) dup2(fd, 1), dup2(fd, 2), close(fd);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv("/proc/self/exe", argv.data());
+  _exit(127);
+}
+
+void write_summary(const std::vector<Item>& items, const std::string& out) {
+  auto csv_text = [](std::string s) {
+    for (char& c : s) if (c == ',' || c == '\n' || c == '"') c = ' ';
+    return s;
+  };
+  auto num = [](const nlohmann::json& f, const char* k) { return f.contains(k) ? fmt::format("{:.6g}", f[k].get<double>()) : ""; };
+  report::write_atomically(out + "/summary.csv", [&](std::ostream& o) {
+    o << "item,file,kind,status,exit_code,time_s,stall_force_N,natural_frequency_Hz,total_mass_kg,fast_mass_kg,error\n";
+    for (const Item& it : items)
+      o << fmt::format("{},{},{},{},{},{:.2f},{},{},{},{},{}\n", csv_text(it.name), csv_text(it.file), it.kind, it.status,
+                       it.exit_code, it.time_s, num(it.figures, "stall_force_N"), num(it.figures, "natural_frequency_Hz"),
+                       num(it.figures, "total_mass_kg"), num(it.figures, "fast_mass_kg"), csv_text(it.error));
+  });
+  nlohmann::json j = nlohmann::json::array();
+  for (const Item& it : items)
+    j.push_back({{"item", it.name}, {"file", it.file}, {"kind", it.kind}, {"status", it.status}, {"exit_code", it.exit_code},
+                 {"time_s", it.time_s}, {"figures", it.figures}, {"error", it.error}});
+  report::write_atomically(out + "/summary.json", [&](std::ostream& o) { o << nlohmann::json{{"items", j}}.dump(2) << "\n"; });
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> files;
+    std::string out, mesh;
+    int jobs = 1;
+    bool no_temperature = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = app.add_subcommand(
+      "batch",
+      "Analyse gear designs and run sizing specs, N child processes at a time. Each item's outputs\n"
+      "go to DIR/<item>/ (log in DIR/<item>/log.txt); DIR/summary.csv and summary.json hold a row per\n"
+      "input (ok / failed / skipped, error, key figures, time). Items whose DIR/<item>/done exists\n"
+      "are skipped. Exit 1 if any item failed.");
+  c->add_option("files", a->files, "gear designs (model: tubular_gear) and specs (model: gear_spec)")->required();
+  c->add_option("--out", a->out, "output directory")->required();
+  c->add_option("--jobs", a->jobs, "items run at the same time")->check(CLI::Range(1, 64));
+  c->add_option("--mesh", a->mesh, "mesh preset for the analyses: draft | normal | fine")
+      ->check(CLI::IsMember({"draft", "normal", "fine"}));
+  c->add_flag("--no-temperature", a->no_temperature, "analyses skip the stall force over temperature");
+  c->callback([a] {
+    std::vector<Item> items;
+    std::map<std::string, int> names;
+    for (const std::string& f : a->files) {
+      Item it;
+      it.file = fs::absolute(f).lexically_normal().string();
+      const std::string stem = fs::path(f).stem().string();
+      const int k = ++names[stem];
+      it.name = k == 1 ? stem : fmt::format("{}-{}", stem, k);
+      it.kind = kind_of(it.file);
+      items.push_back(it);
+    }
+    report::ensure_directory(a->out);
+    std::vector<std::string> extra;
+    if (!a->mesh.empty()) extra = {"--mesh", a->mesh};
+    if (a->no_temperature) extra.push_back("--no-temperature");
+    std::map<pid_t, size_t> running;
+    size_t next = 0;
+    const bool tty = isatty(2);
+    auto finished = [&] { return next >= items.size() && running.empty(); };
+    while (!finished()) {
+      while (next < items.size() && static_cast<int>(running.size()) < a->jobs) {
+        Item& it = items[next++];
+        const fs::path dir = fs::path(a->out) / it.name;
+        if (fs::exists(dir / "done")) {
+          const nlohmann::json d = read_json(dir / "done");
+          it.status = "skipped", it.time_s = d.is_object() ? d.value("time_s", 0.0) : 0.0;
+          it.figures = key_figures(it, dir);
+          continue;
+        }
+        report::ensure_directory(dir.string());
+        it.started = Clock::now();
+        const pid_t pid = launch(it, dir, extra);
+        if (pid < 0) it.status = "failed", it.error = "fork failed";
+        else running[pid] = &it - items.data();
+      }
+      if (running.empty()) continue;
+      int st = 0;
+      const pid_t pid = waitpid(-1, &st, 0);
+      if (pid < 0 || !running.count(pid)) continue;
+      Item& it = items[running[pid]];
+      running.erase(pid);
+      const fs::path dir = fs::path(a->out) / it.name;
+      it.time_s = std::chrono::duration<double>(Clock::now() - it.started).count();
+      it.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      if (it.exit_code == 0) {
+        it.status = "ok";
+        it.figures = key_figures(it, dir);
+        report::write_atomically((dir / "done").string(), [&](std::ostream& o) {
+          o << nlohmann::json{{"kind", it.kind}, {"file", it.file}, {"time_s", it.time_s}}.dump() << "\n";
+        });
+      } else {
+        it.status = "failed";
+        it.error = last_line(dir / "log.txt");
+        if (it.error.empty()) it.error = fmt::format("exit status {}", it.exit_code);
+        it.figures = key_figures(it, dir);
+      }
+      if (tty) std::cerr << fmt::format("\r\033[Kzgear batch: {} {} ({:.0f} s)\n", it.name, it.status, it.time_s);
+    }
+    write_summary(items, a->out);
+    int failed = 0;
+    for (const Item& it : items) {
+      std::cout << fmt::format("{:<24} {:<8} {:<8} {:8.1f} s  {}\n", it.name, it.kind, it.status, it.time_s, it.error);
+      failed += it.status == "failed";
+    }
+    std::cout << "wrote " << a->out << "/summary.csv, summary.json\n";
+    if (failed) throw std::runtime_error(fmt::format("{} of {} items failed (see {}/summary.csv)", failed, items.size(), a->out));
+  });
+}
+
+}  // namespace zg::cli

@@ -1,0 +1,227 @@
+#include "evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/core.h>
+
+#include "candidate.hpp"
+#include "study/sliding_study.hpp"
+
+namespace zg::opt {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double ring(double ri, double ro, double h) { return kPi * (ro * ro - ri * ri) * h; }
+
+// Running clearances (mechanical gaps: the tube counts as solid).
+double inner_clearance(const gear::GearDesign& d) {
+  return d.tooth_r_inner - (d.tube_outer_side ? 0 : d.tube_thickness) - d.fast.r_outer;
+}
+double outer_clearance(const gear::GearDesign& d) {
+  return d.stator.r_inner - d.tooth_r_outer - (d.tube_outer_side ? d.tube_thickness : 0);
+}
+double device_length(const gear::GearDesign& d) {
+  return std::max({d.housing_length, d.tube_length, d.shaft_length, d.stator_stack_length(), d.teeth_stack_length(),
+                   d.fast_stack_length()});
+}
+
+// The fast stage's gearing stiffness at the working amplitude X: the describing stiffness of the
+// fundamental harmonic alone of the fast curve (amplitude R over the period lambda), which for
+// F = -R sin(kappa u) is R kappa 2 J1(kappa X) / (kappa X). Cogging (the other harmonics) is
+// what makes the real curve's effective stiffness differ from it.
+double gearing_stiffness(const gear::ForceCurve& c, double lambda, double X) {
+  const int n = static_cast<int>(c.force.size());
+  if (n < 4) return 0;
+  double a = 0, b = 0;
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    a += 2 * c.force[i] * std::cos(th) / n, b += 2 * c.force[i] * std::sin(th) / n;
+  }
+  const double R = std::hypot(a, b), kappa = 2 * kPi / lambda, u = kappa * X;
+  return u > 1e-9 ? R * kappa * 2 * std::cyl_bessel_j(1.0, u) / u : R * kappa;
+}
+
+Constraint range(const std::string& name, const std::string& unit, double to_unit, double v, double lo, double hi, double scale) {
+  Constraint c;
+  c.name = name, c.unit = unit, c.to_unit = to_unit, c.value = v, c.lo = lo, c.hi = hi, c.scale = scale;
+  return c;
+}
+
+}  // namespace
+
+double Constraint::violation() const {
+  if (!known) return 1;
+  return std::max({0.0, (lo - value) / scale, (value - hi) / scale});
+}
+double Constraint::slack() const {
+  if (!known) return -1;
+  return std::min((value - lo) / scale, (hi - value) / scale);
+}
+
+double magnet_volume(const gear::GearDesign& d) {
+  double v = 0;
+  for (const gear::MagnetStack* s : {&d.stator, &d.fast}) {
+    const double c = s->has_concentrator ? s->concentrator_length : 0;
+    v += ring(s->r_inner, s->r_outer, d.periods * s->poles * (d.L / s->poles - c));
+  }
+  return v;
+}
+
+int constraint_count(const SizingSpec& s) {
+  return 2 + !!s.ratio + !!s.f_n + !!s.stall_min + !!s.m_a + !!s.m_eff + !!s.od_max + !!s.length_max + !!s.stroke_min +
+         !!s.demag_min_margin + !!s.cogging_tol;
+}
+
+bool needs_fast_stage(const SizingSpec& s) { return s.f_n || s.cogging_tol || s.demag_min_margin; }
+
+double stall_force_only(const gear::GearDesign& d, int steps) {
+  const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
+  const double per_device = d.periods * d.L / (cell.boundary.z1 - cell.boundary.z0);
+  const int i_in = cell.body_index("input");
+  study::StudyOptions so;
+  so.force_check = false;
+  study::SlidingStudy in(cell, so, "input");
+  in.setup();
+  const double ls = d.tooth_pitch(), h = ls / steps;
+  auto absf = [&](double s) { return per_device * std::abs(in.solve_at(s)[i_in]); };
+  double best = -1, at = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double f = absf(k * h);
+    if (f > best) best = f, at = k * h;
+  }
+  // Golden section on [at - h, at + h] (unimodal there on a smooth sinusoid-like curve).
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double a = at - h, b = at + h, c = b - g * (b - a), e = a + g * (b - a), fc = absf(c), fe = absf(e);
+  for (int k = 0; k < 8; ++k) {
+    if (fc > fe)
+      b = e, e = c, fe = fc, c = b - g * (b - a), fc = absf(c);
+    else
+      a = c, c = e, fc = fe, e = a + g * (b - a), fe = absf(e);
+  }
+  return std::max({best, fc, fe});
+}
+
+Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
+                              const std::function<void(const std::string&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation e;
+  e.combo = combo, e.x = x, e.values = parameter_values(s, x);
+  const CountCombination& cc = s.combinations[combo];
+  const bool fast = needs_fast_stage(s) || mode == EvalMode::Confirm;
+  const double hot_tol = 0.5;  // C: a sweep point this close to T_hot counts as T_hot
+  try {
+    e.document = candidate_document(s, cc, e.values);
+    e.design = parse_candidate(s, e.document);
+    gear::GearDesign d = e.design;
+    d.mesh_quality = mode == EvalMode::Search ? s.search.mesh
+                     : s.search.confirm_mesh.empty() ? e.design.mesh_quality : s.search.confirm_mesh;
+    if (fast) {
+      gear::AnalysisOptions o;
+      o.input_amplitude = s.search.input_amplitude;
+      // Search: the spec's lean steps (0: analyze_gear's own choice); confirmation: its defaults,
+      // plus the full device's stall force when the spec asks for the device scope.
+      if (mode == EvalMode::Search) o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step;
+      else o.device = s.search.confirm_scope == "device";
+      // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
+      // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.
+      o.temperature_sweep = s.T_hot_C > d.temperature_C + hot_tol;
+      o.temperature_points = mode == EvalMode::Search ? 2 : 3;
+      d.T_lo_C = d.temperature_C, d.T_hi_C = std::max(s.T_hot_C, d.temperature_C + 1);
+      e.figures = gear::analyze_gear(d, o, progress);
+      const gear::GearFigures& g = e.figures;
+      e.stall_ref = g.stall_force;
+      e.stall_hot = g.stall_force;
+      if (o.temperature_sweep) {
+        if (g.temperatures_C.empty() || std::abs(g.temperatures_C.back() - s.T_hot_C) > hot_tol)
+          throw std::runtime_error(fmt::format("the analysis gave no stall force at {:.1f} C", s.T_hot_C));
+        e.stall_hot = g.stall_vs_T.back();
+      }
+      // The device's stall force is solved at temperature_C only: carry it to T_hot with the
+      // cell's own ratio F_cell(T_hot) / F_cell(temperature_C) (end effects barely depend on Br).
+      if (g.device_done && g.stall_force > 0) {
+        e.stall_hot = g.device_stall_force * (e.stall_hot / g.stall_force);
+        e.stall_ref = g.device_stall_force;
+        e.notes.push_back(fmt::format("stall force from the full device ({:.0f} N at {:.0f} C; cell {:.0f} N), carried to "
+                                      "{:.0f} C by the cell's temperature ratio",
+                                      g.device_stall_force, d.temperature_C, g.stall_force, s.T_hot_C));
+      }
+      e.k_a = s.f_n_effective ? g.k_a_effective : g.k_a;
+      e.f_n = s.f_n_effective ? g.natural_frequency_effective : g.natural_frequency;
+    } else {
+      // Only the stall force matters: evaluate it at T_hot directly (Br(T) in the magnets).
+      gear::GearDesign dh = d;
+      dh.temperature_C = s.T_hot_C;
+      if (progress) progress("stall force");
+      e.stall_hot = stall_force_only(dh, s.search.input_steps > 0 ? s.search.input_steps : 16);
+      e.figures.masses = gear::gear_masses(d);
+    }
+    e.ok = true;
+  } catch (const std::exception& ex) {
+    e.ok = false;
+    e.reason = ex.what();
+  }
+  const gear::GearDesign& d = e.design;
+  const gear::GearFigures& g = e.figures;
+  if (e.ok) {
+    e.m_a = g.masses.fast, e.m_total = g.masses.total, e.magnet_volume = magnet_volume(d);
+    e.od = 2 * d.envelope_radius(), e.length = device_length(d);
+  }
+  // The constraints, in a fixed order (NLopt needs a constant count).
+  auto& C = e.constraints;
+  const double n = cc.ratio();
+  if (s.ratio) C.push_back(range("gear ratio (kinematic)", "-", 1, n, *s.ratio - *s.ratio_tol, *s.ratio + *s.ratio_tol, *s.ratio));
+  if (s.f_n)
+    C.push_back(range(s.f_n_effective ? "natural frequency (effective k_a)" : "natural frequency (local k_a)", "Hz", 1, e.f_n,
+                      *s.f_n - *s.f_n_tol, *s.f_n + *s.f_n_tol, *s.f_n));
+  if (s.stall_min)
+    C.push_back(range(fmt::format("stall force at {:.0f} C", s.T_hot_C), "N", 1, e.stall_hot, *s.stall_min, kInf, *s.stall_min));
+  if (s.m_a) C.push_back(range("fast-stage mass m_a", "kg", 1, e.m_a, *s.m_a - *s.m_a_tol, *s.m_a + *s.m_a_tol, *s.m_a));
+  if (s.m_eff)
+    C.push_back(range("effective mass n^2 m_a", "kg", 1, n * n * e.m_a, *s.m_eff - *s.m_eff_tol, *s.m_eff + *s.m_eff_tol, *s.m_eff));
+  if (s.od_max) C.push_back(range("outer diameter", "mm", 1e3, e.od, -kInf, *s.od_max, *s.od_max));
+  if (s.length_max) C.push_back(range("length", "mm", 1e3, e.length, -kInf, *s.length_max, *s.length_max));
+  if (s.stroke_min) C.push_back(range("input stroke (each way)", "mm", 1e3, d.stroke, *s.stroke_min, kInf, *s.stroke_min));
+  C.push_back(range("inner running clearance", "mm", 1e3, inner_clearance(d), s.min_clearance, kInf, s.min_clearance));
+  C.push_back(range("outer running clearance", "mm", 1e3, outer_clearance(d), s.min_clearance, kInf, s.min_clearance));
+  if (s.demag_min_margin) {
+    const bool computed = e.ok && std::isfinite(g.demag_min_margin);
+    C.push_back(range(computed ? "demagnetisation margin" : "demagnetisation margin (not computed by analyze_gear: skipped)",
+                      "kA/m", 1e-3, computed ? g.demag_min_margin : 0, computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
+    if (e.ok && !computed) e.notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
+    if (computed && !g.demag_worst.empty()) e.notes.push_back("demagnetisation, worst point: " + g.demag_worst);
+  }
+  if (s.cogging_tol) {
+    const double lf = e.ok ? 2 * d.L / d.fast.poles : 1;
+    const double kg = e.ok ? gearing_stiffness(g.fast_curve, lf, g.working_amplitude) : 0;
+    const double dev = kg > 0 ? g.k_a_effective / kg - 1 : 1e3;
+    C.push_back(range("fast cogging: k_a,eff / gearing k_a - 1", "-", 1, dev, -*s.cogging_tol, *s.cogging_tol, 1));
+  }
+  for (Constraint& c : C) {
+    c.known = e.ok;
+    e.max_violation = std::max(e.max_violation, c.violation());
+  }
+  e.feasible = e.ok && e.max_violation == 0;
+  // Objective, normalised by the base design's value (or a nominal force) so that NLopt's
+  // tolerances mean the same for every objective.
+  const gear::GearMasses mb = gear::gear_masses(s.base_design);
+  switch (s.objective) {
+    case Objective::MinTotalMass:
+      e.objective_unit = "kg", e.objective_value = e.m_total, e.objective = e.m_total / mb.total;
+      break;
+    case Objective::MaxStallForce:
+      e.objective_unit = "N", e.objective_value = e.stall_hot, e.objective = -e.stall_hot / s.stall_min.value_or(1000.0);
+      break;
+    case Objective::MinMagnetVolume:
+      e.objective_unit = "cm3", e.objective_value = e.magnet_volume * 1e6,
+      e.objective = e.magnet_volume / magnet_volume(s.base_design);
+      break;
+  }
+  if (!e.ok) e.objective = 10;  // worse than any real design: NLopt moves away from it
+  e.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+}  // namespace zg::opt

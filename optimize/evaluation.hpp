@@ -1,0 +1,69 @@
+// One evaluation of a candidate: parse it, analyse it (analyze_gear on the periodic cell with
+// lean options, or the full analysis for the confirmation), and measure it against the spec's
+// constraints. A failed evaluation (invalid geometry, mesh or Newton failure) is an infeasible
+// point with its reason, never an exception.
+#pragma once
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "gear/gear_analysis.hpp"
+#include "sizing_spec.hpp"
+
+namespace zg::opt {
+
+// A constraint lo <= value <= hi (either side may be infinite). Its violation is normalised by
+// `scale` so that the constraints are comparable (NLopt gets (lo - v)/scale and (v - hi)/scale).
+struct Constraint {
+  std::string name, unit;  // unit of value/lo/hi as reported (the report converts from SI)
+  double value = 0, lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double scale = 1;
+  double to_unit = 1;      // SI -> reported unit factor
+  bool known = true;       // false: could not be computed (failed evaluation)
+  double violation() const;  // >= 0, normalised
+  double slack() const;      // distance to the nearest bound, normalised (negative when violated)
+};
+
+struct Evaluation {
+  int combo = 0;
+  std::vector<double> x, values;  // normalised and in the keys' units
+  bool ok = false;                // the design parsed and the analysis ran
+  std::string reason;             // why not
+  double objective = 0;           // normalised, minimised
+  double objective_value = 0;     // in objective_unit
+  std::string objective_unit;
+  std::vector<Constraint> constraints;
+  bool feasible = false;
+  double max_violation = 0;
+  double time_s = 0;
+  // Figures (SI) for the history and the report.
+  double stall_hot = 0, stall_ref = 0, f_n = 0, k_a = 0, m_a = 0, m_total = 0, magnet_volume = 0;
+  double od = 0, length = 0;
+  gear::GearFigures figures;
+  gear::GearDesign design;
+  YAML::Node document;
+  std::vector<std::string> notes;
+};
+
+enum class EvalMode { Search, Confirm };
+
+// The figures the constraints need decide whether the fast stage is analysed at all: a spec
+// on the stall force and geometry only is evaluated from the input curve alone.
+bool needs_fast_stage(const SizingSpec& s);
+
+Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
+                              const std::function<void(const std::string&)>& progress = {});
+
+// Number of constraints evaluate_candidate reports for this spec (fixed for a run).
+int constraint_count(const SizingSpec& s);
+
+// Magnet volume of the device's stator and fast stacks (m^3).
+double magnet_volume(const gear::GearDesign& d);
+
+// Stall force from the input curve alone (fast stage locked at its nominal position): the
+// largest |F| over `steps` positions of one tooth pitch, refined by golden section on solves.
+// This is the first step of analyze_gear, run alone when no fast-stage figure is needed.
+double stall_force_only(const gear::GearDesign& d, int steps);
+
+}  // namespace zg::opt

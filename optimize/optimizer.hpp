@@ -1,0 +1,38 @@
+// The sizing run: for every admissible count combination, a derivative-free constrained NLopt
+// search (COBYLA, or AUGLAG around BOBYQA) over the normalised free parameters from several
+// seeded Latin-hypercube starts (the base design's own point first), with a cache of evaluated
+// points, a global budget of evaluations and wall time, the best feasible design kept, and the
+// winner confirmed by a full analysis.
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluation.hpp"
+
+namespace zg::opt {
+
+struct SizingRun {
+  std::vector<Evaluation> history;   // every distinct evaluation, in order
+  std::vector<double> history_time;  // s since the start, at the end of each evaluation
+  std::optional<size_t> best;        // index of the best feasible evaluation
+  size_t least_violating = 0;        // index of the evaluation with the smallest max violation
+  std::optional<Evaluation> confirmed;
+  int cache_hits = 0, nlopt_calls = 0, starts_run = 0;
+  double time_s = 0, time_to_feasible_s = -1, time_to_best_s = -1;
+  std::string stop_reason;
+  std::vector<std::string> notes;
+};
+
+// Reproducible space-filling starts in [0, 1]^dim: one point per stratum in every dimension,
+// strata permuted by a fixed-seed generator (std::mt19937_64 is specified bit for bit).
+std::vector<std::vector<double>> latin_hypercube(int points, int dim, unsigned seed);
+
+using Progress = std::function<void(const std::string&)>;
+// `after_evaluation` (optional) sees the run after every new evaluation (e.g. to keep a
+// history file current, so that an interrupted run leaves its evaluations behind).
+SizingRun run_sizing(const SizingSpec& spec, const Progress& progress = {},
+                     const std::function<void(const SizingRun&)>& after_evaluation = {});
+
+}  // namespace zg::opt

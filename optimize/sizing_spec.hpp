@@ -1,0 +1,86 @@
+// A sizing spec (`model: gear_spec`, issue 5): a base gear design, the free parameters (YAML key
+// paths of the base design with bounds), the admissible count combinations, the targets and
+// constraints, the objective and the search settings. Units as in the YAML keys at the edge,
+// SI inside (metres, newtons, kilograms, hertz).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "gear/gear_design.hpp"
+
+namespace zg::opt {
+
+// One free parameter: the value at `key` (a dotted path into the base design, in that key's own
+// units) moves within [lo, hi]; every key in `also` moves by the same amount (e.g. the housing
+// follows the stator's outer radius). `pitch_fraction` parameters set input.tooth.length_mm as a
+// fraction of the tooth pitch, so they stay valid when the common length or the counts change.
+struct FreeParameter {
+  std::string key;
+  double lo = 0, hi = 0;
+  bool integer = false;
+  bool pitch_fraction = false;
+  std::vector<std::string> also;
+};
+
+struct CountCombination {
+  int teeth = 0, stator_poles = 0, fast_poles = 0;
+  int periods = 0;  // common lengths in the device (0: the base design's)
+  double ratio() const { return gear::kinematic_ratio(teeth, stator_poles); }
+};
+
+enum class Objective { MinTotalMass, MaxStallForce, MinMagnetVolume };
+const char* objective_name(Objective o);
+
+struct SearchSettings {
+  std::string algorithm = "cobyla";  // cobyla | auglag_bobyqa
+  int starts = 3;                    // multi-start points per count combination
+  unsigned seed = 1;
+  int max_evaluations = 60;          // over the whole run (all combinations)
+  double max_time_s = 600;
+  double xtol_rel = 1e-3, ftol_rel = 1e-4;  // NLopt tolerances on the normalised parameters
+  double initial_step = 0.25;        // fraction of each parameter's range
+  std::string mesh = "draft";        // evaluation mesh preset
+  int input_steps = 16;              // 0: analyze_gear's choice from the counts
+  double fast_step = 1.0e-3;         // m; 0: analyze_gear's choice
+  double input_amplitude = 1e-3;     // m (working amplitude = n times this at the fast stage)
+  bool confirm = true;               // a full analysis of the winner
+  std::string confirm_mesh;          // empty: the base design's own preset
+  std::string confirm_scope = "device";
+};
+
+struct SizingSpec {
+  std::string file;                  // the spec file (for messages)
+  std::string base_file;             // absolute path of the base design
+  YAML::Node base;                   // the base design's document, file paths made absolute
+  gear::GearDesign base_design;      // parsed, for reference values
+  std::vector<FreeParameter> parameters;
+  std::vector<CountCombination> combinations;
+  std::string combinations_note;     // how they were found (or why there are none)
+
+  // Targets and constraints (nullopt: not imposed).
+  std::optional<double> ratio, ratio_tol;                     // kinematic n, from the counts
+  std::optional<double> f_n, f_n_tol;                         // Hz
+  bool f_n_effective = true;                                  // effective (describing) k_a, else local
+  std::optional<double> stall_min;                            // N, at T_hot
+  double T_hot_C = 0;                                         // hottest temperature honoured
+  std::optional<double> m_a, m_a_tol;                         // kg (fast-stage mass)
+  std::optional<double> m_eff, m_eff_tol;                     // kg (n^2 m_a)
+  std::optional<double> od_max, length_max;                   // m
+  std::optional<double> stroke_min;                           // m, input stroke each way
+  double min_clearance = 1e-3;                                // m, running clearance of each gap
+  std::optional<double> demag_min_margin;                     // A/m
+  std::optional<double> cogging_tol;                          // |k_eff / k_gearing - 1|
+  Objective objective = Objective::MinTotalMass;
+  SearchSettings search;
+};
+
+// Reads and checks a spec; every problem is a zg::InputError naming the file and the key.
+SizingSpec load_sizing_spec(const std::string& path);
+
+// True when the YAML file's `model:` is gear_spec (used by batch to dispatch).
+bool is_sizing_spec(const YAML::Node& root);
+
+}  // namespace zg::opt

@@ -1,0 +1,134 @@
+// Issue 5, tests 3 and 4 through the command line: infeasible specs end with a report of the
+// unmet constraints (no crash, no best.yaml); a bad spec is refused naming file and key with no
+// output; a batch with a broken file finishes the others, and a re-run after an interrupted item
+// (its done marker deleted) redoes that item only.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+#include "gear/gear_design.hpp"
+
+namespace fs = std::filesystem;
+using zg::testing::run_zgear;
+using zg::testing::slurp;
+
+namespace {
+const std::string kBase = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+// A quick spec: stall-only evaluations on the draft mesh, 8 input positions, `evals` analyses.
+std::string quick_spec(const std::string& targets, int evals, const std::string& params = "input.tooth.pitch_fraction: [0.4, 0.8]") {
+  return "model: gear_spec\nbase: " + kBase + "\nparameters:\n  " + params + "\ntargets: {" + targets +
+         "}\nobjective: max_stall_force\nsearch: {starts: 1, max_evaluations: " + std::to_string(evals) +
+         ", input_steps: 8, mesh: draft, confirm: false}\n";
+}
+}  // namespace
+
+TEST(OptimizeCli, RatioNoCountCombinationGivesIsReported) {
+  const fs::path d = fresh("zgear_opt_ratio");
+  write(d / "spec.yaml", quick_spec("ratio: {value: 13, tolerance: 0.1}", 4) + "counts: {teeth: [3, 6], stator_poles: [4, 10]}\n");
+  EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log.txt"), 1);
+  const auto j = read_json(d / "out" / "report.json");
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_EQ(j["evaluations"], 0);
+  EXPECT_TRUE(j["count_combinations"].empty());
+  EXPECT_NE(slurp(d / "out" / "report.md").find("unmet constraint **gear ratio**"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "out" / "best.yaml"));
+}
+
+TEST(OptimizeCli, EnvelopeTooSmallForStallForceIsReported) {
+  const fs::path d = fresh("zgear_opt_envelope");
+  // 20 kN from a 54 mm gear that gives ~2.8 kN; the stator may grow only if the OD grows.
+  write(d / "spec.yaml",
+        quick_spec("stall_force_N: {min: 20000}, envelope: {outer_diameter_mm: 54}, min_clearance_mm: 0.5", 4,
+                   "stator.r_outer_mm: {bounds: [23, 27], also: [stator.housing.r_outer_mm]}"));
+  EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log.txt"), 1);
+  const auto j = read_json(d / "out" / "report.json");
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_FALSE(fs::exists(d / "out" / "best.yaml"));
+  ASSERT_TRUE(j.contains("least_violating"));
+  bool stall_unmet = false;
+  for (const auto& c : j["least_violating"]["constraints"])
+    if (c["name"].get<std::string>().rfind("stall force", 0) == 0) stall_unmet = !c["met"].get<bool>();
+  EXPECT_TRUE(stall_unmet);
+  EXPECT_NE(slurp(d / "out" / "report.md").find("Unmet: stall force"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "out" / "history.csv"));
+  EXPECT_NE(slurp(d / "out" / "history.csv").find("stall_force_hot_N"), std::string::npos);
+}
+
+TEST(OptimizeCli, BadSpecNamesFileAndKeyWritesNothing) {
+  const fs::path d = fresh("zgear_opt_bad");
+  write(d / "spec.yaml", quick_spec("", 2, "stator.no_such_mm: [1, 2]"));
+  EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log.txt"), 2);
+  const std::string log = slurp(d / "log.txt");
+  EXPECT_NE(log.find("spec.yaml: key 'parameters.stator.no_such_mm'"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {
+  const fs::path d = fresh("zgear_batch");
+  write(d / "quick-a.yaml", quick_spec("min_clearance_mm: 0.5", 2));
+  write(d / "quick-b.yaml", quick_spec("min_clearance_mm: 0.5", 2, "input.tooth.pitch_fraction: [0.5, 0.7]"));
+  write(d / "broken.yaml", "model: tubular_gear\nstator: [unclosed\n");
+  const std::string files = (d / "quick-a.yaml").string() + " " + (d / "broken.yaml").string() + " " + kBase + " " +
+                            (d / "quick-b.yaml").string();
+  const std::string cmd = "batch " + files + " --jobs 2 --mesh draft --no-temperature --out " + (d / "out").string();
+  EXPECT_EQ(run_zgear(cmd, d / "log1.txt"), 1);  // one item failed
+  auto rows = read_json(d / "out" / "summary.json")["items"];
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0]["status"], "ok");
+  EXPECT_EQ(rows[0]["kind"], "optimize");
+  EXPECT_EQ(rows[1]["status"], "failed");
+  EXPECT_NE(rows[1]["error"].get<std::string>().find("YAML syntax error"), std::string::npos) << rows[1]["error"];
+  EXPECT_EQ(rows[2]["status"], "ok");
+  EXPECT_EQ(rows[2]["kind"], "analyze");
+  EXPECT_GT(rows[2]["figures"]["stall_force_N"].get<double>(), 1000);
+  EXPECT_EQ(rows[3]["status"], "ok");
+  EXPECT_TRUE(fs::exists(d / "out" / "summary.csv"));
+  EXPECT_TRUE(fs::exists(d / "out" / "gear-n4-compact" / "report.json"));
+  // An interrupted item: no done marker (as if the batch had been killed while it ran).
+  fs::remove(d / "out" / "quick-b" / "done");
+  const auto analysed_at = fs::last_write_time(d / "out" / "gear-n4-compact" / "report.json");
+  EXPECT_EQ(run_zgear(cmd, d / "log2.txt"), 1);
+  rows = read_json(d / "out" / "summary.json")["items"];
+  EXPECT_EQ(rows[0]["status"], "skipped");
+  EXPECT_EQ(rows[1]["status"], "failed");
+  EXPECT_EQ(rows[2]["status"], "skipped");
+  EXPECT_EQ(rows[3]["status"], "ok");  // redone
+  EXPECT_TRUE(fs::exists(d / "out" / "quick-b" / "done"));
+  EXPECT_EQ(fs::last_write_time(d / "out" / "gear-n4-compact" / "report.json"), analysed_at);  // not redone
+}
+
+TEST(OptimizeCli, BestYamlIsAnalyseReadyWithRelativeFiles) {
+  // A base design next to its own B-H table (a relative file: key); best.yaml goes elsewhere
+  // and must still find the table.
+  const fs::path d = fresh("zgear_opt_relative");
+  fs::create_directories(d / "designs");
+  fs::copy_file(std::string(ZGEAR_SOURCE_DIR) + "/data/bh/aisi1010.csv", d / "designs" / "steel.csv");
+  std::string base = slurp(kBase);
+  base.replace(base.find("stator:"), 7, "materials:\n  mysteel: {type: bh_table, file: steel.csv, density_kg_per_m3: 7870}\nstator:");
+  base.replace(base.find("tooth: {material: AISI1010"), 26, "tooth: {material: mysteel");
+  write(d / "designs" / "base.yaml", base);
+  std::string spec = quick_spec("min_clearance_mm: 0.5", 1);
+  spec.replace(spec.find(kBase), kBase.size(), "designs/base.yaml");
+  write(d / "spec.yaml", spec);
+  ASSERT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out" / "deep").string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  const zg::gear::GearDesign g = zg::gear::load_gear_design((d / "out" / "deep" / "best.yaml").string());
+  EXPECT_EQ(fs::path(g.tooth.bh_file), fs::absolute(d / "designs" / "steel.csv").lexically_normal());
+  EXPECT_EQ(g.teeth, 4);
+}

@@ -1,0 +1,79 @@
+// Issue 5, test 1: on a problem with a known optimum the optimiser finds it. Maximise the stall
+// force of the compact n = 4 gear (draft mesh) over one dimension, the tooth length as a
+// fraction of the tooth pitch: no modulation at either end (no tooth, or teeth merging into a
+// tube), so a clear interior maximum. The reference is a scan done here, on the design struct
+// directly (not through the spec's YAML key paths), with a parabola through the best three
+// points. Also: the Latin-hypercube starts are reproducible and space-filling.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "evaluation.hpp"
+#include "optimizer.hpp"
+
+namespace fs = std::filesystem;
+using namespace zg;
+
+TEST(OptimizeKnownOptimum, LatinHypercubeIsReproducibleAndStratified) {
+  const auto a = opt::latin_hypercube(7, 3, 42), b = opt::latin_hypercube(7, 3, 42), c = opt::latin_hypercube(7, 3, 43);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  for (int j = 0; j < 3; ++j) {
+    std::vector<int> strata;
+    for (const auto& p : a) strata.push_back(static_cast<int>(p[j] * 7));
+    std::sort(strata.begin(), strata.end());
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(strata[i], i) << "dimension " << j;  // one point per stratum
+  }
+}
+
+TEST(OptimizeKnownOptimum, StallForceOverToothFraction) {
+  const fs::path dir = fs::temp_directory_path() / "zgear_opt_known";
+  fs::create_directories(dir);
+  const std::string base = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  const int steps = 8;  // input positions per tooth pitch in both the scan and the search
+  {
+    std::ofstream s(dir / "spec.yaml");
+    s << "model: gear_spec\nbase: " << base << "\n"
+      << "parameters:\n  input.tooth.pitch_fraction: [0.3, 0.9]\n"
+      << "targets: {min_clearance_mm: 0.5}\n"  // the design runs 0.8 mm clearances
+      << "objective: max_stall_force\n"
+      << "search: {starts: 1, max_evaluations: 12, xtol_rel: 0.005, initial_step: 0.2, input_steps: " << steps
+      << ", mesh: draft, confirm: false}\n";
+  }
+  const opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
+  ASSERT_FALSE(opt::needs_fast_stage(spec));  // stall-only evaluations
+  const opt::SizingRun run = opt::run_sizing(spec);
+  ASSERT_TRUE(run.best.has_value()) << run.stop_reason;
+  const opt::Evaluation& best = run.history[*run.best];
+  const double f_opt = best.values[0], F_opt = best.stall_hot;
+
+  // The scan: fractions 0.50 .. 0.80 in steps of 0.05, same mesh preset and temperature (T_hot).
+  gear::GearDesign d = gear::load_gear_design(base);
+  d.mesh_quality = "draft";
+  d.temperature_C = d.T_hi_C;
+  std::vector<double> fr, F;
+  for (double f = 0.5; f < 0.801; f += 0.05) {
+    d.tooth_length = f * d.tooth_pitch();
+    fr.push_back(f), F.push_back(opt::stall_force_only(d, steps));
+  }
+  const size_t k = std::max_element(F.begin(), F.end()) - F.begin();
+  ASSERT_GT(k, 0u);
+  ASSERT_LT(k, F.size() - 1);  // interior maximum
+  // Parabola through the best grid point and its neighbours (uniform spacing h).
+  const double h = 0.05, fm = F[k - 1], f0 = F[k], fp = F[k + 1];
+  const double curv = fm - 2 * f0 + fp;
+  const double f_peak = fr[k] + 0.5 * h * (fm - fp) / curv, F_peak = f0 - (fp - fm) * (fp - fm) / (8 * curv);
+  std::cout << "scan peak " << f_peak << " (" << F_peak << " N); optimiser " << f_opt << " (" << F_opt << " N) after "
+            << run.history.size() << " evaluations\n";
+  // Tolerances: the optimiser's force is at least the best scanned force (less 0.1 %: mesh
+  // noise between nearby designs) and at most 0.3 % above the parabola's peak (the parabola
+  // over +-0.05 misjudges the flat top by about that). Its location within 0.03 of the
+  // parabola's: the top is flat, F changes by < 1 % over +-0.03.
+  EXPECT_GE(F_opt, F[k] * (1 - 1e-3));
+  EXPECT_LE(F_opt, F_peak * (1 + 3e-3));
+  EXPECT_NEAR(f_opt, f_peak, 0.03);
+  fs::remove_all(dir);
+}
