@@ -3,7 +3,7 @@
 # Base: the reconstruction designs/ztva-prototype.yaml (n = 7: 7 teeth, 12 stator poles, 2 fast
 # poles per common length). Lengths in mm as in the gear file's keys.
 model: gear_spec
-description: "prototype targets: n = 7, 18 Hz, 4670 N at 15 C (4438 N at 95 C), m_a = 3.3 kg, 82 x 493 mm"
+description: "prototype targets at 15 C: n = 7, 18 Hz, 4670 N, m_a = 3.3 kg, 82 x 493 mm"
 base: ztva-prototype.yaml
 parameters:
   # Tooth length as a fraction of the tooth pitch (the base: 9 mm of 14 mm = 0.643): sets the
@@ -30,20 +30,22 @@ targets:
   # Table 2: 18 +- 1 Hz, with the effective (first-harmonic) k_a at the working amplitude
   # (n x 1 mm of input amplitude), the figure comparable with the measured one (BRIEF §1).
   natural_frequency_Hz: {value: 18, tolerance: 1, stiffness: effective}
-  # 4670 N at 15 C and -2.9 N/C (Table 2) give 4670 - 2.9 x 80 = 4438 N at 95 C, the top of the
-  # paper's use range: the hottest temperature honoured.
-  stall_force_N: {min: 4438, temperature_C: 95}
+  # 4670 N at 15 C (Table 2), the temperature honoured here. The top of the paper's use range
+  # is ztva-prototype-spec-95C.yaml: 4670 - 2.9 x 80 = 4438 N at 95 C, with the magnets' margin
+  # at 95 C; with N48H the model finds that infeasible (the stator magnets' edges pass the knee
+  # at 95 C, and the model's stall slope is -10.6 N/C, not -2.9), and that file reports so.
+  stall_force_N: {min: 4670, temperature_C: 15}
   fast_mass_kg: {value: 3.3, tolerance: 0.2}
   envelope: {outer_diameter_mm: 82, length_mm: 493}
   stroke_mm: {min: 5}
   min_clearance_mm: 1
-  demagnetisation_margin_kA_per_m: {min: 0}
+  demagnetisation_margin_kA_per_m: {min: 0}   # at 15 C here
 objective: min_total_mass
 search:
   algorithm: cobyla
   starts: 1                    # the base design's point; more starts multiply the cost
   seed: 7
-  max_evaluations: 10           # ~2.2 min each on this 2-core machine (analyze_gear, draft)
+  max_evaluations: 8            # ~2-3 min each on this 2-core machine (analyze_gear, draft)
   max_time_s: 3000
   xtol_rel: 0.002
   mesh: draft
