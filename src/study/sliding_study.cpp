@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "solver/body_forces.hpp"
@@ -205,10 +203,6 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   const auto rep = newton->solve(x, forces);
   if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
   record_magnet_margins(sys, x, shift);
-  if (std::getenv("ZGEAR_DEBUG_NEWTON")) {
-    std::fprintf(stderr, "\n[%d it, %d fact, keep %d/%d]", rep.iterations, rep.factorizations, keep, (int)x.size());
-    for (double r : rep.residual_history) std::fprintf(stderr, " %.1e", r);
-  }
   if (x_.size() >= common) x_prev_ = x_.head(common);
   else x_prev_.resize(0);
   shifts_prev_ = shifts_last_;
