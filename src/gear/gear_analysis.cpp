@@ -72,14 +72,20 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
   const double ls = d.tooth_pitch();
   const int n_in = opt.input_steps > 0 ? opt.input_steps
                                        : samples_for(std::lcm(d.teeth, d.stator.poles) / d.teeth, 24);
+  // One period of a stage's curve in n uniform positions (device forces on that stage).
+  auto sample_curve = [&](study::SlidingStudy& st, int body, double period, int n, const char* what) {
+    ForceCurve c;
+    for (int k = 0; k < n; ++k) {
+      const double x = period * k / n;
+      say(fmt::format("{} curve {}/{}", what, k + 1, n));
+      c.shift.push_back(x);
+      c.force.push_back(per_device * st.solve_at(x)[body]);
+    }
+    return c;
+  };
   study::SlidingStudy in(cell, so, "input");
   in.setup();
-  for (int k = 0; k < n_in; ++k) {
-    const double s = ls * k / n_in;
-    say(fmt::format("input curve {}/{}", k + 1, n_in));
-    g.input_curve.shift.push_back(s);
-    g.input_curve.force.push_back(per_device * in.solve_at(s)[i_in]);
-  }
+  g.input_curve = sample_curve(in, i_in, ls, n_in, "input");
   const TrigInterpolant fin(g.input_curve, ls);
   g.gearing_force_input = fin.harmonic_amplitude(1);
   g.cogging_input = fin.ripple_without(1);
@@ -115,12 +121,7 @@ GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
   const int nf = opt.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf / opt.fast_step))) : samples_for(h_fast, 24);
   study::SlidingStudy fs(cell, so, "fast");
   fs.setup();
-  for (int k = 0; k < nf; ++k) {
-    const double x = lf * k / nf;
-    say(fmt::format("fast curve {}/{}", k + 1, nf));
-    g.fast_curve.shift.push_back(x);
-    g.fast_curve.force.push_back(per_device * fs.solve_at(x)[i_fast]);
-  }
+  g.fast_curve = sample_curve(fs, i_fast, lf, nf, "fast");
   const TrigInterpolant ffast(g.fast_curve, lf);
   double x_fast_peak = 0;
   g.fast_stall_force = peak_abs(ffast, x_fast_peak);
