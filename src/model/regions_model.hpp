@@ -46,6 +46,8 @@ struct MeshSettings {
   int order = 2;
   double min_angle_deg = 25;
   double grading = 0;  // growth of the size with distance; 0: 0.3 for order 2, 0.1 for order 1
+  double corner_factor = 0.25;  // size at material corners, relative to the region's
+  double gap_layers = 3.5;      // element layers across a thin gap between regions
 };
 
 struct RegionsModel {

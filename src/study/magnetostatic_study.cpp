@@ -48,6 +48,8 @@ mesh::MeshSpec mesh_spec(const model::RegionsModel& m, const StudyOptions& opt) 
   const int order = opt.order > 0 ? opt.order : m.mesh.order;
   s.grading = m.mesh.grading > 0 ? m.mesh.grading : (order == 1 ? 0.1 : 0.3);
   s.min_angle_deg = m.mesh.min_angle_deg;
+  s.corner_factor = m.mesh.corner_factor;
+  s.gap_layers = m.mesh.gap_layers;
   const auto& b = m.boundary;
   if (b.type == model::Boundary::Type::Periodic || b.type == model::Boundary::Type::AntiPeriodic) {
     s.domain.kind = mesh::Domain::Kind::Box;

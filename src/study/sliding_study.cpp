@@ -16,6 +16,10 @@ struct Interval {
   double lo, hi;
 };
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 bool is_periodic(const model::RegionsModel& m) {
   return m.boundary.type == model::Boundary::Type::Periodic || m.boundary.type == model::Boundary::Type::AntiPeriodic;
 }
@@ -119,6 +123,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     }
   }
   const double shift = body_shifts.count(moving_) ? body_shifts.at(moving_) : 0.0;
+  auto t_stage = std::chrono::steady_clock::now();
   const mesh::SlidingMesh sm = mesh::join_strips(strips_, shifts, -1);
   const int nv = static_cast<int>(sm.vertices.size());
   const double R = model_.boundary.r_max, tol = 1e-9 * R;
@@ -141,7 +146,11 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   int common = 0;
   for (int i = 0; i < first_band_node; ++i) common = std::max(common, space.dof[i] + 1);
   solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_));
+  times_.build += seconds_since(t_stage);
+  t_stage = std::chrono::steady_clock::now();
   const solver::ForceMasks masks(sys, body_of_label_, static_cast<int>(model_.bodies.size()));
+  times_.masks += seconds_since(t_stage);
+  t_stage = std::chrono::steady_clock::now();
   auto it = analysed_.find(sm.topology);
   std::unique_ptr<solver::NewtonSolver> newton;
   // Chord steps throughout: on a reused analysis the previous position's factorisation
@@ -162,6 +171,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   } else {
     newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
   }
+  times_.analyze += seconds_since(t_stage);
   // Warm start: the previous position's values where the unknown still exists.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
   const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
@@ -200,9 +210,15 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     }
   }
   const auto forces = [&](const Eigen::VectorXd& v) { return solver::maxwell_stress_forces(sys, masks, v); };
+  t_stage = std::chrono::steady_clock::now();
   const auto rep = newton->solve(x, forces);
+  const double t_newton = seconds_since(t_stage);
+  times_.assemble += rep.time_assemble, times_.factorize += rep.time_factorize, times_.solve += rep.time_solve;
+  times_.forces += std::max(0.0, t_newton - rep.time_assemble - rep.time_factorize - rep.time_solve);
   if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
+  t_stage = std::chrono::steady_clock::now();
   record_magnet_margins(sys, x, shift);
+  times_.demag += seconds_since(t_stage);
   if (x_.size() >= common) x_prev_ = x_.head(common);
   else x_prev_.resize(0);
   shifts_prev_ = shifts_last_;
@@ -212,9 +228,13 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   unknowns_ = sys.num_dofs();
   iterations_ += rep.iterations;
   last_iterations_ = rep.iterations;
+  last_report_ = rep;
   solves_ += rep.solves;
   positions_++;
-  return solver::maxwell_stress_forces(sys, masks, x);
+  t_stage = std::chrono::steady_clock::now();
+  auto f = solver::maxwell_stress_forces(sys, masks, x);
+  times_.forces += seconds_since(t_stage);
+  return f;
 }
 
 void SlidingStudy::record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x,

@@ -17,6 +17,7 @@
 #include "mesh/sliding_band.hpp"
 #include "model/regions_model.hpp"
 #include "solver/linear_solver.hpp"
+#include "solver/newton_solver.hpp"
 #include "study/magnetostatic_study.hpp"
 
 namespace zg::study {
@@ -43,9 +44,20 @@ class SlidingStudy {
   int analyses() const { return analyses_; }
   int newton_iterations() const { return iterations_; }
   int last_iterations() const { return last_iterations_; }
+  const solver::NewtonReport& last_report() const { return last_report_; }
   int solves() const { return solves_; }
   int positions() const { return positions_; }
   double band_thickness() const { return band_thickness_; }
+  // Wall time per stage of solve_at, summed over positions (s): what a benchmark prints.
+  struct StageTimes {
+    double build = 0;     // band zip, FE space, system pattern
+    double masks = 0;     // force masks
+    double analyze = 0;   // symbolic analyses
+    double assemble = 0, factorize = 0, solve = 0;  // inside Newton
+    double forces = 0, demag = 0;
+    double total() const { return build + masks + analyze + assemble + factorize + solve + forces + demag; }
+  };
+  const StageTimes& times() const { return times_; }
 
   // The worst magnet working point over every position solved so far: the least
   // H . M_hat + Hcj (A/m) over magnets whose material gives Hcj (margin +inf if none),
@@ -75,6 +87,8 @@ class SlidingStudy {
   std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
+  StageTimes times_;
+  solver::NewtonReport last_report_;
   Eigen::VectorXd x_, x_prev_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   int common_dofs_ = 0;

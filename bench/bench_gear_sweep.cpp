@@ -1,0 +1,46 @@
+// Benchmark: a nonlinear gear-cell sweep through the sliding band, stage by stage.
+// The input stage over one tooth pitch at 0.5 mm steps (fast stage locked), then the fast
+// stage over its pole-pair pitch at 3 mm steps (input locked), on the expanded periodic cell
+// of a gear design. Prints unknowns, positions, symbolic analyses, Newton (and chord) steps
+// per position, positions per second, and where the time goes per position: band/space/
+// pattern build, force masks, symbolic analysis, assembly, numeric factorisation, solves,
+// forces, magnet working points.
+// Usage: bench_gear_sweep [design.yaml (prototype)] [mesh preset (the design's)]
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "gear/gear_design.hpp"
+#include "study/sliding_study.hpp"
+
+int main(int argc, char** argv) {
+  using namespace zg;
+  const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/ztva-prototype.yaml";
+  gear::GearDesign d = gear::load_gear_design(file);
+  if (argc > 2) d.mesh_quality = argv[2];
+  const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
+  study::StudyOptions so;
+  so.force_check = false;
+  std::printf("%s, mesh %s\n", file.c_str(), d.mesh_quality.c_str());
+  std::printf("%-6s %6s %8s %6s %8s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step", "unknowns",
+              "pos", "analyses", "Nwt/pos", "pos/s", "build", "masks", "analyz", "assem", "factor", "solve", "forces",
+              "demag");
+  for (const char* stage : {"input", "fast"}) {
+    const bool input = std::string(stage) == "input";
+    const double period = input ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
+    const double step = input ? 0.5e-3 : 3e-3;
+    const int n = static_cast<int>(std::lround(period / step));
+    study::SlidingStudy st(cell, so, stage);
+    const auto t0 = std::chrono::steady_clock::now();
+    st.setup();
+    for (int k = 0; k < n; ++k) st.solve_at(period * k / n);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto& s = st.times();
+    const double ms = 1e3 / n;
+    std::printf("%-6s %6.2f %8d %6d %8d %7.2f %6.2f | ms/pos: %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
+                stage, step * 1e3, st.unknowns(), n, st.analyses(), double(st.newton_iterations()) / n, n / t,
+                s.build * ms, s.masks * ms, s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms,
+                s.forces * ms, s.demag * ms);
+  }
+  return 0;
+}
