@@ -220,6 +220,12 @@ std::vector<BadCase> bad_cases() {
                {}, "regions[0].r[1]", {"twenty"}});
   c.push_back({"TopLevelIsAList", "- model: regions\n- materials: {}\n", {}, "", {"map"}});
   c.push_back({"MeshOrder3", model(M, kRegions, kBoundary, "mesh: {size: 2.0, order: 3}\n"), {}, "mesh.order", {}});
+  // Issue 10: two regions of one name were accepted (forces and messages name regions).
+  c.push_back({"DuplicateRegionName",
+               model(M, "regions:\n" + ringA +
+                            "  - {name: ringA, body: B, material: n48h, magnetization: -z, r: [10, 20], "
+                            "z: [12, 22]}\n"),
+               {}, "regions", {"duplicate region name 'ringA'"}});
   c.push_back({"NonMagnetWithMagnetization",
                model(M, "regions:\n" + ringA +
                             "  - {name: core, body: C, material: iron, magnetization: +z, r: [0, 5], z: [0, 10]}\n"),

@@ -226,6 +226,9 @@ RegionsModel load_regions_model(const std::string& path) {
   const YAML::Node regs = root["regions"];
   if (!regs || !regs.IsSequence() || regs.size() == 0) y.fail("regions", "expected a non-empty list");
   for (size_t i = 0; i < regs.size(); ++i) m.regions.push_back(parse_region(y, m, regs[i], static_cast<int>(i)));
+  for (size_t i = 0; i < m.regions.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (m.regions[i].name == m.regions[j].name) y.fail("regions", "duplicate region name '" + m.regions[i].name + "'");
   for (const auto& r : m.regions)
     if (!r.body.empty() && m.body_index(r.body) < 0) m.bodies.push_back(r.body);
   parse_boundary(y, m, root["boundary"]);
