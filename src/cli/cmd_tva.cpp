@@ -42,8 +42,18 @@ tva::StudyOptions study_options(const TvaArgs& a) {
   return o;
 }
 
+// The reader's words for a zgear model file are about the absorber; a host is a different file.
+tva::HostStructure read_host_file(const std::string& path) {
+  try {
+    return tva::read_host(path);
+  } catch (const InputError& e) {
+    if (e.key() != "model") throw;
+    throw InputError(path, "model", "a zgear model file, not a host file (a host file gives m_kg, k_N_per_m, zeta)");
+  }
+}
+
 void run_tva(const TvaArgs& a) {
-  const tva::HostStructure host = tva::read_host(a.host_file);
+  const tva::HostStructure host = read_host_file(a.host_file);
   tva::ZtvaParameters absorber = tva::read_ztva_parameters(a.absorber_file);
   if (a.zeta) absorber.zeta = *a.zeta;
   if (a.friction) absorber.friction_force = *a.friction;

@@ -58,6 +58,23 @@ void flatten_json(const nlohmann::json& node, const std::string& prefix, Paramet
   }
 }
 
+// Host and Z-TVA files have no `model:` key; zgear's model files do. Given one (most often a gear
+// design where the absorber file is expected), say what it is and what to run, rather than
+// stumble over its first key that a parameter file cannot hold.
+void refuse_model_file(const std::string& model, const std::string& file) {
+  if (model == "tubular_gear")
+    throw InputError(file, "model",
+                     "this is a gear design (model: tubular_gear), not a Z-TVA parameter file; run `zgear export " +
+                         file + " --out ztva.yaml --zeta Z` first and give ztva.yaml to `zgear tva --absorber`");
+  if (model == "gear_spec")
+    throw InputError(file, "model",
+                     "this is a sizing spec (model: gear_spec), not a Z-TVA parameter file; run `zgear optimize " + file +
+                         " --out DIR`, then `zgear export DIR/best.yaml --out ztva.yaml --zeta Z`");
+  throw InputError(file, "model",
+                   "this is a zgear model file (model: " + model +
+                       "), not a parameter file of `zgear tva` (host and Z-TVA files have no model key)");
+}
+
 }  // namespace
 
 std::string extension_of(const std::string& path) {
@@ -88,6 +105,7 @@ ParameterFile ParameterFile::from_yaml_text(const std::string& text, const std::
                                    ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file, "", "expected a mapping of 'key: value' lines");
+  if (root["model"] && root["model"].IsScalar()) refuse_model_file(root["model"].Scalar(), file);
   try {
     flatten_yaml(root, "", out);
   } catch (const YAML::Exception& e) {
@@ -105,6 +123,7 @@ ParameterFile ParameterFile::from_json_text(const std::string& text, const std::
     throw InputError(file, "", std::string("JSON syntax error: ") + e.what());
   }
   if (!root.is_object()) throw InputError(file, "", "expected a JSON object of keys");
+  if (root.contains("model") && root["model"].is_string()) refuse_model_file(root["model"].get<std::string>(), file);
   flatten_json(root, "", out);
   return out;
 }
