@@ -59,6 +59,7 @@ void add_expand_command(CLI::App& app) {
   c->add_option("--out", args->out, "write the regions model to this file instead of printing it");
   c->callback([args] {
     const gear::GearDesign d = gear::load_gear_design(args->gear);
+    for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
     const std::string scope = args->scope.empty() ? d.scope : args->scope;
     const model::RegionsModel m =
         gear::expand_gear(d, gear::parse_scope(scope), args->input_shift_mm * 1e-3, args->fast_shift_mm * 1e-3);

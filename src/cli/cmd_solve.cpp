@@ -38,7 +38,9 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
   c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
   c->callback([args] {
-    model::RegionsModel m = gear::load_regions_or_gear(args->model);
+    std::vector<std::string> warnings;
+    model::RegionsModel m = gear::load_regions_or_gear(args->model, "", &warnings);
+    for (const auto& w : warnings) std::cerr << "zgear: warning: " << args->model << ": " << w << "\n";
     study::StudyOptions opt;
     opt.mesh_size = args->mesh_size_mm * 1e-3;
     opt.refine = args->refine;

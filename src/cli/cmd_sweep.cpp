@@ -42,7 +42,9 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
   c->callback([a] {
-    const model::RegionsModel m = gear::load_regions_or_gear(a->model);
+    std::vector<std::string> warnings;
+    const model::RegionsModel m = gear::load_regions_or_gear(a->model, "", &warnings);
+    for (const auto& w : warnings) std::cerr << "zgear: warning: " << a->model << ": " << w << "\n";
     if (m.body_index(a->body) < 0) throw InputError(a->model, "--move", "no body named '" + a->body + "'");
     if (!std::isfinite(a->from) || !std::isfinite(a->to) || std::abs(a->from) > 1e6 || std::abs(a->to) > 1e6)
       throw InputError(a->model, "--from/--to", "shifts must be finite numbers of mm");

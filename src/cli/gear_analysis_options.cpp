@@ -23,6 +23,7 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
                                     const std::string& command, gear::GearDesign& d) {
   d = gear::load_gear_design(design_path);
+  for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
   if (!a.mesh.empty()) d.mesh_quality = a.mesh;
   gear::AnalysisOptions o;
   o.input_steps = a.input_steps;

@@ -8,9 +8,10 @@ namespace zg {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& key, const std::string& what)
-      : std::runtime_error(compose(file, key, what)), file_(file), key_(key) {}
+      : std::runtime_error(compose(file, key, what)), file_(file), key_(key), detail_(what) {}
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
+  const std::string& detail() const { return detail_; }  // what is wrong, without file and key
 
  private:
   static std::string compose(const std::string& file, const std::string& key,
@@ -19,7 +20,7 @@ class InputError : public std::runtime_error {
     if (!key.empty()) s += ": key '" + key + "'";
     return s + ": " + what;
   }
-  std::string file_, key_;
+  std::string file_, key_, detail_;
 };
 
 }  // namespace zg

@@ -4,11 +4,13 @@
 
 namespace zg::gear {
 
-model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope) {
+model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope,
+                                         std::vector<std::string>* warnings) {
   const model::YamlAccess y(path);
   const YAML::Node root = y.load();
   if (root.IsMap() && root["model"] && root["model"].IsScalar() && root["model"].Scalar() == "tubular_gear") {
     const GearDesign d = load_gear_design(path);
+    if (warnings) warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
     return expand_gear(d, parse_scope(scope.empty() ? d.scope : scope));
   }
   return model::load_regions_model(path);

@@ -2,6 +2,7 @@
 // `model:` is `tubular_gear` is expanded (expand_gear) into its regions model first.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "gear/gear_design.hpp"
 #include "model/regions_model.hpp"
@@ -9,6 +10,8 @@
 namespace zg::gear {
 
 // `scope`: "cell" | "device" | "" (the design's own). Regions models load as they are.
-model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope = "");
+// A gear design's warnings (GearDesign::warnings) go to `warnings` when given.
+model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope = "",
+                                         std::vector<std::string>* warnings = nullptr);
 
 }  // namespace zg::gear

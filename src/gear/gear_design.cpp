@@ -2,7 +2,9 @@
 // the radial and axial consistency checks are the ones that make an expansion always valid.
 #include "gear/gear_design.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -14,11 +16,40 @@ namespace {
 constexpr double kMm = 1e-3;
 constexpr double kMinFeature = 0.01 * kMm;  // the mesher works down to ~1e-3 mm; keep a margin
 constexpr double kMaxLength = 1e5 * kMm;
+constexpr double kMaxStructuralMass = 100;  // kg; more is a unit slip (grams), not a tubular gear's hardware
 
 std::string mm(double metres) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", metres / kMm);
   return b;
+}
+
+const char* const kMetresHint = "every length in the file is below 1 mm: lengths are in mm: were they typed in metres?";
+
+// The lengths of a document (keys ending in _mm, at any depth): how many, and the largest.
+void scan_lengths(const YAML::Node& n, int& count, double& largest) {
+  if (n.IsSequence())
+    for (const auto& e : n) scan_lengths(e, count, largest);
+  if (!n.IsMap()) return;
+  for (const auto& kv : n) {
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    if (kv.second.IsScalar() && k.size() > 3 && k.compare(k.size() - 3, 3, "_mm") == 0) {
+      const char* text = kv.second.Scalar().c_str();
+      char* end = nullptr;
+      const double v = std::strtod(text, &end);
+      if (end != text && std::isfinite(v)) ++count, largest = std::max(largest, std::abs(v));
+    } else {
+      scan_lengths(kv.second, count, largest);
+    }
+  }
+}
+
+// True when the file gives lengths and every one of them is below 1 mm.
+bool lengths_look_like_metres(const YAML::Node& root) {
+  int count = 0;
+  double largest = 0;
+  scan_lengths(root, count, largest);
+  return count > 0 && largest < 1;
 }
 
 std::string fmt_C(double T) {
@@ -35,6 +66,7 @@ class Parser {
   GearDesign parse();
 
  private:
+  GearDesign parse_document(const YAML::Node& root);
   // A length in mm (> 0 and >= 0.01 mm, or >= 0 when `zero_ok`), returned in metres.
   double length(const YAML::Node& n, const std::string& key, bool zero_ok = false) const {
     const double v = y_.number(n, key) * kMm;
@@ -203,6 +235,19 @@ MagnetStack Parser::stack(const YAML::Node& n, const std::string& key, double& p
 GearDesign Parser::parse() {
   if (in_memory_ && !root_.IsMap()) y_.fail("", "expected a YAML map at the top level");
   const YAML::Node root = in_memory_ ? root_ : y_.load();
+  // Lengths typed in metres fail somewhere ("too thin to mesh", a gap of 0 mm): say why.
+  const bool metres = lengths_look_like_metres(root);
+  try {
+    GearDesign d = parse_document(root);
+    if (metres) d.warnings.push_back(kMetresHint);
+    return d;
+  } catch (const InputError& e) {
+    if (!metres) throw;
+    throw InputError(e.file(), e.key(), e.detail() + " (" + kMetresHint + ")");
+  }
+}
+
+GearDesign Parser::parse_document(const YAML::Node& root) {
   y_.allow_keys(root, "", {"model", "description", "temperature_C", "temperature_range_C", "scope", "mesh_quality",
                            "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast"});
   const std::string kind = y_.text(root["model"], "model");
@@ -242,7 +287,10 @@ GearDesign Parser::parse() {
   }
   d.periods = count(root["periods"], "periods", false);
   d.structural_mass = y_.number_or(root, "structural_mass_kg", "structural_mass_kg", 0);
-  if (d.structural_mass < 0 || d.structural_mass > 1e6) y_.fail("structural_mass_kg", "expected 0 .. 1e6 kg");
+  if (d.structural_mass < 0) y_.fail("structural_mass_kg", "must be >= 0 kg");
+  if (d.structural_mass > kMaxStructuralMass)
+    y_.fail("structural_mass_kg", "is " + root["structural_mass_kg"].Scalar() +
+                                      " kg: implausible for a gear's bearings, end caps and fasteners (kg expected: grams?); at most 100 kg");
   if (root["common_length_mm"]) common_length(length(root["common_length_mm"], "common_length_mm"), "common_length_mm", d);
 
   // --- stator and housing

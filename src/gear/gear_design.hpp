@@ -62,6 +62,7 @@ struct GearDesign {
   double L = 0;                          // m, common length of all three stages
   int periods = 1;                       // common lengths in the device
   double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
+  std::vector<std::string> warnings;     // plausibility doubts about a valid design, for the user
 
   MagnetStack stator;
   GearMaterial housing;                  // stator.r_outer .. housing_r_outer
