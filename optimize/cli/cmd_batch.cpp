@@ -21,6 +21,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli/optimize_commands.hpp"
+#include "cli/progress.hpp"
 #include "report/atomic_file.hpp"
 #include "sizing_spec.hpp"
 
@@ -138,7 +139,7 @@ void add_batch_command(CLI::App& app) {
   c->add_option("--mesh", a->mesh, "mesh preset for the analyses: draft | normal | fine")
       ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_flag("--no-temperature", a->no_temperature, "analyses skip the stall force over temperature");
-  c->callback([a] {
+  c->callback([a, c] {
     std::vector<Item> items;
     std::map<std::string, int> names;
     for (const std::string& f : a->files) {
@@ -156,7 +157,7 @@ void add_batch_command(CLI::App& app) {
     if (a->no_temperature) extra.push_back("--no-temperature");
     std::map<pid_t, size_t> running;
     size_t next = 0;
-    const bool tty = isatty(2);
+    Progress progress(*c);
     auto finished = [&] { return next >= items.size() && running.empty(); };
     while (!finished()) {
       while (next < items.size() && static_cast<int>(running.size()) < a->jobs) {
@@ -171,8 +172,12 @@ void add_batch_command(CLI::App& app) {
         report::ensure_directory(dir.string());
         it.started = Clock::now();
         const pid_t pid = launch(it, dir, extra);
-        if (pid < 0) it.status = "failed", it.error = "fork failed";
-        else running[pid] = &it - items.data();
+        if (pid < 0) {
+          it.status = "failed", it.error = "fork failed";
+        } else {
+          running[pid] = &it - items.data();
+          progress(fmt::format("{} started ({} of {})", it.name, next, items.size()));
+        }
       }
       if (running.empty()) continue;
       int st = 0;
@@ -195,7 +200,7 @@ void add_batch_command(CLI::App& app) {
         if (it.error.empty()) it.error = fmt::format("exit status {}", it.exit_code);
         it.figures = key_figures(it, dir);
       }
-      if (tty) std::cerr << fmt::format("\r\033[Kzgear batch: {} {} ({:.0f} s)\n", it.name, it.status, it.time_s);
+      progress.note(fmt::format("{} {} ({:.0f} s)", it.name, it.status, it.time_s));
     }
     write_summary(items, a->out);
     int failed = 0;

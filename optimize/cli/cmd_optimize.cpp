@@ -1,9 +1,8 @@
 // `zgear optimize SPEC.yaml --out DIR`: size a gear design to the spec's targets.
-#include <unistd.h>
-
 #include <iostream>
 
 #include "cli/optimize_commands.hpp"
+#include "cli/progress.hpp"
 #include "optimizer.hpp"
 #include "report/atomic_file.hpp"
 #include "sizing_report.hpp"
@@ -25,18 +24,18 @@ void add_optimize_command(CLI::App& app) {
       "report.json, report.md, history.csv, history.png. Exit 1 when no design is feasible.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
-  c->callback([a] {
+  c->callback([a, c] {
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
-    const bool tty = isatty(2);
+    Progress progress(*c);
     // history.csv is kept current during the run: an interrupted run leaves its evaluations.
     bool dir_made = false;
     const opt::SizingRun run = opt::run_sizing(
-        spec, [&](const std::string& s) { if (tty) std::cerr << "\r\033[Kzgear optimize: " << s << std::flush; },
+        spec, [&](const std::string& s) { progress(s); },
         [&](const opt::SizingRun& r) {
           if (!dir_made) report::ensure_directory(a->out), dir_made = true;
           opt::write_history_csv(spec, r, a->out + "/history.csv");
         });
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    progress.finish();
     opt::write_sizing_outputs(spec, run, a->out);
     std::cout << opt::sizing_report_markdown(spec, run);
     std::cout << "wrote " << a->out << "/report.json, report.md, history.csv, history.png" << (run.best ? ", best.yaml" : "")

@@ -1,12 +1,11 @@
 // `zgear solve MODEL.yaml --out DIR`: one magnetostatic solve of a regions model.
-#include <unistd.h>
-
 #include <cmath>
 #include <iostream>
 
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "gear/any_model.hpp"
 #include "model/regions_model.hpp"
 #include "report/solve_report.hpp"
@@ -37,7 +36,7 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--order", args->order, "element order 1 or 2 (default: the model's, 2)")->check(CLI::Range(1, 2));
   c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
   c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
-  c->callback([args] {
+  c->callback([args, c] {
     std::vector<std::string> warnings;
     model::RegionsModel m = gear::load_regions_or_gear(args->model, "", &warnings);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << args->model << ": " << w << "\n";
@@ -48,10 +47,7 @@ void add_solve_command(CLI::App& app) {
     opt.force_check = !args->no_check;
     opt.newton.linear_solver = solver::parse_solver_choice(args->solver);
     study::MagnetostaticStudy s(std::move(m), opt);
-    const bool tty = isatty(2);  // a progress line only for a person watching
-    auto progress = [tty](const std::string& what) {
-      if (tty) std::cerr << "\r\033[K" << "zgear solve: " << what << std::flush;
-    };
+    Progress progress(*c);
     progress("meshing...");
     s.setup();
     progress(fmt::format("{} unknowns (order {}), solving...", s.result().unknowns, s.result().order));
@@ -60,7 +56,7 @@ void add_solve_command(CLI::App& app) {
     s.compute_forces();
     report::write_solve_outputs(s, args->out);
     const auto& r = s.result();
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    progress.finish();
     std::cout << fmt::format("{} unknowns, order {}, {} Newton iterations, residual {:.2e}, {:.3f} s\n",
                              r.unknowns, r.order, r.newton.iterations, r.newton.residual, r.t_total);
     for (const auto& b : r.bodies)

@@ -1,6 +1,4 @@
 // `zgear sweep MODEL.yaml --move BODY --from A --to B --steps N --out DIR`: force-shift curves.
-#include <unistd.h>
-
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -9,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "gear/any_model.hpp"
 #include "common/input_error.hpp"
 #include "model/regions_model.hpp"
@@ -41,7 +40,7 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
-  c->callback([a] {
+  c->callback([a, c] {
     std::vector<std::string> warnings;
     const model::RegionsModel m = gear::load_regions_or_gear(a->model, "", &warnings);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << a->model << ": " << w << "\n";
@@ -52,11 +51,10 @@ void add_sweep_command(CLI::App& app) {
     opt.mesh_size = a->mesh_size_mm * 1e-3;
     opt.order = a->order;
     opt.force_check = false;
-    const bool tty = isatty(2);
-    const auto res = study::sweep(m, opt, a->body, a->from * 1e-3, a->to * 1e-3, a->steps, [&](int k, int n) {
-      if (tty) std::cerr << fmt::format("\r\033[Kzgear sweep: position {}/{}", k, n) << std::flush;
-    });
-    if (tty) std::cerr << "\r\033[K" << std::flush;
+    Progress progress(*c);
+    const auto res = study::sweep(m, opt, a->body, a->from * 1e-3, a->to * 1e-3, a->steps,
+                                  [&](int k, int n) { progress(fmt::format("position {}/{}", k, n)); });
+    progress.finish();
     report::ensure_directory(a->out);
     report::write_atomically(a->out + "/sweep.csv", [&](std::ostream& o) {
       o << "shift_mm";

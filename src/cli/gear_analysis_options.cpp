@@ -4,9 +4,12 @@
 
 #include <iostream>
 
+#include "cli/progress.hpp"
+
 namespace zg::cli {
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
+  a.command = c;
   c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
       ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
@@ -31,12 +34,8 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   o.input_amplitude = a.amplitude_mm * 1e-3;
   o.temperature_sweep = !a.no_temperature;
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
-  const bool tty = isatty(2);  // a progress line only for a person watching
-  gear::GearFigures g = gear::analyze_gear(d, o, [&](const std::string& s) {
-    if (tty) std::cerr << "\r\033[Kzgear " << command << ": " << s << std::flush;
-  });
-  if (tty) std::cerr << "\r\033[K" << std::flush;
-  return g;
+  Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);
+  return gear::analyze_gear(d, o, [&](const std::string& s) { progress(s); });
 }
 
 }  // namespace zg::cli

@@ -14,6 +14,7 @@ struct GearAnalysisArgs {
   double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
   bool no_temperature = false;
   std::string scope;  // cell | device, overriding the design's
+  const CLI::App* command = nullptr;  // the subcommand these options belong to (its --quiet)
 };
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);

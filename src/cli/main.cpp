@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
       "and of the impedance-matching tuned vibration absorber (Z-TVA) built on one."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "zgear 0.1.0");
+  app.add_flag("--quiet", "no progress display (cli/progress.hpp); results and errors still print");
+  app.fallthrough();  // --quiet may also follow the command
   zg::cli::add_solve_command(app);
   zg::cli::add_tva_command(app);
   zg::cli::add_expand_command(app);
