@@ -1,9 +1,11 @@
 // zgear: the command-line front end. Subcommands live in src/cli/cmd_*.cpp.
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <unistd.h>
 
+#include "cli/command_suggestion.hpp"
 #include "cli/commands.hpp"
 #include "cli/optimize_commands.hpp"  // optimize/cli/
 #include "common/input_error.hpp"
@@ -26,6 +28,20 @@ void apply_thread_policy(char** argv) {
   // If exec fails we simply carry on with whatever threading the libraries chose.
 }
 
+// The first word that is not an option is the command; a word that names none is answered
+// here with the nearest command (CLI11 would say "A subcommand is required").
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* c : app.get_subcommands({})) names.push_back(c->get_name());
+    if (std::find(names.begin(), names.end(), argv[i]) != names.end()) return false;
+    std::cerr << "zgear: error: " << zg::cli::unknown_command_message(argv[i], names) << "\n";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,10 +62,12 @@ int main(int argc, char** argv) {
   zg::cli::add_export_command(app);
   zg::cli::add_optimize_command(app);
   zg::cli::add_batch_command(app);
+  if (unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end here with status 0; usage errors get the documented 2.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const zg::InputError& e) {
     std::cerr << "zgear: error: " << e.what() << "\n";
     return 2;
