@@ -21,6 +21,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli/optimize_commands.hpp"
+#include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "report/atomic_file.hpp"
 #include "sizing_spec.hpp"
@@ -140,6 +141,7 @@ void add_batch_command(CLI::App& app) {
       ->check(CLI::IsMember({"draft", "normal", "fine"}));
   c->add_flag("--no-temperature", a->no_temperature, "analyses skip the stall force over temperature");
   c->callback([a, c] {
+    check_output_directory(a->out);
     std::vector<Item> items;
     std::map<std::string, int> names;
     for (const std::string& f : a->files) {

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/optimize_commands.hpp"
+#include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "optimizer.hpp"
 #include "report/atomic_file.hpp"
@@ -25,6 +26,7 @@ void add_optimize_command(CLI::App& app) {
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->callback([a, c] {
+    check_output_directory(a->out);
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
     Progress progress(*c);
     // history.csv is kept current during the run: an interrupted run leaves its evaluations.

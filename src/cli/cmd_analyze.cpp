@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/gear_analysis_options.hpp"
+#include "cli/output_check.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
@@ -49,6 +50,7 @@ void add_analyze_command(CLI::App& app) {
   c->add_option("--out", a->out, "output directory")->required();
   add_gear_analysis_options(c, a->analysis);
   c->callback([a] {
+    check_output_directory(a->out);
     gear::GearDesign d;
     const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "analyze", d);
     report::ensure_directory(a->out);

@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/output_check.hpp"
 #include "gear/gear_design.hpp"
 #include "gear/regions_yaml.hpp"
 #include "model/regions_model.hpp"
@@ -58,6 +59,7 @@ void add_expand_command(CLI::App& app) {
   c->add_option("--fast-shift", args->fast_shift_mm, "axial shift of the fast stage (mm)")->check(CLI::Range(-1e5, 1e5));
   c->add_option("--out", args->out, "write the regions model to this file instead of printing it");
   c->callback([args] {
+    if (!args->out.empty()) check_output_file(args->out, /*parent_may_be_created=*/false);
     const gear::GearDesign d = gear::load_gear_design(args->gear);
     for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
     const std::string scope = args->scope.empty() ? d.scope : args->scope;

@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/gear_analysis_options.hpp"
+#include "cli/output_check.hpp"
 #include "common/input_error.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
@@ -42,6 +43,7 @@ void add_export_command(CLI::App& app) {
     const std::string ext = a->out.size() > 5 ? a->out.substr(a->out.find_last_of('.') + 1) : "";
     if (ext != "yaml" && ext != "yml" && ext != "json")
       throw InputError(a->out, "--out", "expected a .yaml or .json file name");
+    check_output_file(a->out, /*parent_may_be_created=*/true);
     if (std::isnan(a->zeta) == std::isnan(a->c_a))
       throw InputError(a->design, "--zeta/--c-a", "give exactly one of --zeta and --c-a (eddy damping is not computed)");
     gear::GearDesign d;

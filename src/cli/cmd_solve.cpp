@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "gear/any_model.hpp"
 #include "model/regions_model.hpp"
@@ -37,6 +38,7 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
   c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
   c->callback([args, c] {
+    check_output_directory(args->out);
     std::vector<std::string> warnings;
     model::RegionsModel m = gear::load_regions_or_gear(args->model, "", &warnings);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << args->model << ": " << w << "\n";

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "gear/any_model.hpp"
 #include "common/input_error.hpp"
@@ -41,6 +42,7 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
   c->callback([a, c] {
+    check_output_directory(a->out);
     std::vector<std::string> warnings;
     const model::RegionsModel m = gear::load_regions_or_gear(a->model, "", &warnings);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << a->model << ": " << w << "\n";

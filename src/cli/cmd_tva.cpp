@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/output_check.hpp"
 #include "common/input_error.hpp"
 #include "tva/host.hpp"
 #include "tva/tva_report.hpp"
@@ -53,6 +54,7 @@ tva::HostStructure read_host_file(const std::string& path) {
 }
 
 void run_tva(const TvaArgs& a) {
+  check_output_directory(a.out_dir);
   const tva::HostStructure host = read_host_file(a.host_file);
   tva::ZtvaParameters absorber = tva::read_ztva_parameters(a.absorber_file);
   if (a.zeta) absorber.zeta = *a.zeta;

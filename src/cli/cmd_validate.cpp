@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/gear_analysis_options.hpp"
+#include "cli/output_check.hpp"
 #include "common/input_error.hpp"
 #include "gear/gear_analysis.hpp"
 #include "model/material_library.hpp"
@@ -38,6 +39,7 @@ void add_validate_command(CLI::App& app) {
   add_gear_analysis_options(c, a->analysis);
   c->add_flag("--strict", a->strict, "exit 1 if any figure is outside its tolerance");
   c->callback([a] {
+    check_output_directory(a->out);
     const std::string mfile = a->measured.empty() ? model::data_directory() + "/prototype-measured.yaml" : a->measured;
     YAML::Node meas;
     try {

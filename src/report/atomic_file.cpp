@@ -1,6 +1,8 @@
 #include "report/atomic_file.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -35,7 +37,7 @@ void write_atomically_by_name(const std::string& path,
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   write_atomically_by_name(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + tmp + " for writing");
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
     write(out);
     out.flush();
     if (!out) throw std::runtime_error("error while writing " + path);
