@@ -2,7 +2,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <vector>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -25,6 +27,26 @@ void write_curve(const std::string& path, const gear::ForceCurve& c, const std::
     o << "shift_mm," << col << "\n";
     for (size_t k = 0; k < c.shift.size(); ++k) o << fmt::format("{:.6f},{:.9g}\n", c.shift[k] * 1e3, c.force[k]);
   });
+}
+
+// Pictures come after the results: a failed picture (a plot, or the stall field's extra
+// re-meshed solve) is a note on stderr and in report.md, never a lost analysis.
+void picture(const std::string& what, std::vector<std::string>& notes, const std::function<void()>& make) {
+  try {
+    make();
+  } catch (const std::exception& e) {
+    notes.push_back(what + " not written: " + e.what());
+    std::cerr << "zgear analyze: note: " << notes.back() << "\n";
+  }
+}
+
+// report.md again with the notes appended (when there are any); returns its text.
+std::string with_notes(const std::string& path, const std::string& md, std::vector<std::string>& notes) {
+  if (notes.empty()) return md;
+  std::string text = md + "\n";
+  for (const auto& n : notes) text += "- note: " + n + "\n";
+  picture("the notes in report.md", notes, [&] { report::write_atomically(path, [&](std::ostream& os) { os << text; }); });
+  return text;
 }
 
 }  // namespace
@@ -56,6 +78,11 @@ void add_analyze_command(CLI::App& app) {
     report::ensure_directory(a->out);
     write_curve(a->out + "/input_curve.csv", g.input_curve, "F_input_N");
     write_curve(a->out + "/fast_curve.csv", g.fast_curve, "F_fast_N");
+    const auto j = report::gear_figures_json(d, g);
+    const std::string md = report::gear_figures_markdown(d, g);
+    report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << md; });
+    report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+    std::vector<std::string> notes;
     report::LinePlot p;
     p.title = "Force-shift curves (device forces)";
     p.x_label = "shift of the moving stage [mm]";
@@ -67,8 +94,8 @@ void add_analyze_command(CLI::App& app) {
       return s;
     };
     p.series = {series("input moved, fast locked", g.input_curve), series("fast moved, input locked", g.fast_curve)};
-    report::write_line_plot_png(p, a->out + "/curves.png");
-    if (g.temperatures_C.size() >= 2) {
+    picture("curves.png", notes, [&] { report::write_line_plot_png(p, a->out + "/curves.png"); });
+    if (g.temperatures_C.size() >= 2) picture("stall_vs_temperature.png", notes, [&] {
       report::LinePlot t;
       t.title = "Stall force over temperature";
       t.x_label = "temperature [C]";
@@ -78,18 +105,19 @@ void add_analyze_command(CLI::App& app) {
       s.x = g.temperatures_C, s.y = g.stall_vs_T;
       t.series = {s};
       report::write_line_plot_png(t, a->out + "/stall_vs_temperature.png");
-    }
+    });
     // Field at the stall position (one re-meshed solve of the shifted cell, for pictures).
-    study::StudyOptions so;
-    so.force_check = false;
-    study::MagnetostaticStudy field(gear::expand_gear(d, gear::Scope::Cell, g.stall_shift, 0), so);
-    field.run();
-    report::write_solve_outputs(field, a->out + "/stall_field");
-    const auto j = report::gear_figures_json(d, g);
-    report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << report::gear_figures_markdown(d, g); });
-    report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
-    std::cout << report::gear_figures_markdown(d, g);
-    std::cout << "wrote " << a->out << "/report.json, report.md, curves, plots, stall_field/\n";
+    picture("stall_field/", notes, [&] {
+      study::StudyOptions so;
+      so.force_check = false;
+      study::MagnetostaticStudy field(gear::expand_gear(d, gear::Scope::Cell, g.stall_shift, 0), so);
+      field.run();
+      report::write_solve_outputs(field, a->out + "/stall_field");
+    });
+    const std::string all_md = with_notes(a->out + "/report.md", md, notes);
+    std::cout << all_md;
+    std::cout << "wrote " << a->out << "/report.json, report.md, curves" << (notes.empty() ? ", plots, stall_field/" : "")
+              << "\n";
   });
 }
 
