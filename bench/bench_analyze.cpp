@@ -1,8 +1,9 @@
-// Benchmark: `analyze` on gear designs (issue 3's speed figures): wall time of the periodic
-// cell analysis and of the full device's stall force, unknowns, positions solved, Newton
-// iterations per position (warm-started through the sliding band), linear solves.
-// Usage: bench_analyze [mesh preset (draft)] [design.yaml ...] (default: the shipped n = 4,
-// n = 5 and prototype designs; the device for the prototype only).
+// Benchmark: `analyze` on gear designs: wall time of the periodic-cell analysis and of the
+// full device's stall force and k_in, unknowns, positions solved, Newton (and chord) steps per
+// position, linear solves, symbolic analyses, the curves' measured interpolation errors,
+// and the wall time of every named step (steps on the two threads overlap).
+// Usage: bench_analyze [mesh preset (the design's)|-] [threads (2)] [design.yaml ...]
+// (default: the shipped n = 4, n = 5 and prototype designs; the device for the prototype).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -13,22 +14,32 @@
 int main(int argc, char** argv) {
   using namespace zg;
   const std::string dir = std::string(ZGEAR_DATA_DIR) + "/../designs/";
-  const std::string preset = argc > 1 ? argv[1] : "draft";
+  const std::string preset = argc > 1 ? argv[1] : "-";
+  const int threads = argc > 2 ? std::stoi(argv[2]) : 2;
   std::vector<std::string> files;
-  for (int i = 2; i < argc; ++i) files.push_back(argv[i]);
+  for (int i = 3; i < argc; ++i) files.push_back(argv[i]);
   if (files.empty()) files = {dir + "gear-n4-compact.yaml", dir + "gear-n5-low-cogging.yaml", dir + "ztva-prototype.yaml"};
-  std::printf("%-28s %6s %9s %9s %10s %7s %9s %10s %9s\n", "design", "mesh", "unknowns", "positions", "Newton/pos",
-              "solves", "cell s", "device s", "dev. unk.");
+  std::printf("%-26s %6s %3s %9s %5s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
+              "Nwt/pos", "solves", "analyses", "err in", "err fast", "cell s", "device s", "dev. unk.");
   for (const auto& f : files) {
     gear::GearDesign d = gear::load_gear_design(f);
-    d.mesh_quality = preset;
+    if (preset != "-") d.mesh_quality = preset;
     gear::AnalysisOptions o;
+    o.threads = threads;
     o.device = f.find("ztva-prototype") != std::string::npos;
     const gear::GearFigures g = gear::analyze_gear(d, o);
     const std::string name = f.substr(f.find_last_of('/') + 1);
-    std::printf("%-28s %6s %9d %9d %10.2f %7d %9.1f %10.1f %9d\n", name.c_str(), preset.c_str(), g.unknowns,
-                g.positions, double(g.newton_iterations) / g.positions, g.solves, g.time_s - g.device_time_s,
+    std::printf("%-26s %6s %3d %9d %5d %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
+                d.mesh_quality.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
+                g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
+                std::max(g.fast_curve_error, g.fast_slope_change), g.time_s - (threads < 2 ? g.device_time_s : 0),
                 g.device_time_s, g.device_unknowns);
+    std::printf("    steps:");
+    for (const auto& [step, t] : g.step_times) std::printf("  %s %.1f s", step.c_str(), t);
+    std::printf("\n    figures: stall %.1f N, k_in %.1f N/mm, k_a %.2f / eff %.2f N/mm, f_n %.3f Hz, device stall %.1f N\n",
+                g.stall_force, g.k_input * 1e-3, g.k_a * 1e-3, g.k_a_effective * 1e-3, g.natural_frequency,
+                g.device_stall_force);
+    std::fflush(stdout);
   }
   return 0;
 }

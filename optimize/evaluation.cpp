@@ -123,7 +123,8 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       o.input_amplitude = s.search.input_amplitude;
       // Search: the spec's lean steps (0: analyze_gear's own choice); confirmation: its defaults,
       // plus the full device's stall force when the spec asks for the device scope.
-      if (mode == EvalMode::Search) o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step;
+      // The search keeps its lean sampling (no doubling: the confirmation measures and refines it).
+      if (mode == EvalMode::Search) o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0;
       else o.device = s.search.confirm_scope == "device";
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.

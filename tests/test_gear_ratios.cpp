@@ -37,7 +37,11 @@ TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
 
 // Tests 1 and 2 on the prototype (n = 7): displacement ratio over the +-6 mm stroke within 1 % of 7, force ratio
 // at stall within 3 % of 7, stiffness ratio sqrt(k_in / k_a_effective) within the measured
-// 6.8 +- 0.8, and k_in within 10 % of n^2 k_a (measured 2080 vs 49 x 45 = 2205 N/mm).
+// 6.8 +- 0.8, and the stiffnesses of the gearing harmonics (2 pi / lambda x first-harmonic
+// amplitude of each curve) k_in,1 = n^2 k_a,1 within 3 % (energy conservation of the gearing
+// term). The local k_a at the stable point is not compared with k_in / n^2: the fast curve
+// carries short cogging harmonics (periods 2.3 and 1.75 mm on the prototype, resolved only
+// from ~176 samples per 98 mm) whose slopes the input does not see.
 TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
   gear::GearDesign d = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
   d.mesh_quality = "draft";
@@ -53,5 +57,6 @@ TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
   EXPECT_NEAR(g.ratio_displacement, n, 0.01 * n);
   EXPECT_NEAR(g.ratio_force, n, 0.03 * n);
   EXPECT_NEAR(g.ratio_stiffness_effective, 6.8, 0.8);
-  EXPECT_NEAR(g.k_input, n * n * g.k_a, 0.10 * g.k_input);
+  const double k_in_gearing = 2 * M_PI / d.tooth_pitch() * g.gearing_force_input;
+  EXPECT_NEAR(k_in_gearing, n * n * g.k_a_gearing, 0.03 * k_in_gearing);
 }

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
+#include "gear/convergence_check.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
@@ -55,6 +56,7 @@ void add_analyze_command(CLI::App& app) {
   struct Args {
     std::string design, out;
     GearAnalysisArgs analysis;
+    bool check = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -71,6 +73,9 @@ void add_analyze_command(CLI::App& app) {
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   add_gear_analysis_options(c, a->analysis);
+  c->add_flag("--check", a->check,
+              "also run the analysis on a mesh refined once with twice the curve samples, and report each "
+              "figure's change (DIR/check.json, check.md; converged: every change within 0.2 %)");
   c->callback([a] {
     check_output_directory(a->out);
     gear::GearDesign d;
@@ -116,6 +121,18 @@ void add_analyze_command(CLI::App& app) {
     });
     const std::string all_md = with_notes(a->out + "/report.md", md, notes);
     std::cout << all_md;
+    if (a->check) {
+      GearAnalysisArgs refined = a->analysis;
+      refined.refined = true;
+      gear::GearDesign dr;
+      const gear::GearFigures gr = run_gear_analysis(a->design, refined, "analyze --check", dr);
+      const gear::ConvergenceCheck cc = gear::compare_figures(g, gr);
+      report::write_atomically(a->out + "/check.json",
+                               [&](std::ostream& os) { os << report::convergence_json(cc, g, gr).dump(2) << "\n"; });
+      const std::string cmd = report::convergence_markdown(cc, g, gr);
+      report::write_atomically(a->out + "/check.md", [&](std::ostream& os) { os << cmd; });
+      std::cout << "\n" << cmd;
+    }
     std::cout << "wrote " << a->out << "/report.json, report.md, curves" << (notes.empty() ? ", plots, stall_field/" : "")
               << "\n";
   });

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/progress.hpp"
+#include "gear/convergence_check.hpp"
 
 namespace zg::cli {
 
@@ -21,6 +22,8 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                  "open boundary) and how far the cell is from it (default: the design's scope)")
       ->check(CLI::IsMember({"cell", "device"}));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
+  c->add_option("--threads", a.threads, "threads for the independent steps (1 or 2; the figures do not depend on it)")
+      ->check(CLI::Range(1, 2));
 }
 
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
@@ -34,6 +37,8 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   o.input_amplitude = a.amplitude_mm * 1e-3;
   o.temperature_sweep = !a.no_temperature;
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
+  o.threads = a.threads;
+  if (a.refined) o = gear::refined_options(o);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);
   return gear::analyze_gear(d, o, [&](const std::string& s) { progress(s); });
 }

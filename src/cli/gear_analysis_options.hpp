@@ -14,6 +14,8 @@ struct GearAnalysisArgs {
   double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
   bool no_temperature = false;
   std::string scope;  // cell | device, overriding the design's
+  int threads = 2;    // 1: every step on one thread (same figures)
+  bool refined = false;  // the --check run: mesh refined once, samples doubled
   const CLI::App* command = nullptr;  // the subcommand these options belong to (its --quiet)
 };
 

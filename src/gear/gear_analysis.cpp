@@ -3,24 +3,29 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <fmt/core.h>
 
-#include "study/magnetostatic_study.hpp"
 #include "gear/gear_equilibrium.hpp"
+#include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
 namespace zg::gear {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kSlopeWarning = 0.02;  // slope change above which a local stiffness is flagged
+using Clock = std::chrono::steady_clock;
 
-// Sample counts per curve from the counts. Cogging between two toothed/poled parts with
-// a and b features per common length L has period L / lcm(a, b) (the energy sees |B|^2
-// and the permeance, whose harmonics are multiples of the pole and tooth counts). Three
-// samples per shortest predicted period keep that harmonic inside the interpolant's
-// exact band (N/2 - 1), with room for the one above.
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Initial sample counts per curve from the counts. Cogging between two toothed/poled parts
+// with a and b features per common length L has period L / lcm(a, b); three samples per
+// shortest predicted period. The sampling is then refined until its measured
+// interpolation error is small (sample_curve).
 int samples_for(int harmonic, int minimum) {
   int n = std::max(minimum, 3 * harmonic + 2);
   return (n + 3) / 4 * 4;
@@ -29,12 +34,14 @@ int samples_for(int harmonic, int minimum) {
 // The three-point parabola through F(x0 - d), F(x0), F(x0 + d): its vertex and value.
 double parabola_peak(double fm, double f0, double fp, double x0, double d, double& x_at) {
   const double curv = fm - 2 * f0 + fp;
-  if (!(std::abs(curv) > 0)) return x_at = x0, f0;
+  if (!(std::abs(curv) > 0)) {
+    x_at = x0;
+    return f0;
+  }
   const double t = std::clamp(0.5 * (fm - fp) / curv, -1.0, 1.0);
   x_at = x0 + t * d;
   return f0 + 0.25 * (fp - fm) * t;
 }
-
 
 // The worst magnet working point seen by a study, kept with where it happened.
 struct DemagRecord {
@@ -42,238 +49,418 @@ struct DemagRecord {
   std::string where;
   void take(const study::SlidingStudy& s, const std::string& stage, double T_C) {
     const auto& w = s.worst_magnet_margin();
-    if (w.margin < margin)
-      margin = w.margin, where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region,
-                                             stage, w.shift * 1e3, T_C, w.field * 1e-3);
+    if (w.margin < margin) {
+      margin = w.margin;
+      where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage,
+                          w.shift * 1e3, T_C, w.field * 1e-3);
+    }
   }
+  void take(const DemagRecord& o) {
+    if (o.margin < margin) *this = o;
+  }
+};
+
+// Interpolation error of a uniformly sampled periodic curve (even count): the interpolant
+// of the even samples against the odd ones (fraction of the peak), and the largest change
+// of slope between that interpolant and the full one (fraction of the largest slope).
+void interpolation_error(const ForceCurve& c, double period, double& value_error, double& slope_change) {
+  const int n = static_cast<int>(c.force.size());
+  ForceCurve half;
+  for (int i = 0; i < n; i += 2) half.shift.push_back(c.shift[i]), half.force.push_back(c.force[i]);
+  const TrigInterpolant full(c, period), coarse(half, period);
+  double peak = 0, err = 0, smax = 0, sdiff = 0;
+  for (int i = 0; i < n; ++i) {
+    peak = std::max(peak, std::abs(c.force[i]));
+    if (i % 2) err = std::max(err, std::abs(coarse.value(c.shift[i]) - c.force[i]));
+    const double s = full.slope(c.shift[i]);
+    smax = std::max(smax, std::abs(s));
+    sdiff = std::max(sdiff, std::abs(s - coarse.slope(c.shift[i])));
+  }
+  value_error = peak > 0 ? err / peak : 0;
+  slope_change = smax > 0 ? sdiff / smax : 0;
+}
+
+// One gear analysis: the cell model and its two sliding studies set up once, one named
+// step per figure. Each step uses one study; steps on different studies may run at once.
+class GearAnalysis {
+ public:
+  GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress)
+      : d_(d), opt_(opt), progress_(progress), cell_(expand_gear(d, Scope::Cell)) {
+    per_device_ = d.periods * d.L / (cell_.boundary.z1 - cell_.boundary.z0);
+    i_in_ = cell_.body_index("input");
+    i_fast_ = cell_.body_index("fast");
+    ls_ = d.tooth_pitch();
+    lf_ = 2 * d.L / d.fast.poles;
+    so_.force_check = false;
+    so_.refine = opt.refine;
+    // Forces are what the figures need: stop Newton when they have settled to 1e-6 of the
+    // largest and the residual is 1e-6 of the sources (the forces then agree with a 1e-9
+    // solve to ~1e-7).
+    so_.newton.residual_tol = 1e-6;
+    so_.newton.force_tol = 1e-6;
+    g_.temperature_C = d.temperature_C;
+    g_.masses = gear_masses(d);
+    g_.ratio_kinematic = kinematic_ratio(d);
+    g_.threads = std::max(1, opt.threads);
+  }
+
+  GearFigures run() {
+    const auto t0 = Clock::now();
+    in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
+    fs_ = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
+    // Input study: its curve and the stall; fast study: its curve. Then the input study
+    // finds the fast stage's equilibria and the stall over temperature, while the fast
+    // study takes its temperatures and the device is solved.
+    in_parallel([&] { timed("input curve", [&] { sample_input_curve(); }); timed("stall", [&] { find_stall(); }); },
+                [&] { timed("fast curve", [&] { sample_fast_curve(); }); });
+    in_parallel(
+        [&] {
+          timed("displacement ratio", [&] { displacement_ratio(); });
+          timed("input over temperature", [&] { input_over_temperature(); });
+        },
+        [&] {
+          timed("fast over temperature", [&] { fast_over_temperature(); });
+          if (opt_.device) timed("device", [&] { device_figures(); });
+        });
+    derive_ratios();
+    summarise_demagnetisation();
+    collect_statistics();
+    g_.time_s = seconds_since(t0);
+    return g_;
+  }
+
+ private:
+  void say(const std::string& s) {
+    if (!progress_) return;
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    progress_(s);
+  }
+  void timed(const std::string& name, const std::function<void()>& step) {
+    const auto t0 = Clock::now();
+    step();
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    g_.step_times.push_back({name, seconds_since(t0)});
+  }
+  // Runs a and b, on two threads when allowed; rethrows the first failure.
+  void in_parallel(const std::function<void()>& a, const std::function<void()>& b) {
+    if (g_.threads < 2) {
+      a();
+      b();
+      return;
+    }
+    auto fa = std::async(std::launch::async, a);
+    std::exception_ptr err;
+    try {
+      b();
+    } catch (...) {
+      err = std::current_exception();
+    }
+    fa.get();  // rethrows a's failure (after b is done)
+    if (err) std::rethrow_exception(err);
+  }
+
+  // One period of a stage's curve (device forces on that stage): n uniform positions,
+  // doubled (new positions between the old ones) while the measured interpolation error
+  // exceeds the tolerance.
+  ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what, double& error,
+                          double& slope_change) {
+    std::vector<double> x, f;
+    for (int k = 0; k < n; ++k) x.push_back(period * k / n);
+    for (size_t k = 0; k < x.size(); ++k) {
+      say(fmt::format("{} curve {}/{}", what, k + 1, x.size()));
+      f.push_back(per_device_ * st.solve_at(x[k])[body]);
+    }
+    for (int doubling = 0;; ++doubling) {
+      ForceCurve c;
+      c.shift = x, c.force = f;
+      interpolation_error(c, period, error, slope_change);
+      // Values decide (peaks, harmonics, describing stiffnesses); the slope change is
+      // reported: a local slope resolves the shortest cogging ripple, which the values may
+      // resolve long before.
+      if (error <= opt_.curve_tolerance || doubling == opt_.max_doublings) return c;
+      const int m = static_cast<int>(x.size());
+      std::vector<double> xn, fn;
+      for (int k = 0; k < m; ++k) {
+        const double xm = period * (k + 0.5) / m;
+        say(fmt::format("{} curve, refining {}/{}", what, k + 1, m));
+        xn.push_back(x[k]), fn.push_back(f[k]);
+        xn.push_back(xm), fn.push_back(per_device_ * st.solve_at(xm)[body]);
+      }
+      x = std::move(xn), f = std::move(fn);
+    }
+  }
+
+  // --- Input curve over one tooth pitch, the fast stage locked.
+  void sample_input_curve() {
+    in_->setup();
+    const int n0 = opt_.input_steps > 0 ? opt_.input_steps
+                                        : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
+    g_.input_curve = sample_curve(*in_, i_in_, ls_, n0 * opt_.sample_factor, "input", g_.input_curve_error,
+                                  g_.input_slope_change);
+    fin_ = std::make_unique<TrigInterpolant>(g_.input_curve, ls_);
+    g_.gearing_force_input = fin_->harmonic_amplitude(1);
+    g_.cogging_input = fin_->ripple_without(1);
+    g_.cogging_period_input = dominant_period(*fin_);
+    const auto eq_in = stable_points(*fin_);
+    if (!eq_in.empty()) {
+      const Equilibrium e = nearest(eq_in, 0.0, ls_);
+      g_.input_equilibrium = e.x;
+      g_.k_input = -e.slope;
+    } else {
+      note("the input curve has no stable equilibrium");
+    }
+    demag_in_.take(*in_, "input", d_.temperature_C);
+  }
+
+  // Stall: a parabola through three solves a small step apart around the interpolant's
+  // peak (its vertex error is O(step^4)), then one solve at the vertex.
+  double stall_near(double s0, double& s_at) {
+    const double dstep = ls_ / 48;
+    const double fm = std::abs(in_->solve_at(s0 - dstep)[i_in_]), f0 = std::abs(in_->solve_at(s0)[i_in_]),
+                 fp = std::abs(in_->solve_at(s0 + dstep)[i_in_]);
+    return per_device_ * parabola_peak(fm, f0, fp, s0, dstep, s_at);
+  }
+  void find_stall() {
+    say("stall force search");
+    double s_peak = 0;
+    peak_abs(*fin_, s_peak);
+    stall_near(s_peak, g_.stall_shift);
+    const std::vector<double> f_stall = in_->solve_at(g_.stall_shift);
+    g_.stall_force = per_device_ * std::abs(f_stall[i_in_]);
+    // Force ratio at stall, as a bench holding both stages measures it: the input's force
+    // over the force the fast stage's lock carries, in the same configuration.
+    if (std::abs(f_stall[i_fast_]) > 0) g_.ratio_force = std::abs(f_stall[i_in_] / f_stall[i_fast_]);
+    demag_in_.take(*in_, "input", d_.temperature_C);
+  }
+
+  // --- Fast curve over one fast pole-pair pitch, the input locked.
+  void sample_fast_curve() {
+    fs_->setup();
+    const int h_fast =
+        2 * std::max(std::lcm(d_.fast.poles, d_.teeth), std::lcm(d_.fast.poles, d_.stator.poles)) / d_.fast.poles;
+    int nf = opt_.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
+                                : samples_for(h_fast, 24);
+    nf += nf % 2;  // even: the interpolation error takes every other sample
+    g_.fast_curve = sample_curve(*fs_, i_fast_, lf_, nf * opt_.sample_factor, "fast", g_.fast_curve_error,
+                                 g_.fast_slope_change);
+    ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
+    g_.fast_stall_force = peak_abs(*ffast_, x_fast_peak_);
+    g_.gearing_force_fast = ffast_->harmonic_amplitude(1);
+    g_.k_a_gearing = 2 * kPi / lf_ * g_.gearing_force_fast;
+    g_.cogging_fast = ffast_->ripple_without(1);
+    g_.cogging_period_fast = dominant_period(*ffast_);
+    const auto eq_fast = stable_points(*ffast_);
+    if (!eq_fast.empty()) {
+      const Equilibrium e = nearest(eq_fast, 0.0, lf_);
+      g_.fast_equilibrium = e.x;
+      g_.k_a = -e.slope;
+      g_.working_amplitude = std::abs(g_.ratio_kinematic) * opt_.input_amplitude;
+      g_.k_a_effective = describing_stiffness(*ffast_, e.x, g_.working_amplitude);
+      fast_stable_ = true;
+    } else {
+      note("the fast-stage curve has no stable equilibrium");
+    }
+    demag_fast_.take(*fs_, "fast", d_.temperature_C);
+  }
+
+  // --- Displacement ratio (the paper's Fig. 12): hold the input at -S and +S (the stroke),
+  // find the fast stage's stable equilibrium near the kinematic prediction x*(0) + n s, and
+  // take the slope. The stage is released at the prediction and settles along its force.
+  void displacement_ratio() {
+    if (!fast_stable_) return;
+    const int before = in_->positions();
+    // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
+    const double a = opt_.displacement_span > 0 ? opt_.displacement_span : d_.stroke > 0 ? d_.stroke : 5e-3;
+    g_.displacement_span = a;
+    const double ftol = 1e-6 * std::max(1.0, g_.fast_stall_force) / per_device_;
+    const double xtol = 1e-5 * std::abs(g_.ratio_kinematic) * a;
+    say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
+    const FastEquilibria fe = fast_equilibria(
+        *in_, i_fast_, g_.ratio_kinematic, g_.fast_equilibrium, a, std::max(g_.k_a, g_.k_a_gearing) / per_device_,
+        g_.cogging_period_fast > 0 ? g_.cogging_period_fast / 4 : lf_ / 16, ftol, xtol);
+    if (fe.ok) {
+      g_.ratio_displacement = fe.ratio;
+      g_.fast_equilibrium_at_input = {fe.x_minus, fe.x_plus};
+    } else {
+      note("displacement ratio: the fast-stage equilibrium search did not converge");
+    }
+    displacement_positions_ = in_->positions() - before;
+  }
+
+  // --- Stall force over temperature: the magnets' Br(T), Hcj(T) on the same meshes (the
+  // analyses stay valid), a parabola of solves around the stall shift at each temperature.
+  std::vector<double> temperatures() const {
+    std::vector<double> T;
+    if (!opt_.temperature_sweep || opt_.temperature_points < 2) return T;
+    for (int k = 0; k < opt_.temperature_points; ++k)
+      T.push_back(d_.T_lo_C + (d_.T_hi_C - d_.T_lo_C) * k / (opt_.temperature_points - 1));
+    return T;
+  }
+  std::vector<model::Material> materials_at(double T_C) const {
+    GearDesign dt = d_;
+    dt.temperature_C = T_C;
+    return expand_gear(dt, Scope::Cell).materials;
+  }
+  void input_over_temperature() {
+    const auto T = temperatures();
+    if (T.empty()) {
+      note("stall force over temperature not computed (--no-temperature); demagnetisation margins at " +
+           fmt::format("{:.0f} C only", d_.temperature_C));
+      return;
+    }
+    for (double T_C : T) {
+      say(fmt::format("stall force at {:.0f} C", T_C));
+      in_->set_materials(materials_at(T_C));
+      in_->reset_magnet_margin();
+      double s_at = 0;
+      g_.temperatures_C.push_back(T_C);
+      g_.stall_vs_T.push_back(stall_near(g_.stall_shift, s_at));
+      demag_in_.take(*in_, "input", T_C);
+    }
+    const int n = static_cast<int>(T.size());
+    double mt = 0, mf = 0, stt = 0, stf = 0;
+    for (int k = 0; k < n; ++k) mt += g_.temperatures_C[k] / n, mf += g_.stall_vs_T[k] / n;
+    for (int k = 0; k < n; ++k) {
+      stt += (g_.temperatures_C[k] - mt) * (g_.temperatures_C[k] - mt);
+      stf += (g_.temperatures_C[k] - mt) * (g_.stall_vs_T[k] - mf);
+    }
+    g_.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
+  }
+  // The fast stage at its own force peak at each temperature: its magnets' working points.
+  void fast_over_temperature() {
+    for (double T_C : temperatures()) {
+      fs_->set_materials(materials_at(T_C));
+      fs_->reset_magnet_margin();
+      fs_->solve_at(x_fast_peak_);
+      demag_fast_.take(*fs_, "fast", T_C);
+    }
+  }
+
+  // --- The finite device in its open boundary, re-meshed per position (no sliding band: the
+  // boundary is not periodic). Three solves around the cell's stall shift, a parabola; k_in
+  // by two solves at -/+ dd about the input's stable point, scaled against the cell's
+  // interpolant over the same interval (which cancels the curvature error of the central
+  // difference, leaving the device-to-cell ratio).
+  double device_input_force(double input_shift) {
+    study::MagnetostaticStudy dev(expand_gear(d_, Scope::Device, input_shift, 0), so_);
+    dev.run();
+    const auto& r = dev.result();
+    g_.device_unknowns = r.unknowns;
+    g_.device_solves += r.newton.solves;
+    for (const auto& b : r.bodies)
+      if (b.name == "input") return b.fz;
+    return 0;
+  }
+  void device_figures() {
+    const auto td = Clock::now();
+    const double dd = ls_ / 24;
+    double f[3];
+    for (int k = 0; k < 3; ++k) {
+      say(fmt::format("device: stall force, solve {}/3", k + 1));
+      f[k] = std::abs(device_input_force(g_.stall_shift + (k - 1) * dd));
+    }
+    g_.device_stall_force = parabola_peak(f[0], f[1], f[2], g_.stall_shift, dd, g_.device_stall_shift);
+    if (g_.k_input > 0) {
+      double fk[2];
+      for (int k = 0; k < 2; ++k) {
+        say(fmt::format("device: input stiffness, solve {}/2", k + 1));
+        fk[k] = device_input_force(g_.input_equilibrium + (2 * k - 1) * dd);
+      }
+      const double cell_diff = fin_->value(g_.input_equilibrium + dd) - fin_->value(g_.input_equilibrium - dd);
+      if (cell_diff != 0) g_.device_k_input = g_.k_input * (fk[1] - fk[0]) / cell_diff;
+    }
+    g_.device_done = true;
+    g_.device_time_s = seconds_since(td);
+    g_.scope = "cell + device";
+  }
+
+  void derive_ratios() {
+    GearFigures& g = g_;
+    g.ratio_force_gearing = g.gearing_force_fast > 0 ? g.gearing_force_input / g.gearing_force_fast : 0;
+    g.ratio_force_peaks = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
+    if (g.k_a > 0 && g.k_input > 0) g.ratio_stiffness = std::sqrt(g.k_input / g.k_a);
+    if (g.k_a_effective > 0 && g.k_input > 0) g.ratio_stiffness_effective = std::sqrt(g.k_input / g.k_a_effective);
+    if (g.k_a_gearing > 0 && g.k_input > 0) g.ratio_stiffness_gearing = std::sqrt(g.k_input / g.k_a_gearing);
+    if (g.k_a > 0) g.natural_frequency = std::sqrt(g.k_a / g.masses.fast) / (2 * kPi);
+    if (g.k_a_effective > 0) g.natural_frequency_effective = std::sqrt(g.k_a_effective / g.masses.fast) / (2 * kPi);
+    if (g.device_done)
+      note(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off (end effects); "
+                       "device k_in {:.1f} N/mm; every other figure is the cell's",
+                       g.device_stall_force, g.stall_force,
+                       100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3));
+    else
+      note("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+    g.curves_converged = g.input_curve_error <= opt_.curve_tolerance && g.fast_curve_error <= opt_.curve_tolerance;
+    if (!g.curves_converged)
+      note(fmt::format("WARNING: a force curve is not resolved within {:.1g} of its peak after {} doublings of its "
+                       "sampling (input {:.1e}, fast {:.1e}): its peaks and stiffnesses are uncertain",
+                       opt_.curve_tolerance, opt_.max_doublings, g.input_curve_error, g.fast_curve_error));
+    for (const auto& [stage, change] : {std::pair{"input", g.input_slope_change}, {"fast", g.fast_slope_change}})
+      if (change > kSlopeWarning)
+        note(fmt::format("WARNING: the {} curve's local slope changes by {:.0f} % of its largest value when the "
+                         "sampling is halved: short-period cogging makes the local stiffness at the stable point "
+                         "uncertain; the effective (describing-function) stiffness is the robust figure",
+                         stage, 100 * change));
+  }
+
+  void summarise_demagnetisation() {
+    DemagRecord demag = demag_in_;
+    demag.take(demag_fast_);
+    if (std::isfinite(demag.margin)) {
+      g_.demag_min_margin = demag.margin;
+      g_.demag_ok = demag.margin >= 0;
+      g_.demag_worst = demag.where;
+      if (!g_.demag_ok) note("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
+    } else {
+      note("demagnetisation margins not computed: no magnet material gives Hcj");
+    }
+  }
+
+  void collect_statistics() {
+    g_.notes.push_back(fmt::format(
+        "positions solved: input curve {}, stall search 4, fast curve {}, displacement ratio {}, temperatures {}",
+        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), displacement_positions_,
+        in_->positions() + fs_->positions() - static_cast<int>(g_.input_curve.shift.size()) - 4 -
+            static_cast<int>(g_.fast_curve.shift.size()) - displacement_positions_));
+    g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
+    g_.solves = in_->solves() + fs_->solves();
+    g_.analyses = in_->analyses() + fs_->analyses();
+    g_.positions = in_->positions() + fs_->positions();
+    g_.newton_iterations = in_->newton_iterations() + fs_->newton_iterations();
+  }
+
+  void note(const std::string& s) {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    g_.notes.push_back(s);
+  }
+  // Period of the largest ripple harmonic.
+  static double dominant_period(const TrigInterpolant& f) {
+    int best = 0;
+    for (int k = 2; k <= f.max_harmonic(); ++k)
+      if (best == 0 || f.harmonic_amplitude(k) > f.harmonic_amplitude(best)) best = k;
+    return best > 0 ? f.period() / best : 0.0;
+  }
+
+  const GearDesign& d_;
+  const AnalysisOptions& opt_;
+  std::function<void(const std::string&)> progress_;
+  std::mutex progress_mutex_;
+  const model::RegionsModel cell_;
+  double per_device_ = 1, ls_ = 0, lf_ = 0, x_fast_peak_ = 0;
+  int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
+  bool fast_stable_ = false;
+  study::StudyOptions so_;
+  std::unique_ptr<study::SlidingStudy> in_, fs_;
+  std::unique_ptr<TrigInterpolant> fin_, ffast_;
+  DemagRecord demag_in_, demag_fast_;
+  GearFigures g_;
 };
 
 }  // namespace
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
                          const std::function<void(const std::string&)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto say = [&](const std::string& s) {
-    if (progress) progress(s);
-  };
-  GearFigures g;
-  g.temperature_C = d.temperature_C;
-  g.masses = gear_masses(d);
-  g.ratio_kinematic = kinematic_ratio(d);
-  const model::RegionsModel cell = expand_gear(d, Scope::Cell);
-  const double cell_len = cell.boundary.z1 - cell.boundary.z0;
-  const double per_device = d.periods * d.L / cell_len;  // cell force -> device force
-  const int i_in = cell.body_index("input"), i_fast = cell.body_index("fast");
-  study::StudyOptions so;
-  so.force_check = false;
-  DemagRecord demag;
-
-  // --- Input curve over one tooth pitch, the fast stage locked.
-  const double ls = d.tooth_pitch();
-  const int n_in = opt.input_steps > 0 ? opt.input_steps
-                                       : samples_for(std::lcm(d.teeth, d.stator.poles) / d.teeth, 24);
-  // One period of a stage's curve in n uniform positions (device forces on that stage).
-  auto sample_curve = [&](study::SlidingStudy& st, int body, double period, int n, const char* what) {
-    ForceCurve c;
-    for (int k = 0; k < n; ++k) {
-      const double x = period * k / n;
-      say(fmt::format("{} curve {}/{}", what, k + 1, n));
-      c.shift.push_back(x);
-      c.force.push_back(per_device * st.solve_at(x)[body]);
-    }
-    return c;
-  };
-  study::SlidingStudy in(cell, so, "input");
-  in.setup();
-  g.input_curve = sample_curve(in, i_in, ls, n_in, "input");
-  const TrigInterpolant fin(g.input_curve, ls);
-  g.gearing_force_input = fin.harmonic_amplitude(1);
-  g.cogging_input = fin.ripple_without(1);
-  // Stall: the interpolant's peak, confirmed by solves: a parabola through three solves
-  // a small step apart (its vertex error is O(step^4)), then one solve at the vertex.
-  say("stall force search");
-  double s_peak = 0;
-  peak_abs(fin, s_peak);
-  const double dstep = ls / 48;
-  auto stall_near = [&](study::SlidingStudy& st, double s0, double& s_at) {
-    const double fm = std::abs(st.solve_at(s0 - dstep)[i_in]), f0 = std::abs(st.solve_at(s0)[i_in]),
-                 fp = std::abs(st.solve_at(s0 + dstep)[i_in]);
-    return per_device * parabola_peak(fm, f0, fp, s0, dstep, s_at);
-  };
-  stall_near(in, s_peak, g.stall_shift);
-  const std::vector<double> f_stall = in.solve_at(g.stall_shift);
-  g.stall_force = per_device * std::abs(f_stall[i_in]);
-  // Force ratio at stall, as a bench holding both stages measures it: the input's force
-  // over the force the fast stage's lock carries, in the same configuration.
-  if (std::abs(f_stall[i_fast]) > 0) g.ratio_force = std::abs(f_stall[i_in] / f_stall[i_fast]);
-  const auto eq_in = stable_points(fin);
-  if (!eq_in.empty()) {
-    const Equilibrium e = nearest(eq_in, 0.0, ls);
-    g.input_equilibrium = e.x, g.k_input = -e.slope;
-  } else {
-    g.notes.push_back("the input curve has no stable equilibrium");
-  }
-  demag.take(in, "input", d.temperature_C);
-
-  // --- Fast curve over one fast pole-pair pitch, the input locked.
-  const double lf = 2 * d.L / d.fast.poles;
-  const int h_fast = 2 * std::max(std::lcm(d.fast.poles, d.teeth), std::lcm(d.fast.poles, d.stator.poles)) / d.fast.poles;
-  const int nf = opt.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf / opt.fast_step))) : samples_for(h_fast, 24);
-  study::SlidingStudy fs(cell, so, "fast");
-  fs.setup();
-  g.fast_curve = sample_curve(fs, i_fast, lf, nf, "fast");
-  const TrigInterpolant ffast(g.fast_curve, lf);
-  double x_fast_peak = 0;
-  g.fast_stall_force = peak_abs(ffast, x_fast_peak);
-  g.gearing_force_fast = ffast.harmonic_amplitude(1);
-  g.k_a_gearing = 2 * kPi / lf * g.gearing_force_fast;
-  g.cogging_fast = ffast.ripple_without(1);
-  // Periods of the largest ripple harmonics.
-  auto dominant_period = [](const TrigInterpolant& f) {
-    int best = 0;
-    for (int k = 2; k <= f.max_harmonic(); ++k)
-      if (best == 0 || f.harmonic_amplitude(k) > f.harmonic_amplitude(best)) best = k;
-    return best > 0 ? f.period() / best : 0.0;
-  };
-  g.cogging_period_input = dominant_period(fin);
-  g.cogging_period_fast = dominant_period(ffast);
-  const auto eq_fast = stable_points(ffast);
-  if (!eq_fast.empty()) {
-    const Equilibrium e = nearest(eq_fast, 0.0, lf);
-    g.fast_equilibrium = e.x, g.k_a = -e.slope;
-    g.working_amplitude = std::abs(g.ratio_kinematic) * opt.input_amplitude;
-    g.k_a_effective = describing_stiffness(ffast, e.x, g.working_amplitude);
-  } else {
-    g.notes.push_back("the fast-stage curve has no stable equilibrium");
-  }
-  demag.take(fs, "fast", d.temperature_C);
-
-  // --- Displacement ratio (the paper's Fig. 12): hold the input at -S and +S (the stroke),
-  // find the fast stage's stable equilibrium near the kinematic prediction x*(0) + n s, and
-  // take the slope. Over a stroke the fast stage's residual cogging wobble averages out.
-  // The stage is released at the prediction and settles along its force (stable_root).
-  const int before_displacement = in.positions();
-  int displacement_positions = 0;
-  if (!eq_fast.empty()) {
-    // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
-    const double a = opt.displacement_span > 0 ? opt.displacement_span : d.stroke > 0 ? d.stroke : 5e-3;
-    g.displacement_span = a;
-    const double ftol = 1e-6 * std::max(1.0, g.fast_stall_force) / per_device;
-    const double xtol = 1e-5 * std::abs(g.ratio_kinematic) * a;
-    say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
-    const FastEquilibria fe =
-        fast_equilibria(in, i_fast, g.ratio_kinematic, g.fast_equilibrium, a, std::max(g.k_a, g.k_a_gearing) / per_device,
-                        g.cogging_period_fast > 0 ? g.cogging_period_fast / 4 : lf / 16, ftol, xtol);
-    if (fe.ok) {
-      g.ratio_displacement = fe.ratio;
-      g.fast_equilibrium_at_input = {fe.x_minus, fe.x_plus};
-    } else {
-      g.notes.push_back("displacement ratio: the fast-stage equilibrium search did not converge");
-    }
-  }
-  displacement_positions = in.positions() - before_displacement;
-  g.ratio_force_gearing = g.gearing_force_fast > 0 ? g.gearing_force_input / g.gearing_force_fast : 0;
-  g.ratio_force_peaks = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
-  if (g.k_a > 0 && g.k_input > 0) g.ratio_stiffness = std::sqrt(g.k_input / g.k_a);
-  if (g.k_a_effective > 0 && g.k_input > 0) g.ratio_stiffness_effective = std::sqrt(g.k_input / g.k_a_effective);
-  if (g.k_a_gearing > 0 && g.k_input > 0) g.ratio_stiffness_gearing = std::sqrt(g.k_input / g.k_a_gearing);
-  if (g.k_a > 0) g.natural_frequency = std::sqrt(g.k_a / g.masses.fast) / (2 * kPi);
-  if (g.k_a_effective > 0) g.natural_frequency_effective = std::sqrt(g.k_a_effective / g.masses.fast) / (2 * kPi);
-
-  // --- Stall force over temperature: the magnets' Br(T), Hcj(T) on the same meshes (the
-  // analyses stay valid), a parabola of solves around the stall shift at each temperature;
-  // the fast stage at its own force peak too, for the magnets' working points.
-  if (opt.temperature_sweep && opt.temperature_points >= 2) {
-    for (int k = 0; k < opt.temperature_points; ++k) {
-      GearDesign dt = d;
-      dt.temperature_C = d.T_lo_C + (d.T_hi_C - d.T_lo_C) * k / (opt.temperature_points - 1);
-      say(fmt::format("stall force at {:.0f} C", dt.temperature_C));
-      const auto materials = expand_gear(dt, Scope::Cell).materials;
-      in.set_materials(materials), fs.set_materials(materials);
-      in.reset_magnet_margin(), fs.reset_magnet_margin();
-      double s_at = 0;
-      g.temperatures_C.push_back(dt.temperature_C);
-      g.stall_vs_T.push_back(stall_near(in, g.stall_shift, s_at));
-      fs.solve_at(x_fast_peak);
-      demag.take(in, "input", dt.temperature_C), demag.take(fs, "fast", dt.temperature_C);
-    }
-    double mt = 0, mf = 0, stt = 0, stf = 0;
-    const int n = static_cast<int>(g.temperatures_C.size());
-    for (int k = 0; k < n; ++k) mt += g.temperatures_C[k] / n, mf += g.stall_vs_T[k] / n;
-    for (int k = 0; k < n; ++k) {
-      stt += (g.temperatures_C[k] - mt) * (g.temperatures_C[k] - mt);
-      stf += (g.temperatures_C[k] - mt) * (g.stall_vs_T[k] - mf);
-    }
-    g.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
-  } else {
-    g.notes.push_back("stall force over temperature not computed (--no-temperature); demagnetisation margins at " +
-                      fmt::format("{:.0f} C only", d.temperature_C));
-  }
-  if (std::isfinite(demag.margin)) {
-    g.demag_min_margin = demag.margin;
-    g.demag_ok = demag.margin >= 0;
-    g.demag_worst = demag.where;
-    if (!g.demag_ok) g.notes.push_back("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
-  } else {
-    g.notes.push_back("demagnetisation margins not computed: no magnet material gives Hcj");
-  }
-  g.notes.push_back(fmt::format("positions solved: input curve {}, stall search 4, fast curve {}, displacement ratio {}, "
-                                "temperatures {}", n_in, nf, displacement_positions,
-                                in.positions() + fs.positions() - n_in - 4 - nf - displacement_positions));
-  g.unknowns = std::max(in.unknowns(), fs.unknowns());
-  g.solves = in.solves() + fs.solves();
-  g.analyses = in.analyses() + fs.analyses();
-  g.positions = in.positions() + fs.positions();
-  g.newton_iterations = in.newton_iterations() + fs.newton_iterations();
-  if (opt.device) {
-    // The finite device in its open boundary, re-meshed per position (no sliding band: the
-    // boundary is not periodic). Three solves around the cell's stall shift, a parabola.
-    say("device: stall force (re-meshed solves)");
-    const auto td = std::chrono::steady_clock::now();
-    const double dd = ls / 24;
-    double f[3];
-    for (int k = 0; k < 3; ++k) {
-      say(fmt::format("device: stall force, solve {}/3", k + 1));
-      study::MagnetostaticStudy dev(expand_gear(d, Scope::Device, g.stall_shift + (k - 1) * dd, 0), so);
-      dev.run();
-      const auto& r = dev.result();
-      f[k] = 0;
-      for (const auto& b : r.bodies)
-        if (b.name == "input") f[k] = std::abs(b.fz);
-      g.device_unknowns = r.unknowns;
-      g.device_solves += r.newton.solves;
-    }
-    g.device_stall_force = parabola_peak(f[0], f[1], f[2], g.stall_shift, dd, g.device_stall_shift);
-    // k_in of the device: two solves at -/+ dd about the input's stable point, scaled against
-    // the cell's interpolant over the same interval (which cancels the curvature error of the
-    // central difference, leaving the device-to-cell ratio).
-    if (g.k_input > 0) {
-      double fk[2] = {0, 0};
-      for (int k = 0; k < 2; ++k) {
-        say(fmt::format("device: input stiffness, solve {}/2", k + 1));
-        study::MagnetostaticStudy dev(expand_gear(d, Scope::Device, g.input_equilibrium + (2 * k - 1) * dd, 0), so);
-        dev.run();
-        for (const auto& b : dev.result().bodies)
-          if (b.name == "input") fk[k] = b.fz;
-        g.device_solves += dev.result().newton.solves;
-      }
-      const double cell_diff = fin.value(g.input_equilibrium + dd) - fin.value(g.input_equilibrium - dd);
-      if (cell_diff != 0) g.device_k_input = g.k_input * (fk[1] - fk[0]) / cell_diff;
-    }
-    g.device_done = true;
-    g.device_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - td).count();
-    g.scope = "cell + device";
-    g.notes.push_back(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off "
-                                  "(end effects); device k_in {:.1f} N/mm; every other figure is the cell's",
-                                  g.device_stall_force, g.stall_force,
-                                  100 * (g.stall_force - g.device_stall_force) / g.device_stall_force,
-                                  g.device_k_input * 1e-3));
-  } else {
-    g.notes.push_back(
-        "cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
-  }
-  g.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return g;
+  return GearAnalysis(d, opt, progress).run();
 }
 
 }  // namespace zg::gear

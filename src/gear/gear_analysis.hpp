@@ -42,8 +42,19 @@ struct GearFigures {
   bool demag_ok = true;
   std::string demag_worst;  // which magnet, where and at what temperature
   GearMasses masses;
-  ForceCurve input_curve, fast_curve;  // input moved (fast locked); fast moved (input locked)
+  ForceCurve input_curve, fast_curve;
+  // Measured interpolation error of each curve: the interpolant of every other sample
+  // against the samples it skipped, as a fraction of the curve's peak (an upper bound for
+  // the interpolant of all samples); and the change of the stable-point slope between the
+  // two. The sampling doubles until the value error is within AnalysisOptions::curve_tolerance;
+  // a slope change above 2 % flags the local stiffness (a note).
+  double input_curve_error = 0, fast_curve_error = 0;
+  double input_slope_change = 0, fast_slope_change = 0;
+  bool curves_converged = true;  // input moved (fast locked); fast moved (input locked)
   int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
+  int threads = 1;
+  // Wall time of each named step (s), in the order they ran (steps on two threads overlap).
+  std::vector<std::pair<std::string, double>> step_times;
   // Full finite device (open boundary, real stack lengths and ends), when asked: its stall
   // force from re-meshed solves around the cell's stall shift, and how far the cell is off.
   bool device_done = false;
@@ -68,6 +79,19 @@ struct AnalysisOptions {
   bool temperature_sweep = true;
   bool device = false;           // also the full device's stall force (scope device)
   int temperature_points = 3;
+  // Sampling: the counts' sample numbers are doubled (new samples between the old) until
+  // the measured interpolation error (see GearFigures) is within this fraction of the peak,
+  // at most max_doublings times.
+  double curve_tolerance = 2e-3;
+  int max_doublings = 2;
+  // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
+  // numbers multiplied by `sample_factor`.
+  int refine = 0;
+  int sample_factor = 1;
+  // Independent steps run on two threads (the input and the fast-stage studies, the device
+  // solves); every study solves the same positions in the same order, so the figures do
+  // not depend on it.
+  int threads = 2;
 };
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,

@@ -59,7 +59,22 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"unknowns", g.device_unknowns},
                    {"solves", g.device_solves},
                    {"time_s", g.device_time_s}};
+  j["curve_sampling"] = {{"input_positions", g.input_curve.shift.size()},
+                         {"fast_positions", g.fast_curve.shift.size()},
+                         {"input_interpolation_error", g.input_curve_error},
+                         {"fast_interpolation_error", g.fast_curve_error},
+                         {"input_slope_change", g.input_slope_change},
+                         {"fast_slope_change", g.fast_slope_change},
+                         {"converged", g.curves_converged},
+                         {"definition",
+                          "interpolant of every other sample against the skipped samples, fraction of the peak; "
+                          "slope change: largest change of the interpolant's slope between the two, fraction of "
+                          "the largest slope (local stiffnesses are uncertain by about that much)"}};
+  nlohmann::json steps = nlohmann::json::object();
+  for (const auto& [name, t] : g.step_times) steps[name] = t;
   j["model"] = {{"scope", g.scope},
+                {"threads", g.threads},
+                {"step_time_s", steps},
                 {"unknowns", g.unknowns},
                 {"solves", g.solves},
                 {"positions", g.positions},
@@ -104,8 +119,48 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("stall force slope", fmt::format("{:.2f} N/C", g.stall_slope_N_per_C));
   row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
                            g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
+  row("curve sampling (positions; interpolation error; slope change)",
+      fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e}; {:.1e})", g.input_curve.shift.size(), g.input_curve_error,
+                  g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error, g.fast_slope_change));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
+  return s;
+}
+
+}  // namespace zg::report
+
+namespace zg::report {
+
+nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
+                                const gear::GearFigures& refined) {
+  nlohmann::json j;
+  j["tolerance"] = c.tolerance;
+  j["converged"] = c.converged();
+  j["definition"] = "the same analysis on a mesh refined once (sizes halved) with twice the curve samples; "
+                    "change = (refined - default) / |refined|";
+  nlohmann::json figs = nlohmann::json::array();
+  for (const auto& f : c.figures)
+    figs.push_back({{"figure", f.name}, {"unit", f.unit}, {"default", f.base}, {"refined", f.refined},
+                    {"change", f.change}, {"within_tolerance", f.within}});
+  j["figures"] = figs;
+  j["default_run"] = {{"unknowns", base.unknowns}, {"positions", base.positions}, {"time_s", base.time_s}};
+  j["refined_run"] = {{"unknowns", refined.unknowns}, {"positions", refined.positions}, {"time_s", refined.time_s}};
+  return j;
+}
+
+std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
+                                 const gear::GearFigures& refined) {
+  std::string s = fmt::format(
+      "# Convergence check\n\nDefault: {} unknowns, {} positions, {:.1f} s. Refined (mesh sizes halved, twice the "
+      "samples): {} unknowns, {} positions, {:.1f} s.\n\n| figure | default | refined | change | within {:.1f} % |\n"
+      "|---|---|---|---|---|\n",
+      base.unknowns, base.positions, base.time_s, refined.unknowns, refined.positions, refined.time_s,
+      100 * c.tolerance);
+  for (const auto& f : c.figures)
+    s += fmt::format("| {} | {:.4g} {} | {:.4g} {} | {:+.3f} % | {} |\n", f.name, f.base, f.unit, f.refined, f.unit,
+                     100 * f.change, f.within ? "yes" : "NO");
+  s += c.converged() ? "\nConverged: every figure within the tolerance.\n"
+                     : "\nNOT converged: the figures marked NO move by more than the tolerance under refinement.\n";
   return s;
 }
 

@@ -1,0 +1,44 @@
+#include "gear/convergence_check.hpp"
+
+#include <cmath>
+
+namespace zg::gear {
+
+bool ConvergenceCheck::converged() const {
+  for (const auto& f : figures)
+    if (!f.within) return false;
+  return true;
+}
+
+AnalysisOptions refined_options(const AnalysisOptions& base) {
+  AnalysisOptions o = base;
+  o.refine = base.refine + 1;
+  o.sample_factor = 2 * base.sample_factor;
+  return o;
+}
+
+ConvergenceCheck compare_figures(const GearFigures& a, const GearFigures& b, double tolerance) {
+  ConvergenceCheck c;
+  c.tolerance = tolerance;
+  auto add = [&](const std::string& name, const std::string& unit, double scale, double va, double vb) {
+    if (!(va != 0 && vb != 0 && std::isfinite(va) && std::isfinite(vb))) return;
+    FigureChange f{name, unit, va * scale, vb * scale, (vb - va) / std::abs(vb), true};
+    f.within = std::abs(f.change) <= tolerance;
+    c.figures.push_back(f);
+  };
+  add("stall force (cell)", "N", 1, a.stall_force, b.stall_force);
+  add("input stiffness k_in (cell)", "N/mm", 1e-3, a.k_input, b.k_input);
+  add("fast-stage stiffness k_a, local", "N/mm", 1e-3, a.k_a, b.k_a);
+  add("fast-stage stiffness k_a, effective", "N/mm", 1e-3, a.k_a_effective, b.k_a_effective);
+  add("fast-stage stiffness k_a, gearing harmonic", "N/mm", 1e-3, a.k_a_gearing, b.k_a_gearing);
+  add("natural frequency, local", "Hz", 1, a.natural_frequency, b.natural_frequency);
+  add("natural frequency, effective", "Hz", 1, a.natural_frequency_effective, b.natural_frequency_effective);
+  add("displacement ratio", "", 1, a.ratio_displacement, b.ratio_displacement);
+  if (a.device_done && b.device_done) {
+    add("stall force (device)", "N", 1, a.device_stall_force, b.device_stall_force);
+    add("input stiffness k_in (device)", "N/mm", 1e-3, a.device_k_input, b.device_k_input);
+  }
+  return c;
+}
+
+}  // namespace zg::gear

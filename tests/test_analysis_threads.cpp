@@ -1,0 +1,38 @@
+// The gear analysis on two threads gives the same figures as on one, bit for bit: every
+// sliding study solves the same positions in the same order whichever thread runs it, so
+// warm starts (and so every iterate) are the same. Small n = 4 cell, draft mesh, few samples.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+
+using namespace zg;
+
+TEST(AnalysisThreads, TwoThreadsGiveTheFiguresOfOne) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "draft";
+  gear::AnalysisOptions o;
+  o.input_steps = 16;
+  o.fast_step = 5e-3;
+  o.max_doublings = 0;
+  o.temperature_points = 2;
+  o.threads = 1;
+  const gear::GearFigures a = gear::analyze_gear(d, o);
+  o.threads = 2;
+  const gear::GearFigures b = gear::analyze_gear(d, o);
+  EXPECT_EQ(a.threads, 1);
+  EXPECT_EQ(b.threads, 2);
+  EXPECT_EQ(a.input_curve.force, b.input_curve.force);
+  EXPECT_EQ(a.fast_curve.force, b.fast_curve.force);
+  EXPECT_EQ(a.stall_force, b.stall_force);
+  EXPECT_EQ(a.k_input, b.k_input);
+  EXPECT_EQ(a.k_a, b.k_a);
+  EXPECT_EQ(a.k_a_effective, b.k_a_effective);
+  EXPECT_EQ(a.ratio_displacement, b.ratio_displacement);
+  EXPECT_EQ(a.stall_vs_T, b.stall_vs_T);
+  EXPECT_EQ(a.demag_min_margin, b.demag_min_margin);
+  EXPECT_EQ(a.positions, b.positions);
+  EXPECT_EQ(a.newton_iterations, b.newton_iterations);
+}
