@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   study::StudyOptions so;
   so.force_check = false;
+  so.newton.residual_tol = 1e-6;  // as the gear analysis: forces settled to 1e-6
+  so.newton.force_tol = 1e-6;
   std::printf("%s, mesh %s\n", file.c_str(), d.mesh_quality.c_str());
   std::printf("%-6s %6s %8s %6s %8s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step", "unknowns",
               "pos", "analyses", "Nwt/pos", "pos/s", "build", "masks", "analyz", "assem", "factor", "solve", "forces",

@@ -165,10 +165,13 @@ class GearAnalysis {
   ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what, double& error,
                           double& slope_change) {
     std::vector<double> x, f;
+    std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns: the refinement's starts
+    const bool refinable = opt_.max_doublings > 0;
     for (int k = 0; k < n; ++k) x.push_back(period * k / n);
     for (size_t k = 0; k < x.size(); ++k) {
       say(fmt::format("{} curve {}/{}", what, k + 1, x.size()));
       f.push_back(per_device_ * st.solve_at(x[k])[body]);
+      if (refinable) sol.push_back(st.common_solution());
     }
     for (int doubling = 0;; ++doubling) {
       ForceCurve c;
@@ -178,15 +181,24 @@ class GearAnalysis {
       // reported: a local slope resolves the shortest cogging ripple, which the values may
       // resolve long before.
       if (error <= opt_.curve_tolerance || doubling == opt_.max_doublings) return c;
+      // Each new sample starts from the mean of its two solved neighbours (second-order
+      // close: a fine sweep's start, not a coarse one's).
       const int m = static_cast<int>(x.size());
+      const bool last_doubling = doubling + 1 == opt_.max_doublings;
       std::vector<double> xn, fn;
+      std::vector<Eigen::VectorXd> soln;
       for (int k = 0; k < m; ++k) {
         const double xm = period * (k + 0.5) / m;
         say(fmt::format("{} curve, refining {}/{}", what, k + 1, m));
+        // (The last one lies between the period's end and its start: a different frame of
+        // the moving strip; it starts from its predecessor as in a sweep.)
+        if (k + 1 < m && sol[k].size() == sol[k + 1].size() && sol[k].size() > 0)
+          st.set_warm_start(0.5 * (sol[k] + sol[k + 1]));
         xn.push_back(x[k]), fn.push_back(f[k]);
         xn.push_back(xm), fn.push_back(per_device_ * st.solve_at(xm)[body]);
+        if (!last_doubling) soln.push_back(std::move(sol[k])), soln.push_back(st.common_solution());
       }
-      x = std::move(xn), f = std::move(fn);
+      x = std::move(xn), f = std::move(fn), sol = std::move(soln);
     }
   }
 

@@ -179,7 +179,10 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   // Along a sweep (the same strips moving on, a step at most twice the last one) the common
   // unknowns are extrapolated linearly from the two previous positions: the start is then
   // second-order close instead of first-order.
-  if (keep > 0 && x_prev_.size() >= keep && shifts_prev_.size() == shifts.size()) {
+  const bool given_start = warm_start_.size() > 0 && warm_start_.size() >= keep;
+  if (given_start) {
+    x.head(keep) = warm_start_.head(keep);
+  } else if (keep > 0 && x_prev_.size() >= keep && shifts_prev_.size() == shifts.size()) {
     double step = 0, last = 0;
     bool line = true;
     for (size_t k = 0; k < shifts.size(); ++k) {
@@ -223,6 +226,8 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   else x_prev_.resize(0);
   shifts_prev_ = shifts_last_;
   shifts_last_ = shifts;
+  if (given_start) shifts_prev_.clear();  // no extrapolation across a jump
+  warm_start_.resize(0);
   x_ = x;
   common_dofs_ = common;
   unknowns_ = sys.num_dofs();

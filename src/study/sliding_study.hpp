@@ -34,6 +34,13 @@ class SlidingStudy {
   // shifted if every body sharing its strip gets the same shift (std::invalid_argument if not).
   std::vector<double> solve_at(const std::map<std::string, double>& shifts);
 
+  // The unknowns every position shares (vertices and the strips' own mid nodes) of the last
+  // solution, and a start for the next solve_at in their place (instead of the last
+  // solution extrapolated along the sweep): e.g. the mean of two solved neighbours, for a
+  // position between them.
+  Eigen::VectorXd common_solution() const { return x_.head(std::min<Eigen::Index>(common_dofs_, x_.size())); }
+  void set_warm_start(Eigen::VectorXd common) { warm_start_ = std::move(common); }
+
   // New material data for the same regions (e.g. magnets at another temperature): the
   // meshes, band topologies and their analyses stay valid.
   void set_materials(std::vector<model::Material> materials);
@@ -41,7 +48,7 @@ class SlidingStudy {
 
   const model::RegionsModel& model() const { return model_; }
   int unknowns() const { return unknowns_; }
-  int analyses() const { return analyses_; }
+  int analyses() const { return analyses_; }       // symbolic analyses (one per band topology)
   int newton_iterations() const { return iterations_; }
   int last_iterations() const { return last_iterations_; }
   const solver::NewtonReport& last_report() const { return last_report_; }
@@ -89,7 +96,7 @@ class SlidingStudy {
   MagnetMargin worst_margin_;
   StageTimes times_;
   solver::NewtonReport last_report_;
-  Eigen::VectorXd x_, x_prev_;                    // last solution; common part of the one before
+  Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   int common_dofs_ = 0;
   int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
