@@ -2,7 +2,8 @@
 // The input stage over one tooth pitch at 0.5 mm steps (fast stage locked), then the fast
 // stage over its pole-pair pitch at 3 mm steps (input locked), on the expanded periodic cell
 // of a gear design. Prints unknowns, positions, symbolic analyses, Newton (and chord) steps
-// per position, positions per second, and where the time goes per position: band/space/
+// per position, positions solved by chord steps on the previous position's factorisation
+// ("chord": no analysis), positions per second, and where the time goes per position: band/space/
 // pattern build, force masks, symbolic analysis, assembly, numeric factorisation, solves,
 // forces, magnet working points.
 // Usage: bench_gear_sweep [design.yaml (prototype)] [mesh preset (the design's)]
@@ -24,8 +25,8 @@ int main(int argc, char** argv) {
   so.newton.residual_tol = 1e-6;  // as the gear analysis: forces settled to 1e-6
   so.newton.force_tol = 1e-6;
   std::printf("%s, mesh %s\n", file.c_str(), d.mesh_quality.c_str());
-  std::printf("%-6s %6s %8s %6s %8s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step", "unknowns",
-              "pos", "analyses", "Nwt/pos", "pos/s", "build", "masks", "analyz", "assem", "factor", "solve", "forces",
+  std::printf("%-6s %6s %8s %6s %8s %6s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step", "unknowns",
+              "pos", "analyses", "chord", "Nwt/pos", "pos/s", "build", "masks", "analyz", "assem", "factor", "solve", "forces",
               "demag");
   for (const char* stage : {"input", "fast"}) {
     const bool input = std::string(stage) == "input";
@@ -39,8 +40,8 @@ int main(int argc, char** argv) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& s = st.times();
     const double ms = 1e3 / n;
-    std::printf("%-6s %6.2f %8d %6d %8d %7.2f %6.2f | ms/pos: %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-                stage, step * 1e3, st.unknowns(), n, st.analyses(), double(st.newton_iterations()) / n, n / t,
+    std::printf("%-6s %6.2f %8d %6d %8d %6d %7.2f %6.2f | ms/pos: %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
+                stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n, n / t,
                 s.build * ms, s.masks * ms, s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms,
                 s.forces * ms, s.demag * ms);
   }

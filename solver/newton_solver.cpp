@@ -41,7 +41,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   auto t0 = clock::now();
   sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
   const double scale = R.norm();
-  bool use_chord = opt_.chord_steps && lin_->factorized() && !sys_.is_linear();
+  bool use_chord = (opt_.chord_steps || opt_.chord_only) && lin_->factorized() && !sys_.is_linear();
   bool have_K = !use_chord;
   sys_.assemble(x, R, use_chord ? nullptr : &K);
   rep.time_assemble += seconds_since(t0);
@@ -87,6 +87,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     // Chord step: reuse the factorisation already held (the previous position's Jacobian
     // of the same pattern) while it keeps cutting the residual fast; else a Newton step.
     const bool chord = use_chord;
+    if (!chord && opt_.chord_only) {
+      rep.message = "chord steps stalled";
+      return rep;
+    }
     if (!chord) {
       if (!have_K) {
         t0 = clock::now();
@@ -115,7 +119,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         x = xt;
         std::swap(R, Rt);
         have_K = false;
-        use_chord = ratio < 0.2;
+        use_chord = ratio < 0.2 || opt_.chord_only;
       } else {
         use_chord = false;  // too slow (or worse): refactorise at the current point
         have_K = false;

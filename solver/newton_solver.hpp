@@ -27,6 +27,11 @@ struct NewtonOptions {
   // previous position), refactorising when one cuts the residual less than 5-fold; after every Newton step a
   // chord step on its factorisation is tried first (modified Newton).
   bool chord_steps = false;
+  // Chord steps only, on the factorisation the linear solver holds (e.g. a neighbouring
+  // position's, of another band connectivity but the same unknowns): the solve gives up
+  // (converged = false, x the best iterate) as soon as a step cuts the residual less than
+  // 2-fold, and the caller factorises instead.
+  bool chord_only = false;
 };
 
 struct NewtonReport {

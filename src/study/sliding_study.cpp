@@ -24,6 +24,29 @@ bool is_periodic(const model::RegionsModel& m) {
   return m.boundary.type == model::Boundary::Type::Periodic || m.boundary.type == model::Boundary::Type::AntiPeriodic;
 }
 
+// The band's own (mid-edge) unknowns come after the common ones, in the order the zip made
+// them, which starts at a moving node when a moving strip lies below the band. Numbered
+// instead by place (radius, then z within the period), each sits at about the same place at
+// every position, so that one position's factorisation is a close Jacobian for the next.
+// Returns a signature of the numbering (equal connectivity may still number differently).
+std::string number_band_nodes_by_place(solver::FeSpace& space, int common, double z0, double L) {
+  std::vector<int> band;
+  for (int i = space.num_vertices; i < static_cast<int>(space.nodes.size()); ++i)
+    if (space.dof[i] >= common) band.push_back(i);
+  std::vector<int> created = band;
+  auto key = [&](int i) {
+    const auto& p = space.nodes[i];
+    double z = std::fmod(p.z - z0, L);
+    if (z < 0) z += L;
+    return std::pair<double, double>{std::round(p.r * 1e7), z};
+  };
+  std::sort(band.begin(), band.end(), [&](int a, int b) { return key(a) < key(b); });
+  for (size_t k = 0; k < band.size(); ++k) space.dof[band[k]] = common + static_cast<int>(k);
+  size_t h = band.size();
+  for (int i : created) h = h * 1000003u ^ static_cast<size_t>(space.dof[i]);
+  return std::to_string(h);
+}
+
 }  // namespace
 
 SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, const std::string& moving)
@@ -145,33 +168,14 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     for (int k = 3; k < 6; ++k) first_band_node = std::max(first_band_node, space.elements[e][k] + 1);
   int common = 0;
   for (int i = 0; i < first_band_node; ++i) common = std::max(common, space.dof[i] + 1);
+  // The pattern depends on the connectivity and on this numbering: both make the key.
+  const std::string topology =
+      sm.topology + "#" + number_band_nodes_by_place(space, common, model_.boundary.z0, model_.boundary.z1 - model_.boundary.z0);
   solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_));
   times_.build += seconds_since(t_stage);
   t_stage = std::chrono::steady_clock::now();
   const solver::ForceMasks masks(sys, body_of_label_, static_cast<int>(model_.bodies.size()));
   times_.masks += seconds_since(t_stage);
-  t_stage = std::chrono::steady_clock::now();
-  auto it = analysed_.find(sm.topology);
-  std::unique_ptr<solver::NewtonSolver> newton;
-  // Chord steps throughout: on a reused analysis the previous position's factorisation
-  // starts the iteration; on a new one each Newton factorisation serves the next steps.
-  solver::NewtonOptions o = opt_.newton;
-  o.chord_steps = true;
-  if (it == analysed_.end()) {
-    newton = std::make_unique<solver::NewtonSolver>(sys, o);
-    analysed_[sm.topology] = newton->linear_solver();
-    analysed_order_.push_back(sm.topology);
-    analyses_++;
-    // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the
-    // most recent few, which is what a sweep back and forth over a period revisits.
-    while (analysed_order_.size() > kKeptAnalyses) {
-      analysed_.erase(analysed_order_.front());
-      analysed_order_.pop_front();
-    }
-  } else {
-    newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
-  }
-  times_.analyze += seconds_since(t_stage);
   // Warm start: the previous position's values where the unknown still exists.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
   const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
@@ -213,11 +217,52 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     }
   }
   const auto forces = [&](const Eigen::VectorXd& v) { return solver::maxwell_stress_forces(sys, masks, v); };
-  t_stage = std::chrono::steady_clock::now();
-  const auto rep = newton->solve(x, forces);
-  const double t_newton = seconds_since(t_stage);
-  times_.assemble += rep.time_assemble, times_.factorize += rep.time_factorize, times_.solve += rep.time_solve;
-  times_.forces += std::max(0.0, t_newton - rep.time_assemble - rep.time_factorize - rep.time_solve);
+  solver::NewtonOptions o = opt_.newton;
+  o.chord_steps = true;
+  solver::NewtonReport rep;
+  auto run = [&](solver::NewtonSolver& newton) {
+    t_stage = std::chrono::steady_clock::now();
+    const solver::NewtonReport r = newton.solve(x, forces);
+    const double t_newton = seconds_since(t_stage);
+    times_.assemble += r.time_assemble, times_.factorize += r.time_factorize, times_.solve += r.time_solve;
+    times_.forces += std::max(0.0, t_newton - r.time_assemble - r.time_factorize - r.time_solve);
+    const int its = rep.iterations + r.iterations, sol = rep.solves + r.solves;
+    rep = r;
+    rep.iterations = its, rep.solves = sol;
+  };
+  auto it = analysed_.find(topology);
+  // A new band connectivity: chord steps on the last position's factorisation first (its
+  // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
+  // the new pattern analysed and factorised.
+  if (it == analysed_.end() && last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs()) {
+    solver::NewtonOptions oc = o;
+    oc.chord_only = true;
+    solver::NewtonSolver chord(sys, oc, last_solver_);
+    run(chord);
+    if (rep.converged) foreign_chords_++;
+  }
+  if (!rep.converged) {
+    t_stage = std::chrono::steady_clock::now();
+    std::unique_ptr<solver::NewtonSolver> newton;
+    if (it == analysed_.end()) {
+      newton = std::make_unique<solver::NewtonSolver>(sys, o);
+      analysed_[topology] = newton->linear_solver();
+      analysed_order_.push_back(topology);
+      analyses_++;
+      // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the
+      // most recent few, which is what a sweep back and forth over a period revisits.
+      while (analysed_order_.size() > kKeptAnalyses) {
+        analysed_.erase(analysed_order_.front());
+        analysed_order_.pop_front();
+      }
+    } else {
+      newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
+    }
+    times_.analyze += seconds_since(t_stage);
+    run(*newton);
+    last_solver_ = newton->linear_solver();
+    last_dofs_ = sys.num_dofs();
+  }
   if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
   t_stage = std::chrono::steady_clock::now();
   record_magnet_margins(sys, x, shift);

@@ -53,6 +53,9 @@ class SlidingStudy {
   int last_iterations() const { return last_iterations_; }
   const solver::NewtonReport& last_report() const { return last_report_; }
   int solves() const { return solves_; }
+  // Positions of a new band connectivity solved by chord steps on the previous position's
+  // factorisation alone (no analysis, no factorisation).
+  int foreign_chords() const { return foreign_chords_; }
   int positions() const { return positions_; }
   double band_thickness() const { return band_thickness_; }
   // Wall time per stage of solve_at, summed over positions (s): what a benchmark prints.
@@ -95,6 +98,8 @@ class SlidingStudy {
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
   StageTimes times_;
+  std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation
+  int last_dofs_ = 0, foreign_chords_ = 0;
   solver::NewtonReport last_report_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
