@@ -1,0 +1,64 @@
+// Stiffnesses from direct force solves (gear/local_stiffness.hpp), against closed forms for
+// a force with a gearing harmonic and a short cogging ripple, the prototype fast stage's
+// shape: F(x) = -a sin(k1 x) - b sin(k2 x), k1 = 2 pi / 98 mm, k2 = 2 pi / 1.75 mm, b = a / 250.
+//   describing function: k_eff(X) = 2 a J1(k1 X) / X + 2 b J1(k2 X) / X  (each term's first
+//   Fourier coefficient along X sin t); local: a k1 + b k2.
+// The trapezoid rule in t converges spectrally once M > 2 k2 X (the ripple's phase excursion):
+// asserted to 1e-9 relative with its measured change within tol, and the doubling stopping
+// as soon as the change is within tol. The five-point stencil's error is
+// (k delta)^4 / 30 of each term: asserted within 1.2 x that bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gear/local_stiffness.hpp"
+
+namespace {
+constexpr double a = 250.0, b = 1.0;
+const double k1 = 2 * M_PI / 0.098, k2 = 2 * M_PI / 1.75e-3;
+double force(double x) { return -a * std::sin(k1 * x) - b * std::sin(k2 * x); }
+double keff_exact(double X) {
+  return 2 * a * std::cyl_bessel_j(1.0, k1 * X) / X + 2 * b * std::cyl_bessel_j(1.0, k2 * X) / X;
+}
+}  // namespace
+
+TEST(LocalStiffness, DescribingFunctionByQuadratureMatchesBessel) {
+  int calls = 0;
+  const zg::gear::ForceAt F = [&](double x) {
+    ++calls;
+    return force(x);
+  };
+  const double X = 7e-3;  // k2 X = 25: M must exceed ~50 before the ripple is resolved
+  const auto d = zg::gear::describing_stiffness_by_solves(F, 0.0, X, 32, 1e-6, 3);
+  ASSERT_TRUE(d.converged);
+  EXPECT_NEAR(d.k, keff_exact(X), 1e-9 * keff_exact(X));
+  EXPECT_EQ(d.solves, d.points / 2);  // t and pi - t share a solve; sin t = 0 needs none
+  EXPECT_EQ(calls, d.solves);
+  EXPECT_GE(d.points, 64);
+  // Under-resolved (m0 = 16, no doubling): not converged, and says so.
+  const auto c = zg::gear::describing_stiffness_by_solves(force, 0.0, X, 16, 1e-6, 0);
+  EXPECT_FALSE(c.converged);
+  EXPECT_GT(c.change, 1e-6);
+}
+
+TEST(LocalStiffness, SmoothForceConvergesWithoutDoubling) {
+  const auto s = [](double x) { return -a * std::sin(k1 * x); };
+  for (double X : {1e-3, 7e-3, 20e-3}) {
+    const auto d = zg::gear::describing_stiffness_by_solves(s, 0.0, X, 32, 1e-9, 2);
+    EXPECT_TRUE(d.converged) << X;
+    EXPECT_EQ(d.points, 32) << X;
+    const double exact = 2 * a * std::cyl_bessel_j(1.0, k1 * X) / X;
+    EXPECT_NEAR(d.k, exact, 1e-12 * exact) << X;
+  }
+}
+
+TEST(LocalStiffness, FivePointStencilErrorIsFourthOrder) {
+  const double exact = a * k1 + b * k2;
+  for (double delta : {0.14e-3, 0.07e-3}) {
+    const auto s = zg::gear::local_stiffness(force, 0.0, delta);
+    const double bound = (a * k1 * std::pow(k1 * delta, 4) + b * k2 * std::pow(k2 * delta, 4)) / 30;
+    EXPECT_LE(std::abs(s.k - exact), 1.2 * bound) << delta;
+    EXPECT_GE(s.uncertainty, std::abs(s.k - exact)) << delta;  // the central difference is worse
+    EXPECT_EQ(s.solves, 4);
+  }
+}
