@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   for (int i = 3; i < argc; ++i) files.push_back(argv[i]);
   if (files.empty()) files = {dir + "gear-n4-compact.yaml", dir + "gear-n5-low-cogging.yaml", dir + "ztva-prototype.yaml"};
   std::printf("%-26s %6s %3s %9s %5s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
-              "Nwt/pos", "solves", "analyses", "err in", "err fast", "cell s", "device s", "dev. unk.");
+              "Nwt/pos", "solves", "analyses", "err in", "keff chg", "cell s", "device s", "dev. unk.");
   for (const auto& f : files) {
     gear::GearDesign d = gear::load_gear_design(f);
     if (preset != "-") d.mesh_quality = preset;
@@ -32,12 +32,12 @@ int main(int argc, char** argv) {
     std::printf("%-26s %6s %3d %9d %5d %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
                 d.mesh_quality.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
                 g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
-                std::max(g.fast_curve_error, g.fast_slope_change), g.time_s - (threads < 2 ? g.device_time_s : 0),
+                g.k_a_effective_change, g.time_s - (threads < 2 ? g.device_time_s : 0),
                 g.device_time_s, g.device_unknowns);
     std::printf("    steps:");
     for (const auto& [step, t] : g.step_times) std::printf("  %s %.1f s", step.c_str(), t);
-    std::printf("\n    figures: stall %.1f N, k_in %.1f N/mm, k_a %.2f / eff %.2f N/mm, f_n %.3f Hz, device stall %.1f N\n",
-                g.stall_force, g.k_input * 1e-3, g.k_a * 1e-3, g.k_a_effective * 1e-3, g.natural_frequency,
+    std::printf("\n    figures: stall %.1f N, k_in %.1f N/mm, k_a %.2f (+- %.2f) / eff %.2f N/mm (%d points), f_n %.3f Hz, device stall %.1f N\n",
+                g.stall_force, g.k_input * 1e-3, g.k_a * 1e-3, g.k_a_uncertainty * 1e-3, g.k_a_effective * 1e-3, g.describing_points, g.natural_frequency,
                 g.device_stall_force);
     std::fflush(stdout);
   }

@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "gear/gear_equilibrium.hpp"
+#include "gear/local_stiffness.hpp"
 #include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
@@ -108,9 +109,11 @@ class GearAnalysis {
     const auto t0 = Clock::now();
     in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
     fs_ = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
-    // Input study: its curve and the stall; fast study: its curve. Then the input study
-    // finds the fast stage's equilibria and the stall over temperature, while the fast
-    // study takes its temperatures and the device is solved.
+    // Input study: its curve and the stall; fast study: its curve and stiffnesses. Then the
+    // input study finds the fast stage's equilibria and the stall over temperature, while the
+    // fast study takes its temperatures and the device is solved. (Measured: the device run
+    // beside the fast curve instead took 89 s rather than 37 s and slowed the curve by 40 s:
+    // two large factorisations at once share the memory bandwidth.)
     in_parallel([&] { timed("input curve", [&] { sample_input_curve(); }); timed("stall", [&] { find_stall(); }); },
                 [&] { timed("fast curve", [&] { sample_fast_curve(); }); });
     in_parallel(
@@ -162,11 +165,12 @@ class GearAnalysis {
   // One period of a stage's curve (device forces on that stage): n uniform positions,
   // doubled (new positions between the old ones) while the measured interpolation error
   // exceeds the tolerance.
-  ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what, double& error,
-                          double& slope_change) {
+  ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what,
+                          int max_doublings, double& error, double& slope_change,
+                          std::vector<Eigen::VectorXd>* solutions = nullptr) {
     std::vector<double> x, f;
     std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns: the refinement's starts
-    const bool refinable = opt_.max_doublings > 0;
+    const bool refinable = max_doublings > 0 || solutions;
     for (int k = 0; k < n; ++k) x.push_back(period * k / n);
     for (size_t k = 0; k < x.size(); ++k) {
       say(fmt::format("{} curve {}/{}", what, k + 1, x.size()));
@@ -180,11 +184,14 @@ class GearAnalysis {
       // Values decide (peaks, harmonics, describing stiffnesses); the slope change is
       // reported: a local slope resolves the shortest cogging ripple, which the values may
       // resolve long before.
-      if (error <= opt_.curve_tolerance || doubling == opt_.max_doublings) return c;
+      if (error <= opt_.curve_tolerance || doubling == max_doublings) {
+        if (solutions) *solutions = std::move(sol);
+        return c;
+      }
       // Each new sample starts from the mean of its two solved neighbours (second-order
       // close: a fine sweep's start, not a coarse one's).
       const int m = static_cast<int>(x.size());
-      const bool last_doubling = doubling + 1 == opt_.max_doublings;
+      const bool last_doubling = doubling + 1 == max_doublings;
       std::vector<double> xn, fn;
       std::vector<Eigen::VectorXd> soln;
       for (int k = 0; k < m; ++k) {
@@ -207,8 +214,8 @@ class GearAnalysis {
     in_->setup();
     const int n0 = opt_.input_steps > 0 ? opt_.input_steps
                                         : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
-    g_.input_curve = sample_curve(*in_, i_in_, ls_, n0 * opt_.sample_factor, "input", g_.input_curve_error,
-                                  g_.input_slope_change);
+    g_.input_curve = sample_curve(*in_, i_in_, ls_, n0 * opt_.sample_factor, "input", opt_.max_doublings,
+                                  g_.input_curve_error, g_.input_slope_change);
     fin_ = std::make_unique<TrigInterpolant>(g_.input_curve, ls_);
     g_.gearing_force_input = fin_->harmonic_amplitude(1);
     g_.cogging_input = fin_->ripple_without(1);
@@ -245,7 +252,31 @@ class GearAnalysis {
     demag_in_.take(*in_, "input", d_.temperature_C);
   }
 
-  // --- Fast curve over one fast pole-pair pitch, the input locked.
+  // --- Fast stage, the input locked. Its curve over one pole-pair pitch is sampled from the
+  // counts and not refined: resolving the shortest cogging ripple over the whole pitch would
+  // take ~4 samples per ripple period (the prototype: 176-352 positions), while the curve
+  // only serves the gearing harmonic, cogging, the plots and the peak's neighbourhood. The
+  // figures that see the ripple come from direct solves: the peak by a parabola, the local
+  // k_a by a five-point stencil at the stable point, k_a effective by the describing
+  // function's quadrature on the working stroke, each with its measured convergence.
+  double fast_force(double x) { return per_device_ * fs_->solve_at(x)[i_fast_]; }
+  // The first solve of a series of direct solves away from the last one starts from the
+  // curve's two samples around it, interpolated linearly (the rest of a series follows as a
+  // sweep: each start extrapolated from the two before).
+  double fast_force_jump(double x) {
+    const int n = static_cast<int>(fast_solutions_.size());
+    if (n > 1) {
+      const double u = (x - std::floor(x / lf_) * lf_) / lf_ * n;
+      const int k = std::min(static_cast<int>(u), n - 1);
+      const double w = u - k;
+      const Eigen::VectorXd& a = fast_solutions_[k];
+      if (k + 1 < n && fast_solutions_[k + 1].size() == a.size())
+        fs_->set_warm_start((1 - w) * a + w * fast_solutions_[k + 1]);
+      else
+        fs_->set_warm_start(w < 0.5 || k + 1 == n ? a : fast_solutions_[k + 1]);
+    }
+    return fast_force(x);
+  }
   void sample_fast_curve() {
     fs_->setup();
     const int h_fast =
@@ -253,25 +284,64 @@ class GearAnalysis {
     int nf = opt_.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
                                 : samples_for(h_fast, 24);
     nf += nf % 2;  // even: the interpolation error takes every other sample
-    g_.fast_curve = sample_curve(*fs_, i_fast_, lf_, nf * opt_.sample_factor, "fast", g_.fast_curve_error,
-                                 g_.fast_slope_change);
+    nf *= opt_.sample_factor;
+    double slope_change = 0;
+    g_.fast_curve = sample_curve(*fs_, i_fast_, lf_, nf, "fast", 0, g_.fast_curve_error, slope_change, &fast_solutions_);
     ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
-    g_.fast_stall_force = peak_abs(*ffast_, x_fast_peak_);
+    const int before = fs_->positions();
+    const double h = lf_ / nf;  // the curve's sample spacing
     g_.gearing_force_fast = ffast_->harmonic_amplitude(1);
     g_.k_a_gearing = 2 * kPi / lf_ * g_.gearing_force_fast;
     g_.cogging_fast = ffast_->ripple_without(1);
     g_.cogging_period_fast = dominant_period(*ffast_);
-    const auto eq_fast = stable_points(*ffast_);
-    if (!eq_fast.empty()) {
-      const Equilibrium e = nearest(eq_fast, 0.0, lf_);
-      g_.fast_equilibrium = e.x;
-      g_.k_a = -e.slope;
-      g_.working_amplitude = std::abs(g_.ratio_kinematic) * opt_.input_amplitude;
-      g_.k_a_effective = describing_stiffness(*ffast_, e.x, g_.working_amplitude);
-      fast_stable_ = true;
-    } else {
-      note("the fast-stage curve has no stable equilibrium");
+    say("fast-stage stall force");
+    peak_abs(*ffast_, x_fast_peak_);
+    {
+      const double d = h / 4;
+      const double fm = std::abs(fast_force_jump(x_fast_peak_ - d)), f0 = std::abs(fast_force(x_fast_peak_)),
+                   fp = std::abs(fast_force(x_fast_peak_ + d));
+      g_.fast_stall_force = parabola_peak(fm, f0, fp, x_fast_peak_, d, x_fast_peak_);
     }
+    const auto eq_fast = stable_points(*ffast_);
+    if (eq_fast.empty()) {
+      note("the fast-stage curve has no stable equilibrium");
+      demag_fast_.take(*fs_, "fast", d_.temperature_C);
+      return;
+    }
+    // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
+    say("fast-stage stiffness at the stable point");
+    const Equilibrium e = nearest(eq_fast, 0.0, lf_);
+    const double f_e = fast_force_jump(e.x);
+    g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
+    // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
+    // ((k delta)^4 / 30 < 1e-3 there), and its steps stay above the band's re-meshing jitter.
+    const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(x); }, g_.fast_equilibrium, h / 16);
+    g_.k_a = loc.k;
+    g_.k_a_uncertainty = loc.uncertainty;
+    g_.working_amplitude = std::abs(g_.ratio_kinematic) * opt_.input_amplitude;
+    if (g_.working_amplitude > 0) {
+      say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
+      // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
+      const double phase = 2 * kPi * (nf / 2) / lf_ * g_.working_amplitude;
+      // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
+      // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
+      const int m0 = std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+      double last = g_.fast_equilibrium + 2 * h / 16;  // where the stencil ended
+      const DescribingStiffness ds = describing_stiffness_by_solves(
+          [&](double x) {
+            // Each round starts a sweep at the stroke's far end: a jump.
+            const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(x) : fast_force(x);
+            last = x;
+            return f;
+          },
+                                                                    g_.fast_equilibrium, g_.working_amplitude, m0,
+                                                                    opt_.curve_tolerance, opt_.max_doublings);
+      g_.k_a_effective = ds.k;
+      g_.k_a_effective_change = ds.change;
+      g_.describing_points = ds.points;
+    }
+    g_.fast_stiffness_positions = fs_->positions() - before;
+    fast_stable_ = g_.k_a > 0 || g_.k_a_effective > 0;
     demag_fast_.take(*fs_, "fast", d_.temperature_C);
   }
 
@@ -402,17 +472,29 @@ class GearAnalysis {
                        100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3));
     else
       note("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
-    g.curves_converged = g.input_curve_error <= opt_.curve_tolerance && g.fast_curve_error <= opt_.curve_tolerance;
-    if (!g.curves_converged)
-      note(fmt::format("WARNING: a force curve is not resolved within {:.1g} of its peak after {} doublings of its "
-                       "sampling (input {:.1e}, fast {:.1e}): its peaks and stiffnesses are uncertain",
-                       opt_.curve_tolerance, opt_.max_doublings, g.input_curve_error, g.fast_curve_error));
-    for (const auto& [stage, change] : {std::pair{"input", g.input_slope_change}, {"fast", g.fast_slope_change}})
-      if (change > kSlopeWarning)
-        note(fmt::format("WARNING: the {} curve's local slope changes by {:.0f} % of its largest value when the "
-                         "sampling is halved: short-period cogging makes the local stiffness at the stable point "
-                         "uncertain; the effective (describing-function) stiffness is the robust figure",
-                         stage, 100 * change));
+    const bool describing_ok = g.describing_points == 0 || g.k_a_effective_change <= opt_.curve_tolerance;
+    g.curves_converged = g.input_curve_error <= opt_.curve_tolerance && describing_ok;
+    if (g.input_curve_error > opt_.curve_tolerance)
+      note(fmt::format("WARNING: the input curve is not resolved within {:.1g} of its peak after {} doublings of its "
+                       "sampling ({:.1e}): the stall force and k_in are uncertain",
+                       opt_.curve_tolerance, opt_.max_doublings, g.input_curve_error));
+    if (!describing_ok)
+      note(fmt::format("WARNING: k_a effective moved by {:.1e} between {} and {} quadrature points (tolerance {:.1g}): "
+                       "it is uncertain by about that much",
+                       g.k_a_effective_change, g.describing_points / 2, g.describing_points, opt_.curve_tolerance));
+    if (g.fast_curve_error > opt_.curve_tolerance)
+      note(fmt::format("the fast curve's {} samples leave {:.1e} of its peak unresolved (cogging shorter than two "
+                       "sample spacings): its plot, its cogging figure and the raw-peak ratio carry that; k_a, k_a "
+                       "effective and the fast stall force come from direct solves",
+                       g.fast_curve.shift.size(), g.fast_curve_error));
+    if (g.input_slope_change > kSlopeWarning)
+      note(fmt::format("WARNING: the input curve's local slope changes by {:.0f} % of its largest value when the "
+                       "sampling is halved: short-period cogging makes k_in at the stable point uncertain",
+                       100 * g.input_slope_change));
+    if (g.k_a > 0 && g.k_a_uncertainty > kSlopeWarning * g.k_a)
+      note(fmt::format("WARNING: the local k_a's stencil and central difference differ by {:.1f} %: cogging ripple "
+                       "shorter than the stencil makes the local stiffness uncertain; k_a effective is the robust figure",
+                       100 * g.k_a_uncertainty / g.k_a));
   }
 
   void summarise_demagnetisation() {
@@ -430,10 +512,12 @@ class GearAnalysis {
 
   void collect_statistics() {
     g_.notes.push_back(fmt::format(
-        "positions solved: input curve {}, stall search 4, fast curve {}, displacement ratio {}, temperatures {}",
-        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), displacement_positions_,
+        "positions solved: input curve {}, stall search 4, fast curve {}, fast stiffnesses and stall {}, displacement "
+        "ratio {}, temperatures {}",
+        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), g_.fast_stiffness_positions + 3,
+        displacement_positions_,
         in_->positions() + fs_->positions() - static_cast<int>(g_.input_curve.shift.size()) - 4 -
-            static_cast<int>(g_.fast_curve.shift.size()) - displacement_positions_));
+            static_cast<int>(g_.fast_curve.shift.size()) - g_.fast_stiffness_positions - 3 - displacement_positions_));
     g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
     g_.solves = in_->solves() + fs_->solves();
     g_.analyses = in_->analyses() + fs_->analyses();
@@ -464,6 +548,7 @@ class GearAnalysis {
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_, fs_;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
+  std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   DemagRecord demag_in_, demag_fast_;
   GearFigures g_;
 };

@@ -48,9 +48,16 @@ struct GearFigures {
   // the interpolant of all samples); and the change of the stable-point slope between the
   // two. The sampling doubles until the value error is within AnalysisOptions::curve_tolerance;
   // a slope change above 2 % flags the local stiffness (a note).
+  // The fast curve is not refined: its stiffnesses come from direct solves (below), and it
+  // serves the gearing harmonic, the peak's neighbourhood, cogging and the plots.
   double input_curve_error = 0, fast_curve_error = 0;
-  double input_slope_change = 0, fast_slope_change = 0;
-  bool curves_converged = true;  // input moved (fast locked); fast moved (input locked)
+  double input_slope_change = 0;
+  // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
+  // five-point stencil minus its central difference (N/m), the describing function's
+  // quadrature points and its measured change from half of them (fraction).
+  double k_a_uncertainty = 0, k_a_effective_change = 0;
+  int describing_points = 0, fast_stiffness_positions = 0;
+  bool curves_converged = true;  // the input curve and the fast stiffnesses within tolerance
   int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
   int threads = 1;
   // Wall time of each named step (s), in the order they ran (steps on two threads overlap).

@@ -64,12 +64,20 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"input_interpolation_error", g.input_curve_error},
                          {"fast_interpolation_error", g.fast_curve_error},
                          {"input_slope_change", g.input_slope_change},
-                         {"fast_slope_change", g.fast_slope_change},
+                         {"fast_stiffness_positions", g.fast_stiffness_positions},
+                         {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
+                         {"k_a_effective_quadrature_points", g.describing_points},
+                         {"k_a_effective_change", g.k_a_effective_change},
                          {"converged", g.curves_converged},
                          {"definition",
-                          "interpolant of every other sample against the skipped samples, fraction of the peak; "
-                          "slope change: largest change of the interpolant's slope between the two, fraction of "
-                          "the largest slope (local stiffnesses are uncertain by about that much)"}};
+                          "interpolation error: interpolant of every other sample against the skipped samples, "
+                          "fraction of the peak (the input curve is refined until it is within tolerance; the fast "
+                          "curve is not: it serves the gearing harmonic, cogging and plots); input slope change: "
+                          "largest change of the interpolant's slope between the two, fraction of the largest slope; "
+                          "k_a from a five-point stencil at the stable point (uncertainty: its difference from the "
+                          "central difference); k_a effective from the describing function's trapezoid quadrature "
+                          "(change: from half the points); converged: input curve and k_a effective within "
+                          "tolerance"}};
   nlohmann::json steps = nlohmann::json::object();
   for (const auto& [name, t] : g.step_times) steps[name] = t;
   j["model"] = {{"scope", g.scope},
@@ -120,8 +128,12 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
                            g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
   row("curve sampling (positions; interpolation error; slope change)",
-      fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e}; {:.1e})", g.input_curve.shift.size(), g.input_curve_error,
-                  g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error, g.fast_slope_change));
+      fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e})", g.input_curve.shift.size(), g.input_curve_error,
+                  g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error));
+  row("fast-stage stiffnesses (direct solves)",
+      fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference); k_a effective from {} quadrature "
+                  "points, {:.1e} from half of them",
+                  g.fast_stiffness_positions, g.k_a_uncertainty * 1e-3, g.describing_points, g.k_a_effective_change));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
   return s;
