@@ -44,12 +44,15 @@ search:
   algorithm: cobyla
   starts: 1                    # the base design's point; more starts multiply the cost
   seed: 7
-  max_evaluations: 10           # ~2.2 min each on this 2-core machine (analyze_gear, draft)
+  max_evaluations: 10           # ~2.2 min each on the draft mesh; coarse: not re-measured
   max_time_s: 3000
   xtol_rel: 0.002
-  mesh: draft
+  # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
+  # confirmed on draft; k_a effective comes from its own quadrature, so the fast curve can be
+  # coarse too (3 mm: its gearing harmonic and cogging).
+  mesh: coarse
   input_steps: 16
-  fast_step_mm: 1.0
+  fast_step_mm: 3.0
   confirm: true
   confirm_mesh: draft
   confirm_scope: device         # the stall force of the full device (end effects included)

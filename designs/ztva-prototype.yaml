@@ -14,7 +14,10 @@ description: "Z-TVA prototype reconstruction (JSV 2018): n = 7, 82 mm x 493 mm, 
 temperature_C: 15              # Table 2 gives the stall force at 15 C
 temperature_range_C: [15, 95]  # the paper's use range, RT .. 95 C
 scope: cell
-mesh_quality: normal
+# draft: measured against normal on this cell (bench_mesh_accuracy) forces within 2e-4,
+# k_in 3.5e-4, the fast stage's local slope 2.5e-3 of a mesh refined twice, at half the
+# unknowns; `--mesh coarse` is 5x faster still (forces 6e-4, local k_a ~1 %).
+mesh_quality: draft
 # Common length L = 98 mm (derived, BRIEF §2): the measured k_in = 2080 N/mm and stall force
 # 4670 N give an input period lambda_s = 2 pi F / k ~ 14 mm = the published 5 mm spacer plus a
 # 9 mm tooth; 7 teeth per L (n = 7) make L = 7 x 14 = 98 mm, the fast pole-pair pitch.

@@ -124,7 +124,10 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       // Search: the spec's lean steps (0: analyze_gear's own choice); confirmation: its defaults,
       // plus the full device's stall force when the spec asks for the device scope.
       // The search keeps its lean sampling (no doubling: the confirmation measures and refines it).
-      if (mode == EvalMode::Search) o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0;
+      // k_a effective from 32 quadrature points (16 solves; on the prototype 4.8e-4 from 64).
+      if (mode == EvalMode::Search)
+        o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0,
+        o.describing_points = 32;
       else o.device = s.search.confirm_scope == "device";
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.

@@ -1,6 +1,7 @@
 // Reading `model: gear_spec` files. Each check names the key it is about.
 #include "sizing_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -217,12 +218,13 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
     if (v < lo || v > hi) y.fail(std::string("search.") + k, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   };
-  auto preset = [&](const char* k, std::string& v, std::initializer_list<const char*> ok) {
+  auto preset = [&](const char* k, std::string& v, const std::vector<std::string>& ok) {
     if (!n[k]) return;
     v = y.text(n[k], std::string("search.") + k);
-    bool good = false;
-    for (const char* o : ok) good = good || v == o;
-    if (!good) y.fail(std::string("search.") + k, "unexpected value '" + v + "'");
+    std::string list;
+    for (const auto& o : ok) list += (list.empty() ? "" : ", ") + o;
+    if (std::find(ok.begin(), ok.end(), v) == ok.end())
+      y.fail(std::string("search.") + k, "unexpected value '" + v + "' (expected one of " + list + ")");
   };
   preset("algorithm", s.algorithm, {"cobyla", "auglag_bobyqa"});
   s.starts = static_cast<int>(num("starts", 1, 100, s.starts));
@@ -232,13 +234,13 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   s.xtol_rel = num("xtol_rel", 0, 1, s.xtol_rel);
   s.ftol_rel = num("ftol_rel", 0, 1, s.ftol_rel);
   s.initial_step = num("initial_step", 1e-3, 1, s.initial_step);
-  preset("mesh", s.mesh, {"draft", "normal", "fine"});
+  preset("mesh", s.mesh, gear::mesh_presets());
   s.input_steps = static_cast<int>(num("input_steps", 0, 2000, s.input_steps));  // 0: analyze_gear chooses
   s.fast_step = 1e-3 * num("fast_step_mm", 0, 50, s.fast_step * 1e3);
   if (s.input_steps > 0 && s.input_steps < 8) y.fail("search.input_steps", "at least 8 (or 0: analyze_gear's choice)");
   s.input_amplitude = 1e-3 * num("input_amplitude_mm", 1e-3, 100, s.input_amplitude * 1e3);
   if (n["confirm"]) s.confirm = n["confirm"].as<bool>(true);
-  preset("confirm_mesh", s.confirm_mesh, {"draft", "normal", "fine"});
+  preset("confirm_mesh", s.confirm_mesh, gear::mesh_presets());
   preset("confirm_scope", s.confirm_scope, {"cell", "device"});
 }
 

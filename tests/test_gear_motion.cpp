@@ -78,6 +78,27 @@ TEST(GearMotion, NoRemeshNoiseAtStallAndConvergesUnderRefinement) {
   EXPECT_LT(diff, 5e-3 * stall);
 }
 
+// The coarse preset (searches): the same 11 stall-region forces of the n = 4 gear stay smooth
+// (noise within 1e-4 of the stall force) and within 8e-4 of the stall force from the normal
+// mesh. Measured: noise 3.6e-5, coarse vs normal 2.1e-4 (the prototype cell: 6e-4 from a mesh
+// refined twice, bench_mesh_accuracy).
+TEST(GearMotion, CoarseMeshIsSmoothAndCloseToNormal) {
+  gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
+  const double s_stall = 0.25 * d.tooth_pitch();
+  d.mesh_quality = "coarse";
+  const auto coarse = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
+  d.mesh_quality = "normal";
+  const auto fine = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
+  double stall = 0, diff = 0;
+  for (double f : fine) stall = std::max(stall, std::abs(f));
+  for (size_t k = 0; k < fine.size(); ++k) diff = std::max(diff, std::abs(fine[k] - coarse[k]));
+  const double noise = deviation_from_quadratic(coarse);
+  std::printf("stall-region force %.3f N (cell); coarse noise %.2e, coarse vs normal %.2e of it\n", stall,
+              noise / stall, diff / stall);
+  EXPECT_LT(noise, 1e-4 * stall);
+  EXPECT_LT(diff, 8e-4 * stall);
+}
+
 // Issue 3, test 5: with linear materials only, A is linear in the remanence, so every force
 // (quadratic in B) scales with s^2 exactly — to round-off and the solver's tolerance.
 TEST(GearMotion, ForcesScaleWithRemanenceSquaredWhenLinear) {

@@ -39,12 +39,14 @@ TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
 // at stall within 3 % of 7, stiffness ratio sqrt(k_in / k_a_effective) within the measured
 // 6.8 +- 0.8, and the stiffnesses of the gearing harmonics (2 pi / lambda x first-harmonic
 // amplitude of each curve) k_in,1 = n^2 k_a,1 within 3 % (energy conservation of the gearing
-// term). The local k_a at the stable point is not compared with k_in / n^2: the fast curve
-// carries short cogging harmonics (periods 2.3 and 1.75 mm on the prototype, resolved only
-// from ~176 samples per 98 mm) whose slopes the input does not see.
+// term). The local k_a at the stable point is not compared with k_in / n^2: the fast stage
+// carries short cogging harmonics (periods 2.3 and 1.75 mm on the prototype) whose slopes the
+// input does not see. On the coarse mesh: these relations hold to ~0.1 % of mesh effects
+// (coarse vs draft on the prototype: stall +0.04 %, k_in +0.15 %, k_a effective 0.0 %,
+// bench_analyze), far inside their tolerances, at a fifth of the draft's time.
 TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
   gear::GearDesign d = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = "coarse";
   gear::AnalysisOptions o;
   o.temperature_sweep = false;
   const gear::GearFigures g = gear::analyze_gear(d, o);

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "gear/gear_design.hpp"
 #include "cli/optimize_commands.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
@@ -137,8 +138,8 @@ void add_batch_command(CLI::App& app) {
   c->add_option("files", a->files, "gear designs (model: tubular_gear) and specs (model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--jobs", a->jobs, "items run at the same time")->check(CLI::Range(1, 64));
-  c->add_option("--mesh", a->mesh, "mesh preset for the analyses: draft | normal | fine")
-      ->check(CLI::IsMember({"draft", "normal", "fine"}));
+  c->add_option("--mesh", a->mesh, "mesh preset for the analyses: coarse | draft | normal | fine")
+      ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--no-temperature", a->no_temperature, "analyses skip the stall force over temperature");
   c->callback([a, c] {
     check_output_directory(a->out);

@@ -1,3 +1,4 @@
+#include "gear/gear_design.hpp"
 #include "cli/gear_analysis_options.hpp"
 
 #include <unistd.h>
@@ -11,8 +12,8 @@ namespace zg::cli {
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   a.command = c;
-  c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: draft | normal | fine")
-      ->check(CLI::IsMember({"draft", "normal", "fine"}));
+  c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: coarse | draft | normal | fine")
+      ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")

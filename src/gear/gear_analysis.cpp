@@ -325,7 +325,8 @@ class GearAnalysis {
       const double phase = 2 * kPi * (nf / 2) / lf_ * g_.working_amplitude;
       // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
       // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
-      const int m0 = std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+      const int m0 = opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
+                                                : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
       double last = g_.fast_equilibrium + 2 * h / 16;  // where the stencil ended
       const DescribingStiffness ds = describing_stiffness_by_solves(
           [&](double x) {

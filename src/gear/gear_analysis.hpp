@@ -91,6 +91,9 @@ struct AnalysisOptions {
   // at most max_doublings times.
   double curve_tolerance = 2e-3;
   int max_doublings = 2;
+  // Trapezoid points of k_a effective's first quadrature (a multiple of 4; 0: at least 64,
+  // more when the amplitude spans many ripple periods); doubled under the same tolerance.
+  int describing_points = 0;
   // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
   // numbers multiplied by `sample_factor`.
   int refine = 0;

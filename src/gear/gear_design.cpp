@@ -282,8 +282,9 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   }
   if (root["mesh_quality"]) {
     d.mesh_quality = y_.text(root["mesh_quality"], "mesh_quality");
-    if (d.mesh_quality != "draft" && d.mesh_quality != "normal" && d.mesh_quality != "fine")
-      y_.fail("mesh_quality", "expected draft, normal or fine (got '" + d.mesh_quality + "')");
+    const auto& presets = mesh_presets();
+    if (std::find(presets.begin(), presets.end(), d.mesh_quality) == presets.end())
+      y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + d.mesh_quality + "')");
   }
   d.periods = count(root["periods"], "periods", false);
   d.structural_mass = y_.number_or(root, "structural_mass_kg", "structural_mass_kg", 0);
@@ -459,6 +460,12 @@ double GearDesign::teeth_stack_length() const { return periods * L - tooth_pitch
 // magnet stack by p pole pitches (reversing it if p is odd). With N_s even and p_0 odd,
 // p_f = |N_s - p_0| is odd too: the whole field reverses, A(z + L/2) = -A(z).
 bool GearDesign::antiperiodic_half_cell() const { return teeth % 2 == 0 && (stator.poles / 2) % 2 == 1; }
+
+const std::vector<std::string>& mesh_presets() {
+  static const std::vector<std::string> presets{"coarse", "draft", "normal", "fine"};
+  return presets;
+}
+std::string mesh_presets_text() { return "coarse, draft, normal or fine"; }
 
 GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
 GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors) {

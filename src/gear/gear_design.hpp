@@ -58,7 +58,7 @@ struct GearDesign {
   double temperature_C = 20;
   double T_lo_C = 20, T_hi_C = 95;       // temperature_range_C
   std::string scope = "cell";            // default scope: cell | device
-  std::string mesh_quality = "normal";   // draft | normal | fine
+  std::string mesh_quality = "normal";   // one of mesh_presets()
   double L = 0;                          // m, common length of all three stages
   int periods = 1;                       // common lengths in the device
   double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
@@ -97,6 +97,11 @@ struct GearDesign {
 };
 
 // Reads and validates a gear design; every problem is an InputError naming file and key.
+// Mesh quality presets, coarsest first: coarse (sizing searches: forces within ~5e-4 of a
+// fine mesh, local slopes ~2 %), draft, normal, fine (see expand_gear and bench_mesh_accuracy).
+const std::vector<std::string>& mesh_presets();
+std::string mesh_presets_text();  // "coarse, draft, normal or fine"
+
 GearDesign load_gear_design(const std::string& path);
 // The same for a document already in memory (e.g. an optimiser's candidate): `name_for_errors`
 // names it in messages, and relative file paths inside resolve against its directory.
