@@ -4,11 +4,15 @@
 # 5 mm titanium spacers, finned titanium housing, titanium shaft, fast-stage mass 3.3 kg,
 # total 9.3 kg, input stroke more than +-5 mm. Everything else is NOT published; each such
 # value below says why it was chosen. Dimensions tuned to hit a published figure say "tuned".
-# Two values were tuned to measured figures, and say so: the teeth's outer radius (to the
-# 4670 N stall force of the full device) and the fast concentrators' length (to cancel the
-# fast stage's 7 mm cogging, so that the measured 45 N/mm and 18 Hz are what the gear gives
-# at every amplitude). The stiffnesses, frequencies and ratios were not fitted: `zgear analyze`
-# / `validate` compare them with the measurements.
+# Set from measured figures (calibrated; data/prototype-measured.yaml gives each figure's
+# role): the teeth's outer radius (tuned to the 4670 N stall force of the full device); the
+# common length 98 mm (from the measured k_in and stall force, below); the fast concentrators'
+# length (to cancel the fast stage's 7 mm cogging, chosen so that 45 N/mm and 18 Hz come out);
+# the bore and shaft (to the 3.3 kg fast stage); the structural mass and the fins' fill (to
+# 9.3 kg). With the stall force and the tooth pitch fixed, k_in ~ 2 pi F_stall / lambda_s and
+# k_a ~ k_in / n^2 follow by construction: they are calibrated or derived, not predictions.
+# What nothing was set from: the temperature slope, the demagnetisation margins, the cogging.
+# `zgear validate` prints each figure's role.
 model: tubular_gear
 description: "Z-TVA prototype reconstruction (JSV 2018): n = 7, 82 mm x 493 mm, 3 x 98 mm active"
 temperature_C: 15              # Table 2 gives the stall force at 15 C

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -52,32 +55,88 @@ void add_validate_command(CLI::App& app) {
     // (the cell's is ~5 % higher: no ends), unless --scope cell is asked for.
     if (a->analysis.scope.empty()) a->analysis.scope = "device";
     const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "validate", d);
-    const std::pair<const char*, double> computed[] = {
-        {"stall_force_N", g.device_done ? g.device_stall_force : g.stall_force},
-        {"k_a_N_per_mm", g.k_a_effective * 1e-3},
-        {"k_input_N_per_mm", (g.device_done && g.device_k_input > 0 ? g.device_k_input : g.k_input) * 1e-3},
-        {"gear_ratio_stiffness", g.ratio_stiffness_effective},
-        {"natural_frequency_Hz", g.natural_frequency_effective},
-        {"fast_mass_kg", g.masses.fast},
-        {"total_mass_kg", g.masses.total},
-        {"stall_force_slope_N_per_C", g.stall_slope_N_per_C}};
+    // Each computed figure on the scope and definition the paper measured, or saying how it
+    // differs. NaN: not computed.
+    struct Computed {
+      const char* key;
+      double value;
+      std::string scope, definition;
+    };
+    const double nan = std::nan("");
+    const bool dev = g.device_done;
+    const std::vector<Computed> computed = {
+        {"stall_force_N", dev ? g.device_stall_force : g.stall_force, dev ? "device" : "cell x periods (no ends)",
+         "largest input force, fast stage locked (parabola through solves at the peak)"},
+        {"k_input_N_per_mm", (dev && g.device_k_input > 0 ? g.device_k_input : g.k_input_test) * 1e-3,
+         dev && g.device_k_input > 0 ? "device" : "cell x periods",
+         dev && g.device_k_input > 0
+             ? fmt::format("slope at the input's stable point (the cell's largest slope over +-{:.1f} mm is {:+.2f} % "
+                           "from its local one)",
+                           g.static_test_half_range * 1e3,
+                           g.k_input > 0 ? 100 * (g.k_input_test / g.k_input - 1) : 0.0)
+             : "static test: max |dF_in/dx| over the test's range"},
+        {"k_a_N_per_mm", g.k_a_test > 0 ? g.k_a_test * 1e-3 : nan, "cell x periods (device not computed)",
+         fmt::format("static test: max |dF_fast/dx_in| / n over +-{:.1f} mm of input, fast stage locked",
+                     g.static_test_half_range * 1e3)},
+        {"gear_ratio_stiffness", g.ratio_stiffness_test > 0 ? g.ratio_stiffness_test : nan, "cell",
+         "sqrt(k_in,test / k_a,test), eq. 24"},
+        {"natural_frequency_Hz", g.natural_frequency_effective > 0 ? g.natural_frequency_effective : nan, "cell",
+         fmt::format("sqrt(k_a,eff / m_a) with k_a effective at {:.2f} mm fast-stage amplitude (the test: a "
+                     "resonance sweep at 0.7 mm input, whose fast-side amplitude is not modelled here)",
+                     g.working_amplitude * 1e3)},
+        {"fast_mass_kg", g.masses.fast, "design", "fast stage's parts"},
+        {"total_mass_kg", g.masses.total, "design", "all parts and the structural allowance"},
+        {"stall_force_slope_N_per_C", g.temperatures_C.size() >= 2 ? g.stall_slope_N_per_C : nan, "cell",
+         "least-squares slope of the stall force over the design's temperature range"}};
     nlohmann::json j;
     j["design"] = d.file;
     j["measured_file"] = mfile;
     bool all_ok = true;
-    std::cout << fmt::format("{:<28} {:>12} {:>12} {:>10} {:>10}  {}\n", "figure", "computed", "measured",
-                             "deviation", "tolerance", "within");
-    for (const auto& [key, value] : computed) {
-      const YAML::Node m = meas[key];
-      if (!m || !m["value"] || !m["tolerance"]) throw InputError(mfile, key, "missing value or tolerance");
+    std::map<std::string, std::pair<int, int>> by_role;  // role -> (within, total)
+    std::cout << fmt::format("{:<26} {:>10} {:>10} {:>10} {:>9}  {:<6} {:<10} {}\n", "figure", "computed", "measured",
+                             "deviation", "tolerance", "within", "role", "scope");
+    for (const auto& c : computed) {
+      const YAML::Node m = meas[c.key];
+      if (!m || !m["value"] || !m["tolerance"]) throw InputError(mfile, c.key, "missing value or tolerance");
+      const auto text = [&](const char* k) { return m[k] ? m[k].as<std::string>() : std::string(); };
       const double mv = m["value"].as<double>(), tol = m["tolerance"].as<double>();
-      const bool ok = std::isfinite(value) && std::abs(value - mv) <= tol;
+      const bool have = std::isfinite(c.value);
+      const bool ok = have && std::abs(c.value - mv) <= tol;
+      const std::string role = m["role"] ? text("role") : "unstated";
       all_ok = all_ok && ok;
-      j["figures"][key] = {{"computed", value}, {"measured", mv}, {"deviation", value - mv}, {"tolerance", tol},
-                           {"within_tolerance", ok}, {"note", m["note"] ? m["note"].as<std::string>() : ""}};
-      std::cout << fmt::format("{:<28} {:>12.4g} {:>12.4g} {:>+10.3g} {:>10.3g}  {}\n", key, value, mv, value - mv, tol,
-                               ok ? "yes" : "NO");
+      auto& r = by_role[role];
+      r.second++;
+      if (ok) r.first++;
+      const auto num = [&](double v) { return have ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      j["figures"][c.key] = {{"computed", num(c.value)},
+                             {"measured", mv},
+                             {"deviation", num(c.value - mv)},
+                             {"tolerance", tol},
+                             {"tolerance_source", text("tolerance_source")},
+                             {"within_tolerance", ok},
+                             {"scope", c.scope},
+                             {"definition", c.definition},
+                             {"test", text("test")},
+                             {"role", role},
+                             {"calibrated_by", text("calibrated_by")},
+                             {"relation", text("relation")},
+                             {"note", text("note")}};
+      std::cout << fmt::format("{:<26} {:>10} {:>10.4g} {:>10} {:>9.3g}  {:<6} {:<10} {}\n", c.key,
+                               have ? fmt::format("{:.4g}", c.value) : "n/a", mv,
+                               have ? fmt::format("{:+.3g}", c.value - mv) : "n/a", tol,
+                               have ? (ok ? "yes" : "NO") : "n/a", role, c.scope);
     }
+    std::string summary;
+    for (const char* role : {"predicted", "derived", "calibrated", "unstated"}) {
+      const auto it = by_role.find(role);
+      if (it == by_role.end()) continue;
+      summary += fmt::format("{}{} within tolerance {}/{}", summary.empty() ? "" : "; ", role, it->second.first,
+                             it->second.second);
+    }
+    summary += " (calibrated figures were set to match: they check the reconstruction, not the model; only "
+               "predicted ones test it)";
+    j["summary"] = summary;
+    std::cout << summary << "\n";
     j["all_within_tolerance"] = all_ok;
     j["notes"] = g.notes;
     report::ensure_directory(a->out);

@@ -165,16 +165,23 @@ class GearAnalysis {
   // One period of a stage's curve (device forces on that stage): n uniform positions,
   // doubled (new positions between the old ones) while the measured interpolation error
   // exceeds the tolerance.
+  // `other`: the same positions' forces on another body (e.g. the locked stage's).
   ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what,
                           int max_doublings, double& error, double& slope_change,
-                          std::vector<Eigen::VectorXd>* solutions = nullptr) {
-    std::vector<double> x, f;
+                          std::vector<Eigen::VectorXd>* solutions = nullptr, int other_body = -1,
+                          ForceCurve* other = nullptr) {
+    std::vector<double> x, f, fo;
     std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns: the refinement's starts
     const bool refinable = max_doublings > 0 || solutions;
+    const auto solve = [&](double at, std::vector<double>& fb, std::vector<double>& fob) {
+      const std::vector<double> forces = st.solve_at(at);
+      fb.push_back(per_device_ * forces[body]);
+      if (other) fob.push_back(per_device_ * forces[other_body]);
+    };
     for (int k = 0; k < n; ++k) x.push_back(period * k / n);
     for (size_t k = 0; k < x.size(); ++k) {
       say(fmt::format("{} curve {}/{}", what, k + 1, x.size()));
-      f.push_back(per_device_ * st.solve_at(x[k])[body]);
+      solve(x[k], f, fo);
       if (refinable) sol.push_back(st.common_solution());
     }
     for (int doubling = 0;; ++doubling) {
@@ -186,13 +193,14 @@ class GearAnalysis {
       // resolve long before.
       if (error <= opt_.curve_tolerance || doubling == max_doublings) {
         if (solutions) *solutions = std::move(sol);
+        if (other) other->shift = x, other->force = fo;
         return c;
       }
       // Each new sample starts from the mean of its two solved neighbours (second-order
       // close: a fine sweep's start, not a coarse one's).
       const int m = static_cast<int>(x.size());
       const bool last_doubling = doubling + 1 == max_doublings;
-      std::vector<double> xn, fn;
+      std::vector<double> xn, fn, fon;
       std::vector<Eigen::VectorXd> soln;
       for (int k = 0; k < m; ++k) {
         const double xm = period * (k + 0.5) / m;
@@ -202,10 +210,12 @@ class GearAnalysis {
         if (k + 1 < m && sol[k].size() == sol[k + 1].size() && sol[k].size() > 0)
           st.set_warm_start(0.5 * (sol[k] + sol[k + 1]));
         xn.push_back(x[k]), fn.push_back(f[k]);
-        xn.push_back(xm), fn.push_back(per_device_ * st.solve_at(xm)[body]);
+        if (other) fon.push_back(fo[k]);
+        xn.push_back(xm);
+        solve(xm, fn, fon);
         if (!last_doubling) soln.push_back(std::move(sol[k])), soln.push_back(st.common_solution());
       }
-      x = std::move(xn), f = std::move(fn), sol = std::move(soln);
+      x = std::move(xn), f = std::move(fn), fo = std::move(fon), sol = std::move(soln);
     }
   }
 
@@ -215,7 +225,8 @@ class GearAnalysis {
     const int n0 = opt_.input_steps > 0 ? opt_.input_steps
                                         : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
     g_.input_curve = sample_curve(*in_, i_in_, ls_, n0 * opt_.sample_factor, "input", opt_.max_doublings,
-                                  g_.input_curve_error, g_.input_slope_change);
+                                  g_.input_curve_error, g_.input_slope_change, nullptr, i_fast_,
+                                  &g_.fast_force_vs_input);
     fin_ = std::make_unique<TrigInterpolant>(g_.input_curve, ls_);
     g_.gearing_force_input = fin_->harmonic_amplitude(1);
     g_.cogging_input = fin_->ripple_without(1);
@@ -225,10 +236,32 @@ class GearAnalysis {
       const Equilibrium e = nearest(eq_in, 0.0, ls_);
       g_.input_equilibrium = e.x;
       g_.k_input = -e.slope;
+      static_test_figures();
     } else {
       note("the input curve has no stable equilibrium");
     }
     demag_in_.take(*in_, "input", d_.temperature_C);
+  }
+
+  // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
+  // quasi-statically over +-h about its equilibrium, both forces recorded; k_in,test = the
+  // largest |dF_in/dx|, k_a,test = the largest |dF_fast/dx_in| / n over that range (from the
+  // two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them.
+  void static_test_figures() {
+    const double h = opt_.static_test_half_range;
+    if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
+    const TrigInterpolant ff(g_.fast_force_vs_input, ls_);
+    double kin = 0, kfast = 0;
+    for (int k = -100; k <= 100; ++k) {
+      const double x = g_.input_equilibrium + h * k / 100;
+      kin = std::max(kin, std::abs(fin_->slope(x)));
+      kfast = std::max(kfast, std::abs(ff.slope(x)));
+    }
+    const double n = std::abs(g_.ratio_kinematic);
+    g_.static_test_half_range = h;
+    g_.k_input_test = kin;
+    if (n > 0) g_.k_a_test = kfast / n;
+    if (g_.k_a_test > 0) g_.ratio_stiffness_test = std::sqrt(g_.k_input_test / g_.k_a_test);
   }
 
   // Stall: a parabola through three solves a small step apart around the interpolant's

@@ -43,6 +43,11 @@ struct GearFigures {
   std::string demag_worst;  // which magnet, where and at what temperature
   GearMasses masses;
   ForceCurve input_curve, fast_curve;
+  ForceCurve fast_force_vs_input;  // the locked fast stage's force along the input curve
+  // The paper's static test (Fig. 10) on the cell's curves: fast stage locked, the input over
+  // +-half_range about its equilibrium; k_in,test = max |dF_in/dx|, k_a,test = max
+  // |dF_fast/dx_in| / n, ratio_stiffness_test = sqrt(k_in,test / k_a,test) (eq. 24). 0: not computed.
+  double static_test_half_range = 0, k_input_test = 0, k_a_test = 0, ratio_stiffness_test = 0;
   // Measured interpolation error of each curve: the interpolant of every other sample
   // against the samples it skipped, as a fraction of the curve's peak (an upper bound for
   // the interpolant of all samples); and the change of the stable-point slope between the
@@ -80,6 +85,9 @@ struct AnalysisOptions {
   int input_steps = 0;           // over one tooth pitch
   double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch
   double input_amplitude = 1e-3; // m: the working amplitude is the fast-stage amplitude n times this
+  // m: half the input's travel in the static test whose figures are reproduced (the paper's
+  // Fig. 10: about 9 mm peak to peak); 0: not computed.
+  double static_test_half_range = 4.5e-3;
   // m: the displacement ratio is the slope of x*(s) between s = -span and +span; 0: the
   // design's input stroke (5 mm if it gives none), as in the paper's static test (Fig. 12).
   double displacement_span = 0;

@@ -41,7 +41,18 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["natural_frequency_effective_Hz"] = g.natural_frequency_effective;
   j["temperature_C"] = g.temperature_C;
   j["stall_force_vs_temperature"] = {{"temperature_C", g.temperatures_C}, {"stall_force_N", g.stall_vs_T}};
-  j["stall_force_slope_N_per_C"] = g.stall_slope_N_per_C;
+  // Not computed (no temperature sweep): null, not 0.
+  j["stall_force_slope_N_per_C"] = or_null(g.stall_slope_N_per_C, g.temperatures_C.size() >= 2);
+  const bool test = g.k_input_test > 0;
+  j["static_test"] = {{"half_range_mm", or_null(g.static_test_half_range * 1e3, test)},
+                      {"k_input_N_per_mm", or_null(g.k_input_test * 1e-3, test)},
+                      {"k_a_N_per_mm", or_null(g.k_a_test * 1e-3, g.k_a_test > 0)},
+                      {"ratio_stiffness", or_null(g.ratio_stiffness_test, g.ratio_stiffness_test > 0)},
+                      {"scope", "cell (forces x periods: no end effects)"},
+                      {"definition",
+                       "the paper's static test (Fig. 10): fast stage locked, input moved over +-half_range about "
+                       "its equilibrium; k_input = max |dF_in/dx|, k_a = max |dF_fast/dx_in| / n over that range "
+                       "(n kinematic), ratio_stiffness = sqrt(k_input / k_a) (eq. 24)"}};
   j["cogging_N"] = {{"input", g.cogging_input}, {"fast", g.cogging_fast}};
   j["cogging_period_mm"] = {{"input", g.cogging_period_input * 1e3}, {"fast", g.cogging_period_fast * 1e3}};
   const bool demag = std::isfinite(g.demag_min_margin);
@@ -124,7 +135,12 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   if (std::isfinite(g.demag_min_margin))
     row("demagnetisation: least margin to the knee", fmt::format("{:.0f} kA/m ({}) — {}", g.demag_min_margin * 1e-3,
                                                                    g.demag_ok ? "ok" : "LOST", g.demag_worst));
-  row("stall force slope", fmt::format("{:.2f} N/C", g.stall_slope_N_per_C));
+  row("stall force slope", g.temperatures_C.size() >= 2 ? fmt::format("{:.2f} N/C", g.stall_slope_N_per_C)
+                                                         : std::string("not computed (no temperature sweep)"));
+  if (g.k_input_test > 0)
+    row("static test (Fig. 10) on the cell: k_in,test / k_a,test / sqrt ratio",
+        fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked)",
+                    g.k_input_test * 1e-3, g.k_a_test * 1e-3, g.ratio_stiffness_test, g.static_test_half_range * 1e3));
   row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
                            g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
   row("curve sampling (positions; interpolation error; slope change)",
