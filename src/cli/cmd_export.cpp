@@ -52,17 +52,21 @@ void add_export_command(CLI::App& app) {
     if (!(k > 0)) throw std::runtime_error(a->design + ": the gear has no positive fast-stage stiffness to export");
     tva::ZtvaParameters p;
     p.name = d.description.empty() ? d.file : d.description;
-    p.source = fmt::format("zgear analyze of {} ({} scope, {} k_a at {:.2f} mm fast-stage amplitude)", d.file, g.scope,
-                           a->stiffness, g.working_amplitude * 1e3);
+    // The scope's figures: the device's stall force and k_in when the device was solved.
+    const bool dev = g.device_done;
+    p.source = fmt::format("computed by zgear analyze of {} ({} scope: stall force and k_in of the {}; {} k_a of the cell "
+                           "at {:.2f} mm fast-stage amplitude)",
+                           d.file, g.scope, dev ? "full device" : "cell x periods", a->stiffness,
+                           g.working_amplitude * 1e3);
     p.n = g.ratio_kinematic;
     p.k_a = k;
     p.m_a = g.masses.fast;
     p.zeta = std::isnan(a->zeta) ? a->c_a / (2 * std::sqrt(k * g.masses.fast)) : a->zeta;
-    p.k_in = g.k_input;
+    p.k_in = dev && g.device_k_input > 0 ? g.device_k_input : g.k_input;
     p.f_n = std::sqrt(k / g.masses.fast) / (2 * M_PI);
-    p.stall_force = g.stall_force;
+    p.stall_force = dev ? g.device_stall_force : g.stall_force;
     p.stall_force_reference_temperature = d.temperature_C;
-    p.stall_force_slope = g.stall_slope_N_per_C;
+    p.stall_force_slope = g.temperatures_C.size() >= 2 ? g.stall_slope_N_per_C : 0.0;  // 0: not written
     p.temperature = d.temperature_C;
     p.structural_mass = g.masses.total - g.masses.fast;
     p.envelope.outer_diameter = 2 * d.envelope_radius();

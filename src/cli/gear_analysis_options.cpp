@@ -7,6 +7,7 @@
 
 #include "cli/progress.hpp"
 #include "gear/convergence_check.hpp"
+#include "gear/design_overrides.hpp"
 
 namespace zg::cli {
 
@@ -14,6 +15,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   a.command = c;
   c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: coarse | draft | normal | fine")
       ->check(CLI::IsMember(gear::mesh_presets()));
+  c->add_option("--set", a.overrides,
+                "KEY=VALUE: a what-if on the design without editing it, KEY a dotted path the file has (as in "
+                "sizing specs: common_length_mm=100, input.tooth.pitch_fraction=0.6); repeatable")
+      ->take_all()
+      ->allow_extra_args(false);
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")
@@ -29,7 +35,7 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
 
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
                                     const std::string& command, gear::GearDesign& d) {
-  d = gear::load_gear_design(design_path);
+  d = gear::load_gear_design_with(design_path, a.overrides);
   for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
   if (!a.mesh.empty()) d.mesh_quality = a.mesh;
   gear::AnalysisOptions o;

@@ -3,6 +3,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "gear/gear_analysis.hpp"
 
@@ -16,6 +17,7 @@ struct GearAnalysisArgs {
   std::string scope;  // cell | device, overriding the design's
   int threads = 2;    // 1: every step on one thread (same figures)
   bool refined = false;  // the --check run: mesh refined once, samples doubled
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the design's YAML in order
   const CLI::App* command = nullptr;  // the subcommand these options belong to (its --quiet)
 };
 

@@ -548,10 +548,10 @@ class GearAnalysis {
     g_.notes.push_back(fmt::format(
         "positions solved: input curve {}, stall search 4, fast curve {}, fast stiffnesses and stall {}, displacement "
         "ratio {}, temperatures {}",
-        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), g_.fast_stiffness_positions + 3,
+        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), g_.fast_stiffness_positions,
         displacement_positions_,
         in_->positions() + fs_->positions() - static_cast<int>(g_.input_curve.shift.size()) - 4 -
-            static_cast<int>(g_.fast_curve.shift.size()) - g_.fast_stiffness_positions - 3 - displacement_positions_));
+            static_cast<int>(g_.fast_curve.shift.size()) - g_.fast_stiffness_positions - displacement_positions_));
     g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
     g_.solves = in_->solves() + fs_->solves();
     g_.analyses = in_->analyses() + fs_->analyses();

@@ -141,7 +141,7 @@ std::string ztva_parameters_to_yaml(const ZtvaParameters& p) {
   line("zeta", num(p.zeta), fmt::format("fast-stage damping ratio (c_a = {} N s/m, to the stator)", num(p.c_a())));
   opt("k_in_N_per_mm", p.k_in, kNPerMm,
       fmt::format("input stiffness, fast stage locked (n^2 k_a = {} N/mm)", num(p.input_stiffness_from_gear() / kNPerMm)));
-  opt("f_n_Hz", p.f_n, 1.0, fmt::format("measured natural frequency (sqrt(k_a/m_a)/2pi = {} Hz)", num(p.natural_frequency_Hz())));
+  opt("f_n_Hz", p.f_n, 1.0, fmt::format("natural frequency, as the source gives it (sqrt(k_a/m_a)/2pi = {} Hz)", num(p.natural_frequency_Hz())));
   opt("stall_force_N", p.stall_force, 1.0, "maximum transmittable input force");
   opt("stall_force_reference_temperature_C", p.stall_force_reference_temperature, 1.0, "");
   if (p.stall_force_slope != 0) line("stall_force_slope_N_per_C", num(p.stall_force_slope), "");
