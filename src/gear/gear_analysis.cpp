@@ -7,10 +7,12 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <tuple>
 #include <fmt/core.h>
 
 #include "gear/gear_equilibrium.hpp"
 #include "gear/local_stiffness.hpp"
+#include "gear/mirror_symmetry.hpp"
 #include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
@@ -103,6 +105,15 @@ class GearAnalysis {
     g_.masses = gear_masses(d);
     g_.ratio_kinematic = kinematic_ratio(d);
     g_.threads = std::max(1, opt.threads);
+    if (opt.use_symmetry)
+      if (const auto plane = find_mirror_plane(cell_)) {
+        odd_ = true;
+        g_.mirror_symmetric = true;
+        g_.notes.push_back(fmt::format(
+            "the cell at zero shifts is mirror-symmetric about z = {:.3f} mm (magnetisation mirrored{}): forces "
+            "are odd, F(-x) = -F(x), so only positive shifts are solved",
+            plane->z * 1e3, plane->reversed ? " and reversed" : ""));
+      }
   }
 
   GearFigures run() {
@@ -164,26 +175,56 @@ class GearAnalysis {
 
   // One period of a stage's curve (device forces on that stage): n uniform positions,
   // doubled (new positions between the old ones) while the measured interpolation error
-  // exceeds the tolerance.
-  // `other`: the same positions' forces on another body (e.g. the locked stage's).
+  // exceeds the tolerance. `other`: the same positions' forces on another body (e.g. the
+  // locked stage's). On a mirror-symmetric cell (odd forces) only the first half-period is
+  // solved: F(P - x) = F(-x) = -F(x), and F(0) = F(P/2) = 0 (the odd projection).
   ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what,
                           int max_doublings, double& error, double& slope_change,
                           std::vector<Eigen::VectorXd>* solutions = nullptr, int other_body = -1,
                           ForceCurve* other = nullptr) {
+    if (odd_) n += n % 2;
     std::vector<double> x, f, fo;
-    std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns: the refinement's starts
+    std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns (empty: mirrored)
     const bool refinable = max_doublings > 0 || solutions;
-    const auto solve = [&](double at, std::vector<double>& fb, std::vector<double>& fob) {
+    const auto solve = [&](double at, double& fb, double& fob) {
       const std::vector<double> forces = st.solve_at(at);
-      fb.push_back(per_device_ * forces[body]);
-      if (other) fob.push_back(per_device_ * forces[other_body]);
+      fb = per_device_ * forces[body];
+      if (other) fob = per_device_ * forces[other_body];
+    };
+    // The samples of one pass at x_k (k = 0..m-1), each solved unless mirrored; `start`
+    // gives a sample's warm start (or none).
+    const auto pass = [&](const std::vector<double>& xs, const char* label,
+                          const std::function<void(size_t)>& start) {
+      const size_t m = xs.size();
+      std::vector<double> fb(m, 0.0), fob(m, 0.0);
+      std::vector<Eigen::VectorXd> sb(m);
+      std::vector<bool> solved(m, false);
+      for (size_t k = 0; k < m; ++k) {
+        if (odd_ && xs[k] > 0.5 * period + 1e-12 * period) continue;
+        say(fmt::format("{} curve{} {}/{}", what, label, k + 1, m));
+        if (start) start(k);
+        solve(xs[k], fb[k], fob[k]);
+        solved[k] = true;
+        if (refinable) sb[k] = st.common_solution();
+      }
+      if (odd_)
+        for (size_t k = 0; k < m; ++k) {
+          const double xm = period - xs[k];
+          const bool on_plane = std::abs(xs[k]) < 1e-12 * period || std::abs(xm - xs[k]) < 1e-12 * period;
+          if (on_plane) {
+            fb[k] = fob[k] = 0;
+          } else if (!solved[k]) {
+            // The mirror sample: at period - x, among this pass's positions.
+            size_t j = 0;
+            while (j < m && std::abs(xs[j] - xm) > 1e-9 * period) ++j;
+            if (j == m || !solved[j]) throw std::logic_error("sample_curve: no mirror sample");
+            fb[k] = -fb[j], fob[k] = -fob[j];
+          }
+        }
+      return std::make_tuple(fb, fob, sb);
     };
     for (int k = 0; k < n; ++k) x.push_back(period * k / n);
-    for (size_t k = 0; k < x.size(); ++k) {
-      say(fmt::format("{} curve {}/{}", what, k + 1, x.size()));
-      solve(x[k], f, fo);
-      if (refinable) sol.push_back(st.common_solution());
-    }
+    std::tie(f, fo, sol) = pass(x, "", {});
     for (int doubling = 0;; ++doubling) {
       ForceCurve c;
       c.shift = x, c.force = f;
@@ -197,23 +238,22 @@ class GearAnalysis {
         return c;
       }
       // Each new sample starts from the mean of its two solved neighbours (second-order
-      // close: a fine sweep's start, not a coarse one's).
+      // close: a fine sweep's start, not a coarse one's). (The last one lies between the
+      // period's end and its start: a different frame of the moving strip; it starts from its
+      // predecessor as in a sweep.)
       const int m = static_cast<int>(x.size());
-      const bool last_doubling = doubling + 1 == max_doublings;
+      std::vector<double> xm;
+      for (int k = 0; k < m; ++k) xm.push_back(period * (k + 0.5) / m);
+      auto [fm, fom, sm] = pass(xm, ", refining", [&](size_t k) {
+        if (k + 1 < sol.size() && sol[k].size() == sol[k + 1].size() && sol[k].size() > 0)
+          st.set_warm_start(0.5 * (sol[k] + sol[k + 1]));
+      });
       std::vector<double> xn, fn, fon;
       std::vector<Eigen::VectorXd> soln;
       for (int k = 0; k < m; ++k) {
-        const double xm = period * (k + 0.5) / m;
-        say(fmt::format("{} curve, refining {}/{}", what, k + 1, m));
-        // (The last one lies between the period's end and its start: a different frame of
-        // the moving strip; it starts from its predecessor as in a sweep.)
-        if (k + 1 < m && sol[k].size() == sol[k + 1].size() && sol[k].size() > 0)
-          st.set_warm_start(0.5 * (sol[k] + sol[k + 1]));
-        xn.push_back(x[k]), fn.push_back(f[k]);
-        if (other) fon.push_back(fo[k]);
-        xn.push_back(xm);
-        solve(xm, fn, fon);
-        if (!last_doubling) soln.push_back(std::move(sol[k])), soln.push_back(st.common_solution());
+        xn.push_back(x[k]), fn.push_back(f[k]), fon.push_back(fo[k]);
+        xn.push_back(xm[k]), fn.push_back(fm[k]), fon.push_back(fom[k]);
+        soln.push_back(std::move(sol[k])), soln.push_back(std::move(sm[k]));
       }
       x = std::move(xn), f = std::move(fn), fo = std::move(fon), sol = std::move(soln);
     }
@@ -292,21 +332,30 @@ class GearAnalysis {
   // figures that see the ripple come from direct solves: the peak by a parabola, the local
   // k_a by a five-point stencil at the stable point, k_a effective by the describing
   // function's quadrature on the working stroke, each with its measured convergence.
-  double fast_force(double x) { return per_device_ * fs_->solve_at(x)[i_fast_]; }
+  // The fast stage's force at x (solved once per position; on a mirror-symmetric cell the
+  // negative shifts are the positive ones' mirror images).
+  double fast_force(double x) {
+    if (odd_ && x < 0) return -fast_force(-x);
+    const auto it = fast_memo_.find(x);
+    if (it != fast_memo_.end()) return it->second;
+    return fast_memo_[x] = per_device_ * fs_->solve_at(x)[i_fast_];
+  }
   // The first solve of a series of direct solves away from the last one starts from the
   // curve's two samples around it, interpolated linearly (the rest of a series follows as a
   // sweep: each start extrapolated from the two before).
   double fast_force_jump(double x) {
+    if (odd_ && x < 0) return -fast_force_jump(-x);
     const int n = static_cast<int>(fast_solutions_.size());
-    if (n > 1) {
+    if (n > 1 && !fast_memo_.count(x)) {
       const double u = (x - std::floor(x / lf_) * lf_) / lf_ * n;
       const int k = std::min(static_cast<int>(u), n - 1);
       const double w = u - k;
       const Eigen::VectorXd& a = fast_solutions_[k];
-      if (k + 1 < n && fast_solutions_[k + 1].size() == a.size())
-        fs_->set_warm_start((1 - w) * a + w * fast_solutions_[k + 1]);
-      else
-        fs_->set_warm_start(w < 0.5 || k + 1 == n ? a : fast_solutions_[k + 1]);
+      const Eigen::VectorXd* b = k + 1 < n && fast_solutions_[k + 1].size() > 0 ? &fast_solutions_[k + 1] : nullptr;
+      if (a.size() > 0 && b && b->size() == a.size())
+        fs_->set_warm_start((1 - w) * a + w * *b);
+      else if (a.size() > 0 || b)
+        fs_->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
     }
     return fast_force(x);
   }
@@ -344,8 +393,13 @@ class GearAnalysis {
     // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
     say("fast-stage stiffness at the stable point");
     const Equilibrium e = nearest(eq_fast, 0.0, lf_);
-    const double f_e = fast_force_jump(e.x);
-    g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
+    if (odd_ && std::abs(e.x) < 0.5 * h) {
+      g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
+      fast_force_jump(h / 8);   // where the stencil starts (its negative side is mirrored)
+    } else {
+      const double f_e = fast_force_jump(e.x);
+      g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
+    }
     // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
     // ((k delta)^4 / 30 < 1e-3 there), and its steps stay above the band's re-meshing jitter.
     const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(x); }, g_.fast_equilibrium, h / 16);
@@ -583,6 +637,8 @@ class GearAnalysis {
   std::unique_ptr<study::SlidingStudy> in_, fs_;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
+  std::map<double, double> fast_memo_;            // fast_force's solved positions
+  bool odd_ = false;                              // mirror-symmetric cell: odd forces
   DemagRecord demag_in_, demag_fast_;
   GearFigures g_;
 };

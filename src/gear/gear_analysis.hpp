@@ -65,6 +65,7 @@ struct GearFigures {
   bool curves_converged = true;  // the input curve and the fast stiffnesses within tolerance
   int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
   int threads = 1;
+  bool mirror_symmetric = false;  // the curves' negative shifts were mirrored, not solved
   // Wall time of each named step (s), in the order they ran (steps on two threads overlap).
   std::vector<std::pair<std::string, double>> step_times;
   // Full finite device (open boundary, real stack lengths and ends), when asked: its stall
@@ -110,6 +111,9 @@ struct AnalysisOptions {
   // solves); every study solves the same positions in the same order, so the figures do
   // not depend on it.
   int threads = 2;
+  // On a mirror-symmetric cell (found by gear/mirror_symmetry.hpp, never assumed) solve only
+  // positive shifts: the negative ones are their mirror images (F(-x) = -F(x)).
+  bool use_symmetry = true;
 };
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,

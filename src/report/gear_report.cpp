@@ -93,6 +93,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   for (const auto& [name, t] : g.step_times) steps[name] = t;
   j["model"] = {{"scope", g.scope},
                 {"threads", g.threads},
+                {"mirror_symmetric", g.mirror_symmetric},
                 {"step_time_s", steps},
                 {"unknowns", g.unknowns},
                 {"solves", g.solves},
