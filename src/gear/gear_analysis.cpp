@@ -10,6 +10,7 @@
 #include <tuple>
 #include <fmt/core.h>
 
+#include "gear/curve_sampling.hpp"
 #include "gear/gear_equilibrium.hpp"
 #include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
@@ -62,26 +63,6 @@ struct DemagRecord {
     if (o.margin < margin) *this = o;
   }
 };
-
-// Interpolation error of a uniformly sampled periodic curve (even count): the interpolant
-// of the even samples against the odd ones (fraction of the peak), and the largest change
-// of slope between that interpolant and the full one (fraction of the largest slope).
-void interpolation_error(const ForceCurve& c, double period, double& value_error, double& slope_change) {
-  const int n = static_cast<int>(c.force.size());
-  ForceCurve half;
-  for (int i = 0; i < n; i += 2) half.shift.push_back(c.shift[i]), half.force.push_back(c.force[i]);
-  const TrigInterpolant full(c, period), coarse(half, period);
-  double peak = 0, err = 0, smax = 0, sdiff = 0;
-  for (int i = 0; i < n; ++i) {
-    peak = std::max(peak, std::abs(c.force[i]));
-    if (i % 2) err = std::max(err, std::abs(coarse.value(c.shift[i]) - c.force[i]));
-    const double s = full.slope(c.shift[i]);
-    smax = std::max(smax, std::abs(s));
-    sdiff = std::max(sdiff, std::abs(s - coarse.slope(c.shift[i])));
-  }
-  value_error = peak > 0 ? err / peak : 0;
-  slope_change = smax > 0 ? sdiff / smax : 0;
-}
 
 // One gear analysis: the cell model and its two sliding studies set up once, one named
 // step per figure. Each step uses one study; steps on different studies may run at once.
@@ -173,90 +154,12 @@ class GearAnalysis {
     if (err) std::rethrow_exception(err);
   }
 
-  // One period of a stage's curve (device forces on that stage): n uniform positions,
-  // doubled (new positions between the old ones) while the measured interpolation error
-  // exceeds the tolerance. `other`: the same positions' forces on another body (e.g. the
-  // locked stage's). On a mirror-symmetric cell (odd forces) only the first half-period is
-  // solved: F(P - x) = F(-x) = -F(x), and F(0) = F(P/2) = 0 (the odd projection).
-  ForceCurve sample_curve(study::SlidingStudy& st, int body, double period, int n, const char* what,
-                          int max_doublings, double& error, double& slope_change,
-                          std::vector<Eigen::VectorXd>* solutions = nullptr, int other_body = -1,
-                          ForceCurve* other = nullptr) {
-    if (odd_) n += n % 2;
-    std::vector<double> x, f, fo;
-    std::vector<Eigen::VectorXd> sol;  // each sample's shared unknowns (empty: mirrored)
-    const bool refinable = max_doublings > 0 || solutions;
-    const auto solve = [&](double at, double& fb, double& fob) {
-      const std::vector<double> forces = st.solve_at(at);
-      fb = per_device_ * forces[body];
-      if (other) fob = per_device_ * forces[other_body];
-    };
-    // The samples of one pass at x_k (k = 0..m-1), each solved unless mirrored; `start`
-    // gives a sample's warm start (or none).
-    const auto pass = [&](const std::vector<double>& xs, const char* label,
-                          const std::function<void(size_t)>& start) {
-      const size_t m = xs.size();
-      std::vector<double> fb(m, 0.0), fob(m, 0.0);
-      std::vector<Eigen::VectorXd> sb(m);
-      std::vector<bool> solved(m, false);
-      for (size_t k = 0; k < m; ++k) {
-        if (odd_ && xs[k] > 0.5 * period + 1e-12 * period) continue;
-        say(fmt::format("{} curve{} {}/{}", what, label, k + 1, m));
-        if (start) start(k);
-        solve(xs[k], fb[k], fob[k]);
-        solved[k] = true;
-        if (refinable) sb[k] = st.common_solution();
-      }
-      if (odd_)
-        for (size_t k = 0; k < m; ++k) {
-          const double xm = period - xs[k];
-          const bool on_plane = std::abs(xs[k]) < 1e-12 * period || std::abs(xm - xs[k]) < 1e-12 * period;
-          if (on_plane) {
-            fb[k] = fob[k] = 0;
-          } else if (!solved[k]) {
-            // The mirror sample: at period - x, among this pass's positions.
-            size_t j = 0;
-            while (j < m && std::abs(xs[j] - xm) > 1e-9 * period) ++j;
-            if (j == m || !solved[j]) throw std::logic_error("sample_curve: no mirror sample");
-            fb[k] = -fb[j], fob[k] = -fob[j];
-          }
-        }
-      return std::make_tuple(fb, fob, sb);
-    };
-    for (int k = 0; k < n; ++k) x.push_back(period * k / n);
-    std::tie(f, fo, sol) = pass(x, "", {});
-    for (int doubling = 0;; ++doubling) {
-      ForceCurve c;
-      c.shift = x, c.force = f;
-      interpolation_error(c, period, error, slope_change);
-      // Values decide (peaks, harmonics, describing stiffnesses); the slope change is
-      // reported: a local slope resolves the shortest cogging ripple, which the values may
-      // resolve long before.
-      if (error <= opt_.curve_tolerance || doubling == max_doublings) {
-        if (solutions) *solutions = std::move(sol);
-        if (other) other->shift = x, other->force = fo;
-        return c;
-      }
-      // Each new sample starts from the mean of its two solved neighbours (second-order
-      // close: a fine sweep's start, not a coarse one's). (The last one lies between the
-      // period's end and its start: a different frame of the moving strip; it starts from its
-      // predecessor as in a sweep.)
-      const int m = static_cast<int>(x.size());
-      std::vector<double> xm;
-      for (int k = 0; k < m; ++k) xm.push_back(period * (k + 0.5) / m);
-      auto [fm, fom, sm] = pass(xm, ", refining", [&](size_t k) {
-        if (k + 1 < sol.size() && sol[k].size() == sol[k + 1].size() && sol[k].size() > 0)
-          st.set_warm_start(0.5 * (sol[k] + sol[k + 1]));
-      });
-      std::vector<double> xn, fn, fon;
-      std::vector<Eigen::VectorXd> soln;
-      for (int k = 0; k < m; ++k) {
-        xn.push_back(x[k]), fn.push_back(f[k]), fon.push_back(fo[k]);
-        xn.push_back(xm[k]), fn.push_back(fm[k]), fon.push_back(fom[k]);
-        soln.push_back(std::move(sol[k])), soln.push_back(std::move(sm[k]));
-      }
-      x = std::move(xn), f = std::move(fn), fo = std::move(fon), sol = std::move(soln);
-    }
+  CurveSampling sampling(const char* what, int body, double period, int n, int max_doublings) {
+    CurveSampling cs;
+    cs.what = what, cs.body = body, cs.period = period, cs.n = n, cs.max_doublings = max_doublings;
+    cs.scale = per_device_, cs.tolerance = opt_.curve_tolerance, cs.odd = odd_;
+    cs.say = [this](const std::string& m) { say(m); };
+    return cs;
   }
 
   // --- Input curve over one tooth pitch, the fast stage locked.
@@ -264,9 +167,12 @@ class GearAnalysis {
     in_->setup();
     const int n0 = opt_.input_steps > 0 ? opt_.input_steps
                                         : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
-    g_.input_curve = sample_curve(*in_, i_in_, ls_, n0 * opt_.sample_factor, "input", opt_.max_doublings,
-                                  g_.input_curve_error, g_.input_slope_change, nullptr, i_fast_,
-                                  &g_.fast_force_vs_input);
+    CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
+    cs.other_body = i_fast_;
+    SampledCurve sc = sample_curve(*in_, cs);
+    g_.input_curve = std::move(sc.curve);
+    g_.fast_force_vs_input = std::move(sc.other);
+    g_.input_curve_error = sc.error, g_.input_slope_change = sc.slope_change;
     fin_ = std::make_unique<TrigInterpolant>(g_.input_curve, ls_);
     g_.gearing_force_input = fin_->harmonic_amplitude(1);
     g_.cogging_input = fin_->ripple_without(1);
@@ -367,8 +273,12 @@ class GearAnalysis {
                                 : samples_for(h_fast, 24);
     nf += nf % 2;  // even: the interpolation error takes every other sample
     nf *= opt_.sample_factor;
-    double slope_change = 0;
-    g_.fast_curve = sample_curve(*fs_, i_fast_, lf_, nf, "fast", 0, g_.fast_curve_error, slope_change, &fast_solutions_);
+    CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
+    cs.keep_solutions = true;
+    SampledCurve sc = sample_curve(*fs_, cs);
+    g_.fast_curve = std::move(sc.curve);
+    g_.fast_curve_error = sc.error;
+    fast_solutions_ = std::move(sc.solutions);
     ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
     const int before = fs_->positions();
     const double h = lf_ / nf;  // the curve's sample spacing
@@ -392,7 +302,8 @@ class GearAnalysis {
     }
     // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
     say("fast-stage stiffness at the stable point");
-    const Equilibrium e = nearest(eq_fast, 0.0, lf_);
+    Equilibrium e = nearest(eq_fast, 0.0, lf_);
+    e.x -= lf_ * std::round(e.x / lf_);  // the periodic image nearest 0 (the interpolant may give x + lf)
     if (odd_ && std::abs(e.x) < 0.5 * h) {
       g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
       fast_force_jump(h / 8);   // where the stencil starts (its negative side is mirrored)
@@ -447,7 +358,7 @@ class GearAnalysis {
     say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
     const FastEquilibria fe = fast_equilibria(
         *in_, i_fast_, g_.ratio_kinematic, g_.fast_equilibrium, a, std::max(g_.k_a, g_.k_a_gearing) / per_device_,
-        g_.cogging_period_fast > 0 ? g_.cogging_period_fast / 4 : lf_ / 16, ftol, xtol);
+        g_.cogging_period_fast > 0 ? g_.cogging_period_fast / 4 : lf_ / 16, ftol, xtol, odd_);
     if (fe.ok) {
       g_.ratio_displacement = fe.ratio;
       g_.fast_equilibrium_at_input = {fe.x_minus, fe.x_plus};

@@ -44,16 +44,17 @@ double stable_root(const std::function<double(double)>& F, double x0, double k, 
 
 
 FastEquilibria fast_equilibria(study::SlidingStudy& st, int i_fast, double n, double x_ref, double a, double k_cell,
-                               double max_step, double ftol, double xtol) {
+                               double max_step, double ftol, double xtol, bool odd) {
   FastEquilibria out;
   const int before = st.positions();
   double x[2];
   bool ok[2];
-  for (int side = 0; side < 2; ++side) {
+  for (int side = odd ? 1 : 0; side < 2; ++side) {
     const double s = side == 0 ? -a : a;
     auto F = [&](double xf) { return st.solve_at(std::map<std::string, double>{{"input", s}, {"fast", xf}})[i_fast]; };
     x[side] = stable_root(F, x_ref + n * s, k_cell, max_step, ftol, xtol, ok[side]);
   }
+  if (odd) x[0] = -x[1], ok[0] = ok[1];
   out.ok = ok[0] && ok[1];
   out.x_minus = x[0], out.x_plus = x[1];
   out.ratio = (x[1] - x[0]) / (2 * a);

@@ -23,8 +23,9 @@ struct FastEquilibria {
 // On a study of the cell whose bodies include "input" and "fast" (force index i_fast, cell
 // forces): the fast stage released at x_ref + n s for s = -a, +a. k_cell: its stiffness
 // (N/m, cell) for the first steps; max_step: a quarter of its shortest cogging period.
+// odd: the cell is mirror-symmetric (odd forces), so x*(-a) = -x*(+a): only +a is solved.
 FastEquilibria fast_equilibria(study::SlidingStudy& st, int i_fast, double n, double x_ref, double a, double k_cell,
-                               double max_step, double ftol, double xtol);
+                               double max_step, double ftol, double xtol, bool odd = false);
 
 // The displacement ratio of a design on its periodic cell, from the nominal fast position
 // (stable when the fast-stage cogging is weaker than the gearing; ok = false otherwise).

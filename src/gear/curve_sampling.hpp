@@ -1,0 +1,46 @@
+// One period of a stage's force curve through a sliding study, sampled to a measured
+// interpolation error: n uniform positions, doubled (new positions between the old ones,
+// each started from the mean of its two solved neighbours) while the trigonometric
+// interpolant of every other sample misses the skipped ones by more than the tolerance
+// (a fraction of the curve's peak). On a mirror-symmetric cell (odd forces, see
+// mirror_symmetry.hpp) only the first half-period is solved: F(P - x) = F(-x) = -F(x), and
+// F(0) = F(P/2) = 0 (the odd projection).
+#pragma once
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gear/force_curve.hpp"
+#include "study/sliding_study.hpp"
+
+namespace zg::gear {
+
+struct CurveSampling {
+  int body = -1;                 // the stage's force index in the study
+  int other_body = -1;           // >= 0: also record this body's forces (e.g. the locked stage's)
+  double period = 0;             // m
+  double scale = 1;              // cell -> device forces
+  int n = 0;                     // first positions (made even when odd)
+  int max_doublings = 0;
+  double tolerance = 2e-3;       // interpolation error, fraction of the peak
+  bool odd = false;              // mirror-symmetric cell
+  bool keep_solutions = false;   // each sample's shared unknowns, for later warm starts
+  std::string what;              // "input", "fast": for progress lines
+  std::function<void(const std::string&)> say;
+};
+
+struct SampledCurve {
+  ForceCurve curve, other;                  // the stage's forces; the other body's
+  double error = 0, slope_change = 0;       // see interpolation_error
+  std::vector<Eigen::VectorXd> solutions;   // per sample (empty where mirrored), if kept
+};
+
+SampledCurve sample_curve(study::SlidingStudy& st, const CurveSampling& s);
+
+// Interpolation error of a uniformly sampled periodic curve (even count): the interpolant of
+// the even samples against the odd ones (fraction of the peak), and the largest change of
+// slope between that interpolant and the full one (fraction of the largest slope).
+void interpolation_error(const ForceCurve& c, double period, double& value_error, double& slope_change);
+
+}  // namespace zg::gear
