@@ -69,8 +69,15 @@ std::vector<Equilibrium> stable_points(const TrigInterpolant& f) {
   const int m = 8 * (f.max_harmonic() + 1) + 32;
   const double h = f.period() / m;
   std::vector<Equilibrium> out;
+  // The grid's values once, the period's end taken as its start: a zero exactly on a grid
+  // point (a mirror-symmetric curve's F(0) = 0) is then seen by exactly one interval, which
+  // separately rounded values at 0 and at the period could both miss.
+  std::vector<double> g(m + 1);
+  for (int i = 0; i < m; ++i) g[i] = f.value(i * h);
+  g[m] = g[0];
   for (int i = 0; i < m; ++i) {
-    double a = i * h, b = (i + 1) * h, fa = f.value(a), fb = f.value(b);
+    double a = i * h, b = (i + 1) * h;
+    const double fa = g[i], fb = g[i + 1];
     if (!(fa > 0 && fb <= 0)) continue;
     for (int it = 0; it < 60 && b - a > 1e-12 * f.period(); ++it) {
       const double c = 0.5 * (a + b), fc = f.value(c);

@@ -180,7 +180,9 @@ class GearAnalysis {
     const auto eq_in = stable_points(*fin_);
     if (!eq_in.empty()) {
       const Equilibrium e = nearest(eq_in, 0.0, ls_);
-      g_.input_equilibrium = e.x;
+      // The periodic image nearest nominal: the cell cannot tell x from x + pitch, the device
+      // (solved at this shift) can — its teeth move against the stack's ends.
+      g_.input_equilibrium = nearest_image(e.x, ls_);
       g_.k_input = -e.slope;
       static_test_figures();
     } else {
@@ -222,6 +224,7 @@ class GearAnalysis {
     say("stall force search");
     double s_peak = 0;
     peak_abs(*fin_, s_peak);
+    s_peak = nearest_image(s_peak, ls_);  // the device is solved at this shift
     stall_near(s_peak, g_.stall_shift);
     const std::vector<double> f_stall = in_->solve_at(g_.stall_shift);
     g_.stall_force = per_device_ * std::abs(f_stall[i_in_]);
@@ -303,7 +306,7 @@ class GearAnalysis {
     // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
     say("fast-stage stiffness at the stable point");
     Equilibrium e = nearest(eq_fast, 0.0, lf_);
-    e.x -= lf_ * std::round(e.x / lf_);  // the periodic image nearest 0 (the interpolant may give x + lf)
+    e.x = nearest_image(e.x, lf_);
     if (odd_ && std::abs(e.x) < 0.5 * h) {
       g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
       fast_force_jump(h / 8);   // where the stencil starts (its negative side is mirrored)
@@ -528,6 +531,8 @@ class GearAnalysis {
     std::lock_guard<std::mutex> lock(progress_mutex_);
     g_.notes.push_back(s);
   }
+  // x's periodic image in [-period/2, period/2).
+  static double nearest_image(double x, double period) { return x - period * std::floor(x / period + 0.5); }
   // Period of the largest ripple harmonic.
   static double dominant_period(const TrigInterpolant& f) {
     int best = 0;
