@@ -54,28 +54,41 @@ double deviation_from_quadratic(const std::vector<double>& f) {
 }
 }  // namespace
 
+namespace {
+// The n = 4 gear's 11 stall-region forces (0.01 mm apart) on a mesh preset and on `normal`:
+// the stall force (normal), each one's position noise and their largest difference, as
+// fractions of it.
+struct PresetComparison {
+  double stall = 0, noise = 0, noise_normal = 0, diff = 0;
+};
+PresetComparison compare_with_normal(const std::string& preset) {
+  gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
+  const double s_stall = 0.25 * d.tooth_pitch();  // F ~ sin(2 pi s / lambda_s): the peak, to within cogging
+  d.mesh_quality = preset;
+  const auto test = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
+  d.mesh_quality = "normal";
+  const auto fine = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
+  PresetComparison c;
+  for (double f : fine) c.stall = std::max(c.stall, std::abs(f));
+  for (size_t k = 0; k < fine.size(); ++k) c.diff = std::max(c.diff, std::abs(fine[k] - test[k]) / c.stall);
+  c.noise = deviation_from_quadratic(test) / c.stall;
+  c.noise_normal = deviation_from_quadratic(fine) / c.stall;
+  std::printf("stall-region force %.3f N (cell); position noise %s %.2e, normal %.2e of it; %s vs normal %.2e of it\n",
+              c.stall, preset.c_str(), c.noise, c.noise_normal, preset.c_str(), c.diff);
+  return c;
+}
+}  // namespace
+
 // Issue 3, test 3: 11 positions 0.01 mm apart at the stall position of the compact n = 4
 // gear change the input force smoothly: no sample leaves the curve by more than 1e-4 of
 // the stall force (the whole band of 0.1 mm moves the force by about 0.3 % of it); and the
 // same 11 forces on a mesh twice as fine (normal vs draft: half the sizes) agree within 0.5 %
 // of the stall force.
 TEST(GearMotion, NoRemeshNoiseAtStallAndConvergesUnderRefinement) {
-  gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
-  const double ls = d.tooth_pitch();
-  const double s_stall = 0.25 * ls;  // F ~ sin(2 pi s / lambda_s): the peak, to within cogging
-  d.mesh_quality = "draft";
-  const auto coarse = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
-  d.mesh_quality = "normal";
-  const auto fine = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
-  double stall = 0, diff = 0;
-  for (double f : fine) stall = std::max(stall, std::abs(f));
-  for (size_t k = 0; k < fine.size(); ++k) diff = std::max(diff, std::abs(fine[k] - coarse[k]));
-  const double noise_c = deviation_from_quadratic(coarse), noise_f = deviation_from_quadratic(fine);
-  std::printf("stall-region force %.3f N (cell); position noise draft %.2e, normal %.2e of it; "
-              "draft vs normal %.2e of it\n", stall, noise_c / stall, noise_f / stall, diff / stall);
-  EXPECT_LT(noise_c, 1e-4 * stall);
-  EXPECT_LT(noise_f, 1e-4 * stall);
-  EXPECT_LT(diff, 5e-3 * stall);
+  const PresetComparison c = compare_with_normal("draft");
+  EXPECT_LT(c.noise, 1e-4);
+  EXPECT_LT(c.noise_normal, 1e-4);
+  EXPECT_LT(c.diff, 5e-3);
 }
 
 // The coarse preset (searches): the same 11 stall-region forces of the n = 4 gear stay smooth
@@ -83,20 +96,9 @@ TEST(GearMotion, NoRemeshNoiseAtStallAndConvergesUnderRefinement) {
 // mesh. Measured: noise 3.6e-5, coarse vs normal 2.1e-4 (the prototype cell: 6e-4 from a mesh
 // refined twice, bench_mesh_accuracy).
 TEST(GearMotion, CoarseMeshIsSmoothAndCloseToNormal) {
-  gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
-  const double s_stall = 0.25 * d.tooth_pitch();
-  d.mesh_quality = "coarse";
-  const auto coarse = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
-  d.mesh_quality = "normal";
-  const auto fine = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
-  double stall = 0, diff = 0;
-  for (double f : fine) stall = std::max(stall, std::abs(f));
-  for (size_t k = 0; k < fine.size(); ++k) diff = std::max(diff, std::abs(fine[k] - coarse[k]));
-  const double noise = deviation_from_quadratic(coarse);
-  std::printf("stall-region force %.3f N (cell); coarse noise %.2e, coarse vs normal %.2e of it\n", stall,
-              noise / stall, diff / stall);
-  EXPECT_LT(noise, 1e-4 * stall);
-  EXPECT_LT(diff, 8e-4 * stall);
+  const PresetComparison c = compare_with_normal("coarse");
+  EXPECT_LT(c.noise, 1e-4);
+  EXPECT_LT(c.diff, 8e-4);
 }
 
 // Issue 3, test 5: with linear materials only, A is linear in the remanence, so every force
