@@ -336,8 +336,7 @@ class GearAnalysis {
             last = x;
             return f;
           },
-                                                                    g_.fast_equilibrium, g_.working_amplitude, m0,
-                                                                    opt_.curve_tolerance, opt_.max_doublings);
+          g_.fast_equilibrium, g_.working_amplitude, m0, opt_.curve_tolerance, opt_.max_doublings);
       g_.k_a_effective = ds.k;
       g_.k_a_effective_change = ds.change;
       g_.describing_points = ds.points;
