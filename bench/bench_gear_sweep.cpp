@@ -2,7 +2,8 @@
 // The input stage over one tooth pitch at 0.5 mm steps (fast stage locked), then the fast
 // stage over its pole-pair pitch at 3 mm steps (input locked), on the expanded periodic cell
 // of a gear design. Prints unknowns, positions, symbolic analyses, Newton (and chord) steps
-// per position, positions solved by chord steps on the previous position's factorisation
+// per position, numeric factorisations and Newton's local corrections per position,
+// positions solved by chord steps on the previous position's factorisation
 // ("chord": no analysis), positions per second, and where the time goes per position: band/space/
 // pattern build, force masks, symbolic analysis, assembly, numeric factorisation, solves,
 // forces, magnet working points.
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <string>
 
+#include "gear/gear_analysis.hpp"
 #include "gear/gear_design.hpp"
 #include "study/sliding_study.hpp"
 
@@ -22,12 +24,11 @@ int main(int argc, char** argv) {
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   study::StudyOptions so;
   so.force_check = false;
-  so.newton.residual_tol = 1e-6;  // as the gear analysis: forces settled to 1e-6
-  so.newton.force_tol = 1e-6;
+  so.newton = gear::gear_newton_options();  // as the gear analysis
   std::printf("%s, mesh %s\n", file.c_str(), d.mesh_quality.c_str());
-  std::printf("%-6s %6s %8s %6s %8s %6s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step", "unknowns",
-              "pos", "analyses", "chord", "Nwt/pos", "pos/s", "build", "masks", "analyz", "assem", "factor", "solve", "forces",
-              "demag");
+  std::printf("%-6s %6s %8s %6s %8s %6s %7s %7s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step",
+              "unknowns", "pos", "analyses", "chord", "Nwt/pos", "fac/pos", "loc/pos", "pos/s", "build", "masks", "analyz", "assem",
+              "factor", "solve", "local", "forces", "demag");
   for (const char* stage : {"input", "fast"}) {
     const bool input = std::string(stage) == "input";
     const double period = input ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
@@ -40,10 +41,10 @@ int main(int argc, char** argv) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& s = st.times();
     const double ms = 1e3 / n;
-    std::printf("%-6s %6.2f %8d %6d %8d %6d %7.2f %6.2f | ms/pos: %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-                stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n, n / t,
-                s.build * ms, s.masks * ms, s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms,
-                s.forces * ms, s.demag * ms);
+    std::printf("%-6s %6.2f %8d %6d %8d %6d %7.2f %7.2f %7.2f %6.2f | ms/pos: %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
+                stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n,
+                double(st.factorizations()) / n, double(st.local_corrections()) / n, n / t, s.build * ms, s.masks * ms,
+                s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms, s.local * ms, s.forces * ms, s.demag * ms);
   }
   return 0;
 }

@@ -151,6 +151,79 @@ void MagnetostaticSystem::flux_density(int e, const std::vector<double>& A, doub
   Bz = dadr + (r > 1e-12 ? a / r : dadr);  // on the axis A/r -> dA/dr
 }
 
+void MagnetostaticSystem::add_element(int e, const std::vector<double>& A, double sign, Eigen::VectorXd& R,
+                                      SparseMatrix* K) const {
+  const auto& rule = triangle_rule();
+  const int nq = static_cast<int>(rule.size());
+  double cr[kMaxNpe], cz[kMaxNpe], re[kMaxNpe], ke[kMaxNpe * kMaxNpe];
+  const ElementGeometry g = geometry(e);
+  const auto& el = space_.elements[e];
+  const auto& sg = space_.local_sign[e];
+  const RegionPhysics& ph = physics_[labels_[e] + 1];
+  double al[kMaxNpe];
+  for (int i = 0; i < npe_; ++i) al[i] = sg[i] * A[el[i]];
+  std::fill(re, re + npe_, 0.0);
+  if (K) std::fill(ke, ke + npe_ * npe_, 0.0);
+  for (int q = 0; q < nq; ++q) {
+    const double* N = &refN_[q * npe_];
+    const double* dx = &refdx_[q * npe_];
+    const double* de = &refde_[q * npe_];
+    const double r = g.r[0] + (g.r[1] - g.r[0]) * rule[q].xi + (g.r[2] - g.r[0]) * rule[q].eta;
+    const double w = 2 * kPi * r * std::abs(g.detj) * rule[q].weight;
+    double Br = 0, Bz = 0;
+    for (int i = 0; i < npe_; ++i) {
+      const double dr = dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0];
+      const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
+      cr[i] = -dz;
+      cz[i] = dr + N[i] / r;
+      Br += al[i] * cr[i];
+      Bz += al[i] * cz[i];
+    }
+    const MaterialPoint mp = evaluate(ph.law, Br, Bz);
+    for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
+    if (!K) continue;
+    for (int i = 0; i < npe_; ++i) {
+      const double tr = mp.Krr * cr[i] + mp.Krz * cz[i];
+      const double tz = mp.Krz * cr[i] + mp.Kzz * cz[i];
+      for (int j = 0; j <= i; ++j) ke[i * npe_ + j] += w * (tr * cr[j] + tz * cz[j]);
+    }
+  }
+  for (int i = 0; i < npe_; ++i) {
+    const int di = space_.dof[el[i]];
+    if (di < 0) continue;
+    R[di] += sign * sg[i] * re[i];
+    if (!K) continue;
+    for (int j = 0; j < npe_; ++j) {
+      const int slot = scatter_[(e * npe_ + i) * npe_ + j];
+      if (slot < 0) continue;
+      const double kij = i >= j ? ke[i * npe_ + j] : ke[j * npe_ + i];
+      K->valuePtr()[slot] += sign * sg[i] * sg[j] * kij;
+    }
+  }
+}
+
+std::vector<int> MagnetostaticSystem::elements_touching(const std::vector<int>& dofs) const {
+  std::vector<char> in_set(space_.num_dofs, 0), taken(space_.elements.size(), 0);
+  for (int d : dofs) in_set[d] = 1;
+  std::vector<int> out;
+  for (size_t e = 0; e < space_.elements.size(); ++e)
+    for (int i = 0; i < npe_ && !taken[e]; ++i) {
+      const int d = space_.dof[space_.elements[e][i]];
+      if (d >= 0 && in_set[d]) taken[e] = 1, out.push_back(static_cast<int>(e));
+    }
+  return out;
+}
+
+void MagnetostaticSystem::update(const Eigen::VectorXd& x_old, const Eigen::VectorXd& x_new,
+                                 const std::vector<int>& elements, Eigen::VectorXd& R, SparseMatrix* K) const {
+  if (!space_.outer_edges.empty()) {  // the open boundary's terms are not split by element
+    assemble(x_new, R, K);
+    return;
+  }
+  const std::vector<double> a_old = field_values(x_old), a_new = field_values(x_new);
+  for (int e : elements) add_element(e, a_old, -1.0, R, K), add_element(e, a_new, 1.0, R, K);
+}
+
 void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const {
   R.setZero(space_.num_dofs);
   if (K) {
@@ -158,55 +231,7 @@ void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R,
     std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
   }
   const std::vector<double> A = field_values(x);
-  const auto& rule = triangle_rule();
-  const int nq = static_cast<int>(rule.size());
-  double cr[kMaxNpe], cz[kMaxNpe], re[kMaxNpe], ke[kMaxNpe * kMaxNpe];
-  for (size_t e = 0; e < space_.elements.size(); ++e) {
-    const ElementGeometry g = geometry(static_cast<int>(e));
-    const auto& el = space_.elements[e];
-    const auto& sg = space_.local_sign[e];
-    const RegionPhysics& ph = physics_[labels_[e] + 1];
-    double al[kMaxNpe];
-    for (int i = 0; i < npe_; ++i) al[i] = sg[i] * A[el[i]];
-    std::fill(re, re + npe_, 0.0);
-    if (K) std::fill(ke, ke + npe_ * npe_, 0.0);
-    for (int q = 0; q < nq; ++q) {
-      const double* N = &refN_[q * npe_];
-      const double* dx = &refdx_[q * npe_];
-      const double* de = &refde_[q * npe_];
-      const double r = g.r[0] + (g.r[1] - g.r[0]) * rule[q].xi + (g.r[2] - g.r[0]) * rule[q].eta;
-      const double w = 2 * kPi * r * std::abs(g.detj) * rule[q].weight;
-      double Br = 0, Bz = 0;
-      for (int i = 0; i < npe_; ++i) {
-        const double dr = dx[i] * g.jinv[0][0] + de[i] * g.jinv[1][0];
-        const double dz = dx[i] * g.jinv[0][1] + de[i] * g.jinv[1][1];
-        cr[i] = -dz;
-        cz[i] = dr + N[i] / r;
-        Br += al[i] * cr[i];
-        Bz += al[i] * cz[i];
-      }
-      const MaterialPoint mp = evaluate(ph.law, Br, Bz);
-      for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
-      if (!K) continue;
-      for (int i = 0; i < npe_; ++i) {
-        const double tr = mp.Krr * cr[i] + mp.Krz * cz[i];
-        const double tz = mp.Krz * cr[i] + mp.Kzz * cz[i];
-        for (int j = 0; j <= i; ++j) ke[i * npe_ + j] += w * (tr * cr[j] + tz * cz[j]);
-      }
-    }
-    for (int i = 0; i < npe_; ++i) {
-      const int di = space_.dof[el[i]];
-      if (di < 0) continue;
-      R[di] += sg[i] * re[i];
-      if (!K) continue;
-      for (int j = 0; j < npe_; ++j) {
-        const int slot = scatter_[(e * npe_ + i) * npe_ + j];
-        if (slot < 0) continue;
-        const double kij = i >= j ? ke[i * npe_ + j] : ke[j * npe_ + i];
-        K->valuePtr()[slot] += sg[i] * sg[j] * kij;
-      }
-    }
-  }
+  for (size_t e = 0; e < space_.elements.size(); ++e) add_element(static_cast<int>(e), A, 1.0, R, K);
   // Open boundary (dipole order): on a sphere of radius rho a dipole field has
   // H_theta = nu0 A / rho, which enters the weak form as int (nu0/rho) A v dS.
   for (const auto& be : space_.outer_edges) {

@@ -46,6 +46,11 @@ class MagnetostaticSystem {
   // R = dPi/dx and, if K is given, the Jacobian (lower triangle) into the fixed pattern.
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const;
   double energy(const Eigen::VectorXd& x) const;
+  // R and K (as assemble gave them at x_old) brought to x_new, which differs from x_old
+  // only on unknowns of `elements` (elements_touching): a local step's re-assembly.
+  void update(const Eigen::VectorXd& x_old, const Eigen::VectorXd& x_new, const std::vector<int>& elements,
+              Eigen::VectorXd& R, SparseMatrix* K) const;
+  std::vector<int> elements_touching(const std::vector<int>& dofs) const;
 
   // Nodal A (Wb/m) from the unknowns, applying constraints and anti-periodic signs (for
   // output: what each node's own position sees).
@@ -71,6 +76,8 @@ class MagnetostaticSystem {
   ElementGeometry geometry(int e) const;
   void init(std::vector<RegionPhysics> physics);
   void build_pattern();
+  // Element e's residual (and Jacobian) at nodal values A, times sign, into R (and K).
+  void add_element(int e, const std::vector<double>& A, double sign, Eigen::VectorXd& R, SparseMatrix* K) const;
 
   FeSpace space_;
   std::vector<int> labels_;

@@ -9,6 +9,9 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+// Forces are followed from this relative residual on (each evaluation costs about a tenth
+// of a residual assembly).
+constexpr double kForceWatch = 1e-2;
 double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -44,6 +47,13 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   bool use_chord = (opt_.chord_steps || opt_.chord_only) && lin_->factorized() && !sys_.is_linear();
   bool have_K = !use_chord;
   sys_.assemble(x, R, use_chord ? nullptr : &K);
+  // A start worse than none (a warm start from a configuration far away: measured 14 times
+  // the sources' residual after a jump of the fast stage) is dropped for a cold one.
+  if (R.norm() > scale && scale > 0) {
+    x.setZero();
+    sys_.assemble(x, R, use_chord ? nullptr : &K);
+    rep.cold_start = true;
+  }
   rep.time_assemble += seconds_since(t0);
   if (scale == 0) {  // no sources: the field is zero
     x.setZero();
@@ -54,6 +64,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   const bool check_forces = forces && !sys_.is_linear();
   std::vector<double> f_prev;
   bool have_prev = false;
+  double rel_prev = 0, change_prev = 0;
   for (int it = 0;; ++it) {
     const double rel = R.norm() / scale;
     rep.residual_history.push_back(rel);
@@ -62,17 +73,26 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       rep.message = "residual is not finite";
       return rep;
     }
-    if (check_forces && rel < 1e-4) {
+    if (check_forces && rel < kForceWatch) {
       std::vector<double> f = forces(x);
-      // Settled: no force moved by more than force_tol of the largest (or by a nanonewton,
-      // when every force is zero or there are no bodies).
-      const bool settled = have_prev && [&] {
+      // The forces' error after this iterate, estimated from their last change d and the
+      // iteration's contraction rho (the larger of the residual's and the forces' own
+      // change ratio, at most 1/2): rho / (1 - rho) d, which is d itself at rho = 1/2.
+      // Settled when that is below force_tol of the largest force (or a nanonewton, when
+      // every force is zero or there are no bodies).
+      bool settled = false;
+      if (have_prev) {
         double d = 0;
         for (size_t i = 0; i < f.size(); ++i) d = std::max(d, std::abs(f[i] - f_prev[i]));
-        return d <= std::max(opt_.force_tol * max_abs(f), 1e-9);
-      }();
+        double rho = rel_prev > 0 ? rel / rel_prev : 1.0;
+        if (change_prev > 0) rho = std::max(rho, d / change_prev);
+        rho = std::min(rho, 0.5);
+        settled = rho / (1 - rho) * d <= std::max(opt_.force_tol * max_abs(f), 1e-9);
+        change_prev = d;
+      }
       f_prev = std::move(f);
       have_prev = true;
+      rel_prev = rel;
       if (rel < opt_.residual_tol && settled) break;
     } else if (rel < opt_.residual_tol) {
       break;
@@ -133,7 +153,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     // With chord steps allowed, the next step first tries this factorisation again (a
     // modified Newton step costs a residual and a solve, no factorisation): the Jacobian
     // is then only needed if that fails, so it is not assembled here.
-    const bool next_chord = opt_.chord_steps && !sys_.is_linear();
+    const bool local = opt_.local_corrections && !sys_.is_linear();
+    const bool next_chord = opt_.chord_steps && !sys_.is_linear() && !local;
     for (int cut = 0;; ++cut) {
       const Eigen::VectorXd xt = x + t * dx;
       t0 = clock::now();
@@ -150,6 +171,24 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         if (!next_chord) std::swap(K, Kt);
         have_K = !next_chord;
         use_chord = next_chord;
+        if (local && R.norm() > opt_.residual_tol * scale) {
+          t0 = clock::now();
+          if (!correction_) correction_ = std::make_unique<LocalCorrection>(sys_.pattern());
+          const std::vector<int> set = correction_->select(R);
+          Eigen::VectorXd dl;
+          if (!set.empty() && LocalCorrection::step(K, R, set, dl)) {
+            const Eigen::VectorXd xl = x + dl;
+            Rt = R, Kt = K;
+            sys_.update(x, xl, sys_.elements_touching(set), Rt, &Kt);
+            if (Rt.norm() < R.norm()) {
+              x = xl;
+              std::swap(R, Rt);
+              std::swap(K, Kt);
+              rep.local_corrections++;
+            }
+          }
+          rep.time_local += seconds_since(t0);
+        }
         break;
       }
       t *= 0.5;

@@ -3,7 +3,8 @@
 // once, in the constructor) and one solve. A step that raises the residual is accepted
 // only if it lowers the energy enough (Armijo); otherwise it is halved.
 // Convergence needs the relative residual below `residual_tol` and, for nonlinear
-// problems when a force functional is given, the forces to stop moving (`force_tol`).
+// problems when a force functional is given, the forces to have settled: their error, estimated
+// from their last change and the iteration's contraction, below `force_tol`.
 // A solve that does not converge reports its residual history; callers turn that into
 // an error rather than a number.
 #pragma once
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "solver/linear_solver.hpp"
+#include "solver/local_correction.hpp"
 #include "solver/magnetostatic_system.hpp"
 
 namespace zg::solver {
@@ -21,7 +23,7 @@ namespace zg::solver {
 struct NewtonOptions {
   int max_iterations = 40;
   double residual_tol = 1e-9;  // ||R|| / ||sources||
-  double force_tol = 1e-7;     // change of any force / largest force, between iterates
+  double force_tol = 1e-7;     // estimated error of any force / largest force
   SolverChoice linear_solver = SolverChoice::Auto;
   // Start with chord steps on a factorisation the linear solver already holds (a sweep's
   // previous position), refactorising when one cuts the residual less than 5-fold; after every Newton step a
@@ -32,6 +34,9 @@ struct NewtonOptions {
   // (converged = false, x the best iterate) as soon as a step cuts the residual less than
   // 2-fold, and the caller factorises instead.
   bool chord_only = false;
+  // After each Newton step, a Newton step restricted to where the residual is left
+  // (solver/local_correction.hpp); replaces the chord step tried after a Newton step.
+  bool local_corrections = true;
 };
 
 struct NewtonReport {
@@ -42,7 +47,9 @@ struct NewtonReport {
   std::vector<double> residual_history;   // relative residual at each iterate
   double residual = 0;
   int line_search_cuts = 0;
-  double time_assemble = 0, time_factorize = 0, time_solve = 0;
+  int local_corrections = 0;              // accepted local steps
+  bool cold_start = false;                // the given start was worse than zero
+  double time_assemble = 0, time_factorize = 0, time_solve = 0, time_local = 0;
   std::string linear_solver;
   std::string message;                    // why it stopped, when it did not converge
 };
@@ -67,6 +74,7 @@ class NewtonSolver {
   std::shared_ptr<SymmetricSolver> lin_;
   std::string name_;
   double t_analyze_ = 0;
+  std::unique_ptr<LocalCorrection> correction_;  // built on first use
 };
 
 }  // namespace zg::solver

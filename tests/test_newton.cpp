@@ -56,6 +56,7 @@ TEST(Newton, QuadraticConvergenceOnASaturatedCase) {
   s.setup();
   solver::NewtonOptions nopt;
   nopt.residual_tol = 1e-12;
+  nopt.local_corrections = false;  // Newton's own convergence (test_local_correction: with them)
   solver::NewtonSolver newton(s.system(), nopt);
   Eigen::VectorXd x;
   const solver::NewtonReport rep = newton.solve(x);

@@ -77,11 +77,7 @@ class GearAnalysis {
     lf_ = 2 * d.L / d.fast.poles;
     so_.force_check = false;
     so_.refine = opt.refine;
-    // Forces are what the figures need: stop Newton when they have settled to 1e-6 of the
-    // largest and the residual is 1e-6 of the sources (the forces then agree with a 1e-9
-    // solve to ~1e-7).
-    so_.newton.residual_tol = 1e-6;
-    so_.newton.force_tol = 1e-6;
+    so_.newton = gear_newton_options();
     g_.temperature_C = d.temperature_C;
     g_.masses = gear_masses(d);
     g_.ratio_kinematic = kinematic_ratio(d);
@@ -559,6 +555,13 @@ class GearAnalysis {
 };
 
 }  // namespace
+
+solver::NewtonOptions gear_newton_options() {
+  solver::NewtonOptions o;
+  o.residual_tol = 1e-4;
+  o.force_tol = 1e-5;
+  return o;
+}
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
                          const std::function<void(const std::string&)>& progress) {

@@ -11,6 +11,7 @@
 
 #include "gear/force_curve.hpp"
 #include "gear/gear_design.hpp"
+#include "solver/newton_solver.hpp"
 
 namespace zg::gear {
 
@@ -115,6 +116,13 @@ struct AnalysisOptions {
   // positive shifts: the negative ones are their mirror images (F(-x) = -F(x)).
   bool use_symmetry = true;
 };
+
+// The Newton tolerances every gear-analysis solve uses: forces are what the figures need,
+// so Newton stops when their estimated error is 1e-5 of the largest and the residual 1e-4
+// of the sources. Measured on the prototype cell against 1e-6 / 1e-6 (zgear analyze,
+// coarse): every figure of report.json within 5e-5 (k_in 1.1e-5, k_a 1e-7, stall 2e-7),
+// ten times below the smallest stated uncertainty (k_a effective's 6e-4).
+solver::NewtonOptions gear_newton_options();
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
                          const std::function<void(const std::string&)>& progress = {});

@@ -225,10 +225,12 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     const solver::NewtonReport r = newton.solve(x, forces);
     const double t_newton = seconds_since(t_stage);
     times_.assemble += r.time_assemble, times_.factorize += r.time_factorize, times_.solve += r.time_solve;
-    times_.forces += std::max(0.0, t_newton - r.time_assemble - r.time_factorize - r.time_solve);
+    times_.local += r.time_local;
+    times_.forces += std::max(0.0, t_newton - r.time_assemble - r.time_factorize - r.time_solve - r.time_local);
     const int its = rep.iterations + r.iterations, sol = rep.solves + r.solves;
+    const int fac = rep.factorizations + r.factorizations, loc = rep.local_corrections + r.local_corrections;
     rep = r;
-    rep.iterations = its, rep.solves = sol;
+    rep.iterations = its, rep.solves = sol, rep.factorizations = fac, rep.local_corrections = loc;
   };
   auto it = analysed_.find(topology);
   // A new band connectivity: chord steps on the last position's factorisation first (its
@@ -280,6 +282,8 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   last_iterations_ = rep.iterations;
   last_report_ = rep;
   solves_ += rep.solves;
+  factorizations_ += rep.factorizations;
+  local_corrections_ += rep.local_corrections;
   positions_++;
   t_stage = std::chrono::steady_clock::now();
   auto f = solver::maxwell_stress_forces(sys, masks, x);

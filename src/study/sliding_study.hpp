@@ -53,6 +53,8 @@ class SlidingStudy {
   int last_iterations() const { return last_iterations_; }
   const solver::NewtonReport& last_report() const { return last_report_; }
   int solves() const { return solves_; }
+  int factorizations() const { return factorizations_; }        // numeric factorisations
+  int local_corrections() const { return local_corrections_; }  // Newton's local steps
   // Positions of a new band connectivity solved by chord steps on the previous position's
   // factorisation alone (no analysis, no factorisation).
   int foreign_chords() const { return foreign_chords_; }
@@ -64,8 +66,9 @@ class SlidingStudy {
     double masks = 0;     // force masks
     double analyze = 0;   // symbolic analyses
     double assemble = 0, factorize = 0, solve = 0;  // inside Newton
+    double local = 0;                               // its local corrections (solver/local_correction.hpp)
     double forces = 0, demag = 0;
-    double total() const { return build + masks + analyze + assemble + factorize + solve + forces + demag; }
+    double total() const { return build + masks + analyze + assemble + factorize + solve + local + forces + demag; }
   };
   const StageTimes& times() const { return times_; }
 
@@ -105,6 +108,7 @@ class SlidingStudy {
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   int common_dofs_ = 0;
   int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
+  int factorizations_ = 0, local_corrections_ = 0;
   double band_thickness_ = 0;
 };
 
