@@ -151,19 +151,14 @@ void MagnetostaticSystem::flux_density(int e, const std::vector<double>& A, doub
   Bz = dadr + (r > 1e-12 ? a / r : dadr);  // on the axis A/r -> dA/dr
 }
 
-void MagnetostaticSystem::add_element(int e, const std::vector<double>& A, double sign, Eigen::VectorXd& R,
-                                      SparseMatrix* K) const {
+void MagnetostaticSystem::element_terms(int e, const double* al, double* re, double* ke) const {
   const auto& rule = triangle_rule();
   const int nq = static_cast<int>(rule.size());
-  double cr[kMaxNpe], cz[kMaxNpe], re[kMaxNpe], ke[kMaxNpe * kMaxNpe];
+  double cr[kMaxNpe], cz[kMaxNpe];
   const ElementGeometry g = geometry(e);
-  const auto& el = space_.elements[e];
-  const auto& sg = space_.local_sign[e];
   const RegionPhysics& ph = physics_[labels_[e] + 1];
-  double al[kMaxNpe];
-  for (int i = 0; i < npe_; ++i) al[i] = sg[i] * A[el[i]];
   std::fill(re, re + npe_, 0.0);
-  if (K) std::fill(ke, ke + npe_ * npe_, 0.0);
+  if (ke) std::fill(ke, ke + npe_ * npe_, 0.0);
   for (int q = 0; q < nq; ++q) {
     const double* N = &refN_[q * npe_];
     const double* dx = &refdx_[q * npe_];
@@ -181,12 +176,41 @@ void MagnetostaticSystem::add_element(int e, const std::vector<double>& A, doubl
     }
     const MaterialPoint mp = evaluate(ph.law, Br, Bz);
     for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
-    if (!K) continue;
+    if (!ke) continue;
     for (int i = 0; i < npe_; ++i) {
       const double tr = mp.Krr * cr[i] + mp.Krz * cz[i];
       const double tz = mp.Krz * cr[i] + mp.Kzz * cz[i];
       for (int j = 0; j <= i; ++j) ke[i * npe_ + j] += w * (tr * cr[j] + tz * cz[j]);
     }
+  }
+}
+
+void MagnetostaticSystem::add_element(int e, const std::vector<double>& A, double sign, Eigen::VectorXd& R,
+                                      SparseMatrix* K) const {
+  double re[kMaxNpe], ke_own[kMaxNpe * kMaxNpe];
+  const double* ke = ke_own;
+  const auto& el = space_.elements[e];
+  const auto& sg = space_.local_sign[e];
+  double al[kMaxNpe];
+  for (int i = 0; i < npe_; ++i) al[i] = sg[i] * A[el[i]];
+  if (e < cached_ && physics_[labels_[e] + 1].law.kind != MaterialLaw::Kind::Nonlinear) {
+    // A linear element's terms are affine in its values: R_e = K_e a + R_e(0), both kept.
+    ElementCache& c = *cache_;
+    double* kc = &c.matrix[static_cast<size_t>(e) * npe_ * npe_];
+    double* r0 = &c.offset[static_cast<size_t>(e) * npe_];
+    if (!c.ready[e]) {
+      const double zero[kMaxNpe] = {};
+      element_terms(e, zero, r0, kc);
+      c.ready[e] = 1;
+    }
+    for (int i = 0; i < npe_; ++i) {
+      double v = r0[i];
+      for (int j = 0; j < npe_; ++j) v += (i >= j ? kc[i * npe_ + j] : kc[j * npe_ + i]) * al[j];
+      re[i] = v;
+    }
+    ke = kc;
+  } else {
+    element_terms(e, al, re, K ? ke_own : nullptr);
   }
   for (int i = 0; i < npe_; ++i) {
     const int di = space_.dof[el[i]];
@@ -199,6 +223,19 @@ void MagnetostaticSystem::add_element(int e, const std::vector<double>& A, doubl
       const double kij = i >= j ? ke[i * npe_ + j] : ke[j * npe_ + i];
       K->valuePtr()[slot] += sign * sg[i] * sg[j] * kij;
     }
+  }
+}
+
+void MagnetostaticSystem::use_element_cache(std::shared_ptr<ElementCache> cache, int elements) {
+  cache_ = std::move(cache);
+  cached_ = cache_ ? std::min(elements, static_cast<int>(space_.elements.size())) : 0;
+  if (!cache_) return;
+  const size_t n = static_cast<size_t>(cached_);
+  if (cache_->ready.size() != n || cache_->npe != npe_) {
+    cache_->npe = npe_;
+    cache_->ready.assign(n, 0);
+    cache_->matrix.assign(n * npe_ * npe_, 0.0);
+    cache_->offset.assign(n * npe_, 0.0);
   }
 }
 

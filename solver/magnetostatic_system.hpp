@@ -10,6 +10,7 @@
 // keeps its sparsity pattern and its symbolic factorisation.
 #pragma once
 #include <Eigen/Sparse>
+#include <memory>
 #include <vector>
 
 #include "solver/fe_space.hpp"
@@ -22,6 +23,17 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 struct RegionPhysics {
   MaterialLaw law = MaterialLaw::air();
   double current_density = 0;  // azimuthal J (A/m^2)
+};
+
+// The terms of elements whose shape, material and sources stay the same from one system to
+// the next (a sliding study's strips translate rigidly along z; the axisymmetric weight
+// depends on r only): a linear element's matrix and its residual at zero, computed once.
+// Clear it (reset()) when the materials change.
+struct ElementCache {
+  int npe = 0;
+  std::vector<char> ready;
+  std::vector<double> matrix, offset;  // per element npe x npe (lower triangle used), npe
+  void reset() { ready.assign(ready.size(), 0); }
 };
 
 class MagnetostaticSystem {
@@ -64,6 +76,10 @@ class MagnetostaticSystem {
   void flux_density(int e, const std::vector<double>& A, double xi, double eta, double& Br,
                     double& Bz, double& r, double& z) const;
 
+  // Keep the linear terms of elements 0 .. elements-1 in `cache` (shared by the systems of
+  // one sliding study, whose first elements are its strips' at every position).
+  void use_element_cache(std::shared_ptr<ElementCache> cache, int elements);
+
   // New vertex positions, same topology (mid nodes follow).
   void move_vertices(const std::vector<mesh::Point>& vertices);
 
@@ -76,6 +92,8 @@ class MagnetostaticSystem {
   ElementGeometry geometry(int e) const;
   void init(std::vector<RegionPhysics> physics);
   void build_pattern();
+  // Element e's local residual (and lower-triangle Jacobian, if ke) at local values al.
+  void element_terms(int e, const double* al, double* re, double* ke) const;
   // Element e's residual (and Jacobian) at nodal values A, times sign, into R (and K).
   void add_element(int e, const std::vector<double>& A, double sign, Eigen::VectorXd& R, SparseMatrix* K) const;
 
@@ -87,6 +105,8 @@ class MagnetostaticSystem {
   std::vector<int> scatter_;  // per element, npe*npe slots: index into values or -1
   int npe_ = 3;
   double z_centre_ = 0;  // centre of the open boundary's sphere
+  std::shared_ptr<ElementCache> cache_;
+  int cached_ = 0;
   // Reference shape tables at the quadrature points.
   std::vector<double> refN_, refdx_, refde_;
 };

@@ -119,3 +119,21 @@ TEST(Sliding, NoRemeshNoiseAndConverges) {
   std::printf("0.5 mm vs 0.25 mm mesh: largest difference %.2e of the amplitude\n", diff / amp);
   EXPECT_LT(diff, 5e-3 * amp);
 }
+
+// New materials on the same meshes (what a temperature sweep does): with linear media and
+// the magnets the only source, the field scales with Br and the force with Br^2, exactly.
+// (The study keeps its strips' linear element terms between positions: new materials must
+// replace them, or the force would not change.)
+TEST(Sliding, NewMaterialsScaleTheForceWithBrSquared) {
+  const model::RegionsModel m = cell(0.5 * mm);
+  study::SlidingStudy s(m, fast(), "teeth");
+  s.setup();
+  const double f1 = s.solve_at(1.3 * mm)[1];
+  std::vector<model::Material> mats = m.materials;
+  for (auto& mat : mats)
+    if (mat.type == model::Material::Type::Magnet) mat.Br *= 0.9;
+  s.set_materials(mats);
+  const double f2 = s.solve_at(1.3 * mm)[1];
+  std::printf("F(Br) %+.8f N, F(0.9 Br) %+.8f N, ratio %.8f (0.81 expected)\n", f1, f2, f2 / f1);
+  EXPECT_NEAR(f2 / f1, 0.81, 1e-7);
+}

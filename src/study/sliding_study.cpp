@@ -129,6 +129,7 @@ void SlidingStudy::set_materials(std::vector<model::Material> materials) {
   if (materials.size() != model_.materials.size())
     throw std::invalid_argument("set_materials: the material list must match the model's");
   model_.materials = std::move(materials);
+  element_cache_->reset();
 }
 
 std::vector<double> SlidingStudy::solve_at(double shift) { return solve_at({{moving_, shift}}); }
@@ -172,6 +173,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   const std::string topology =
       sm.topology + "#" + number_band_nodes_by_place(space, common, model_.boundary.z0, model_.boundary.z1 - model_.boundary.z0);
   solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_));
+  sys.use_element_cache(element_cache_, sm.strip_triangles);
   times_.build += seconds_since(t_stage);
   t_stage = std::chrono::steady_clock::now();
   const solver::ForceMasks masks(sys, body_of_label_, static_cast<int>(model_.bodies.size()));

@@ -102,6 +102,8 @@ class SlidingStudy {
   MagnetMargin worst_margin_;
   StageTimes times_;
   std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation
+  // The strips' linear elements translate rigidly: their terms are computed once.
+  std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
   int last_dofs_ = 0, foreign_chords_ = 0;
   solver::NewtonReport last_report_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
