@@ -24,14 +24,18 @@ LocalCorrection::LocalCorrection(const Eigen::SparseMatrix<double>& P, LocalCorr
 std::vector<int> LocalCorrection::select(const Eigen::VectorXd& R) const {
   const int n = static_cast<int>(R.size());
   const size_t cap = static_cast<size_t>(opt_.max_share * n);
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(R[a]) > std::abs(R[b]); });
   const double total = R.squaredNorm();
+  // Entries below (1 - fraction) ||R||^2 / n hold less than 1 - fraction of it together:
+  // the share is found among the others, sorted.
+  const double floor = (1 - opt_.fraction) * total / std::max(n, 1);
+  std::vector<int> order;
+  for (int i = 0; i < n; ++i)
+    if (R[i] * R[i] >= floor) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(R[a]) > std::abs(R[b]); });
   std::vector<char> in(n, 0);
   std::vector<int> set;
   double held = 0;
-  for (int k = 0; k < n && held < opt_.fraction * total; ++k) {
+  for (size_t k = 0; k < order.size() && held < opt_.fraction * total; ++k) {
     held += R[order[k]] * R[order[k]];
     in[order[k]] = 1;
     set.push_back(order[k]);

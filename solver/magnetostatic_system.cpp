@@ -261,6 +261,12 @@ void MagnetostaticSystem::update(const Eigen::VectorXd& x_old, const Eigen::Vect
   for (int e : elements) add_element(e, a_old, -1.0, R, K), add_element(e, a_new, 1.0, R, K);
 }
 
+void MagnetostaticSystem::assemble_elements(const Eigen::VectorXd& x, const std::vector<int>& elements,
+                                            Eigen::VectorXd& R, SparseMatrix* K) const {
+  const std::vector<double> A = field_values(x);
+  for (int e : elements) add_element(e, A, 1.0, R, K);
+}
+
 void MagnetostaticSystem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& R, SparseMatrix* K) const {
   R.setZero(space_.num_dofs);
   if (K) {

@@ -63,6 +63,9 @@ class MagnetostaticSystem {
   void update(const Eigen::VectorXd& x_old, const Eigen::VectorXd& x_new, const std::vector<int>& elements,
               Eigen::VectorXd& R, SparseMatrix* K) const;
   std::vector<int> elements_touching(const std::vector<int>& dofs) const;
+  // Adds the terms of `elements` at x to R (sized) and K (the pattern's), zeroing nothing.
+  void assemble_elements(const Eigen::VectorXd& x, const std::vector<int>& elements, Eigen::VectorXd& R,
+                         SparseMatrix* K) const;
 
   // Nodal A (Wb/m) from the unknowns, applying constraints and anti-periodic signs (for
   // output: what each node's own position sees).

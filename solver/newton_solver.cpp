@@ -62,6 +62,43 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     return rep;
   }
   const bool check_forces = forces && !sys_.is_linear();
+  const bool local = opt_.local_corrections && !sys_.is_linear();
+  // A local correction at x (R: its residual), on the Jacobian Kx at x when held (updated
+  // with the step), else on the sub-block assembled from the set's elements alone.
+  SparseMatrix Kloc;
+  Eigen::VectorXd Rl, Rdummy;
+  auto local_correct = [&](Eigen::VectorXd& xc, Eigen::VectorXd& Rc, SparseMatrix* Kx) {
+    if (!local || Rc.norm() <= opt_.residual_tol * scale) return;
+    const auto tl = clock::now();
+    if (!correction_) correction_ = std::make_unique<LocalCorrection>(sys_.pattern());
+    const std::vector<int> set = correction_->select(Rc);
+    if (!set.empty()) {
+      const std::vector<int> elements = sys_.elements_touching(set);
+      const SparseMatrix* Kuse = Kx;
+      if (!Kx) {
+        if (Kloc.nonZeros() != sys_.pattern().nonZeros()) Kloc = sys_.pattern();
+        std::fill(Kloc.valuePtr(), Kloc.valuePtr() + Kloc.nonZeros(), 0.0);
+        Rdummy.setZero(n);
+        sys_.assemble_elements(xc, elements, Rdummy, &Kloc);
+        Kuse = &Kloc;
+      }
+      Eigen::VectorXd dl;
+      if (LocalCorrection::step(*Kuse, Rc, set, dl)) {
+        const Eigen::VectorXd xl = xc + dl;
+        Rl = Rc;
+        sys_.update(xc, xl, elements, Rl, Kx);  // K in place: undone if the step is refused
+        if (Rl.norm() < Rc.norm()) {
+          xc = xl;
+          std::swap(Rc, Rl);
+          rep.local_corrections++;
+        } else if (Kx) {
+          Rdummy.setZero(n);
+          sys_.update(xl, xc, elements, Rdummy, Kx);
+        }
+      }
+    }
+    rep.time_local += seconds_since(tl);
+  };
   std::vector<double> f_prev;
   bool have_prev = false;
   double rel_prev = 0, change_prev = 0;
@@ -153,7 +190,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
     // With chord steps allowed, the next step first tries this factorisation again (a
     // modified Newton step costs a residual and a solve, no factorisation): the Jacobian
     // is then only needed if that fails, so it is not assembled here.
-    const bool local = opt_.local_corrections && !sys_.is_linear();
+    // (Measured on the prototype cell: chord steps followed by local corrections save a
+    // factorisation in four but cost more in assemblies and local steps than they save.)
     const bool next_chord = opt_.chord_steps && !sys_.is_linear() && !local;
     for (int cut = 0;; ++cut) {
       const Eigen::VectorXd xt = x + t * dx;
@@ -171,24 +209,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         if (!next_chord) std::swap(K, Kt);
         have_K = !next_chord;
         use_chord = next_chord;
-        if (local && R.norm() > opt_.residual_tol * scale) {
-          t0 = clock::now();
-          if (!correction_) correction_ = std::make_unique<LocalCorrection>(sys_.pattern());
-          const std::vector<int> set = correction_->select(R);
-          Eigen::VectorXd dl;
-          if (!set.empty() && LocalCorrection::step(K, R, set, dl)) {
-            const Eigen::VectorXd xl = x + dl;
-            Rt = R, Kt = K;
-            sys_.update(x, xl, sys_.elements_touching(set), Rt, &Kt);
-            if (Rt.norm() < R.norm()) {
-              x = xl;
-              std::swap(R, Rt);
-              std::swap(K, Kt);
-              rep.local_corrections++;
-            }
-          }
-          rep.time_local += seconds_since(t0);
-        }
+        local_correct(x, R, next_chord ? nullptr : &K);
         break;
       }
       t *= 0.5;
