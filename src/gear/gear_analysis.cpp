@@ -166,6 +166,7 @@ class GearAnalysis {
     CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
     cs.other_body = i_fast_;
     SampledCurve sc = sample_curve(*in_, cs);
+    input_curve_positions_ = in_->positions();
     g_.input_curve = std::move(sc.curve);
     g_.fast_force_vs_input = std::move(sc.other);
     g_.input_curve_error = sc.error, g_.input_slope_change = sc.slope_change;
@@ -217,6 +218,7 @@ class GearAnalysis {
     return per_device_ * parabola_peak(fm, f0, fp, s0, dstep, s_at);
   }
   void find_stall() {
+    const int before = in_->positions();
     say("stall force search");
     double s_peak = 0;
     peak_abs(*fin_, s_peak);
@@ -228,6 +230,7 @@ class GearAnalysis {
     // over the force the fast stage's lock carries, in the same configuration.
     if (std::abs(f_stall[i_fast_]) > 0) g_.ratio_force = std::abs(f_stall[i_in_] / f_stall[i_fast_]);
     demag_in_.take(*in_, "input", d_.temperature_C);
+    stall_positions_ = in_->positions() - before;
   }
 
   // --- Fast stage, the input locked. Its curve over one pole-pair pitch is sampled from the
@@ -278,6 +281,7 @@ class GearAnalysis {
     g_.fast_curve = std::move(sc.curve);
     g_.fast_curve_error = sc.error;
     fast_solutions_ = std::move(sc.solutions);
+    fast_curve_positions_ = fs_->positions();
     ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
     const int before = fs_->positions();
     const double h = lf_ / nf;  // the curve's sample spacing
@@ -509,12 +513,12 @@ class GearAnalysis {
 
   void collect_statistics() {
     g_.notes.push_back(fmt::format(
-        "positions solved: input curve {}, stall search 4, fast curve {}, fast stiffnesses and stall {}, displacement "
-        "ratio {}, temperatures {}",
-        g_.input_curve.shift.size(), g_.fast_curve.shift.size(), g_.fast_stiffness_positions,
-        displacement_positions_,
-        in_->positions() + fs_->positions() - static_cast<int>(g_.input_curve.shift.size()) - 4 -
-            static_cast<int>(g_.fast_curve.shift.size()) - g_.fast_stiffness_positions - displacement_positions_));
+        "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples), fast "
+        "stiffnesses and stall {}, displacement ratio {}, temperatures {}",
+        input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
+        fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, displacement_positions_,
+        in_->positions() + fs_->positions() - input_curve_positions_ - stall_positions_ - fast_curve_positions_ -
+            g_.fast_stiffness_positions - displacement_positions_));
     g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
     g_.solves = in_->solves() + fs_->solves();
     g_.analyses = in_->analyses() + fs_->analyses();
@@ -543,6 +547,7 @@ class GearAnalysis {
   const model::RegionsModel cell_;
   double per_device_ = 1, ls_ = 0, lf_ = 0, x_fast_peak_ = 0;
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
+  int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
   bool fast_stable_ = false;
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_, fs_;
