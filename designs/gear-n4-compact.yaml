@@ -7,7 +7,11 @@ description: "compact n = 4 gear, 54 mm OD, 4 x 48 mm active"
 temperature_C: 20
 temperature_range_C: [20, 80]
 scope: cell
-mesh_quality: normal
+# draft: measured against normal refined once on this cell (bench_mesh_accuracy): forces
+# within 3.1e-4, k_in 9.5e-4, the fast stage's slope at 0 9.2e-4 (normal: 1.7e-4, 2.3e-4,
+# 4.5e-4 at 1.7x the unknowns); the whole analysis at draft against normal: k_a 501.4 vs
+# 501.0 N/mm (+0.08 %, stated +-2.2), k_in -0.13 %, stall -0.004 %, k_a effective 0.0 %.
+mesh_quality: draft
 common_length_mm: 48           # 4 teeth x 12 mm = 6 stator poles x 8 mm = 2 fast poles x 24 mm
 periods: 4                     # 192 mm of active length
 structural_mass_kg: 0.4        # end caps, bushings, rod end (estimate)
