@@ -47,11 +47,32 @@ void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& 
   std::vector<solver::CellTag> tags(2);
   tags[0].name = "region";
   tags[1].name = "body";
-  for (int l : sys.labels()) {
+  tags[0].legend.push_back({-1, "background_air"});
+  for (size_t i = 0; i < m.regions.size(); ++i) tags[0].legend.push_back({static_cast<int>(i), m.regions[i].name});
+  tags[1].legend.push_back({-1, "none"});
+  for (size_t i = 0; i < m.bodies.size(); ++i) tags[1].legend.push_back({static_cast<int>(i), m.bodies[i]});
+  // The magnets' demagnetisation margin H . M_hat + Hcj per element (kA/m; negative: past the
+  // knee), 0 outside magnets and where the material gives no Hcj.
+  solver::CellField demag{"magnet_demag_margin_kA_per_m", {}};
+  const std::vector<double> A = sys.field_values(s.solution());
+  for (size_t e = 0; e < sys.labels().size(); ++e) {
+    const int l = sys.labels()[e];
     tags[0].values.push_back(l);
     tags[1].values.push_back(s.body_of_label()[l + 1]);
+    const auto& law = sys.physics_of_element(static_cast<int>(e)).law;
+    const double hcj = l >= 0 ? m.material_of(m.regions[l]).Hcj : 0.0;
+    const double br = std::hypot(law.br_r, law.br_z);
+    double margin = 0;
+    if (law.kind == solver::MaterialLaw::Kind::Magnet && hcj > 0 && br > 0) {
+      double Br, Bz;
+      solver::centroid_flux_density(sys, A, static_cast<int>(e), Br, Bz);
+      const auto mp = solver::evaluate(law, Br, Bz);
+      margin = ((mp.Hr * law.br_r + mp.Hz * law.br_z) / br + hcj) * 1e-3;
+    }
+    demag.values.push_back(margin);
   }
-  write_atomically(dir + "/field.vtu", [&](std::ostream& o) { solver::write_vtu(o, sys, s.solution(), tags); });
+  write_atomically(dir + "/field.vtu",
+                   [&](std::ostream& o) { solver::write_vtu(o, sys, s.solution(), tags, {demag}); });
   FieldMapView v{1e300, -1e300, 1e300, -1e300, m.file, 30, 0};
   std::vector<Outline> outlines;
   for (const auto& r : m.regions) {
