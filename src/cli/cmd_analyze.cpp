@@ -16,6 +16,7 @@
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
+#include "report/gear_plots.hpp"
 #include "report/gear_report.hpp"
 #include "report/solve_report.hpp"
 #include "study/magnetostatic_study.hpp"
@@ -68,8 +69,9 @@ void add_analyze_command(CLI::App& app) {
       "stiffness), cogging of each stage, masses, natural frequency, stall force over temperature,\n"
       "demagnetisation margins; with --scope device also the full device's stall force (re-meshed,\n"
       "open boundary) and the cell's distance from it. Writes DIR/report.json, report.md,\n"
-      "input_curve.csv, fast_curve.csv, curves.png, stall_vs_temperature.png and DIR/stall_field/\n"
-      "(field.png, field.vtu).");
+      "input_curve.csv, fast_curve.csv, curves.png (both curves over their own periods),\n"
+      "input_curve.png and fast_curve.png (each in mm, equilibrium, stall and stroke marked),\n"
+      "stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   add_gear_analysis_options(c, a->analysis);
@@ -88,18 +90,14 @@ void add_analyze_command(CLI::App& app) {
     report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << md; });
     report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
     std::vector<std::string> notes;
-    report::LinePlot p;
-    p.title = "Force-shift curves (device forces)";
-    p.x_label = "shift of the moving stage [mm]";
-    p.y_label = "axial force on the moving stage [N]";
-    auto series = [](const std::string& name, const gear::ForceCurve& c) {
-      report::PlotSeries s;
-      s.name = name;
-      for (size_t k = 0; k < c.shift.size(); ++k) s.x.push_back(c.shift[k] * 1e3), s.y.push_back(c.force[k]);
-      return s;
-    };
-    p.series = {series("input moved, fast locked", g.input_curve), series("fast moved, input locked", g.fast_curve)};
-    picture("curves.png", notes, [&] { report::write_line_plot_png(p, a->out + "/curves.png"); });
+    picture("curves.png", notes,
+            [&] { report::write_line_plot_png(report::curves_overview(d, g), a->out + "/curves.png"); });
+    picture("input_curve.png", notes, [&] {
+      report::write_line_plot_png(report::stage_curve(d, g, report::GearStage::input), a->out + "/input_curve.png");
+    });
+    picture("fast_curve.png", notes, [&] {
+      report::write_line_plot_png(report::stage_curve(d, g, report::GearStage::fast), a->out + "/fast_curve.png");
+    });
     if (g.temperatures_C.size() >= 2) picture("stall_vs_temperature.png", notes, [&] {
       report::LinePlot t;
       t.title = "Stall force over temperature";
@@ -117,7 +115,9 @@ void add_analyze_command(CLI::App& app) {
       so.force_check = false;
       study::MagnetostaticStudy field(gear::expand_gear(d, gear::Scope::Cell, g.stall_shift, 0), so);
       field.run();
-      report::write_solve_outputs(field, a->out + "/stall_field");
+      report::write_solve_outputs(field, a->out + "/stall_field",
+                                  fmt::format("Periodic cell at stall: input at {:.2f} mm, fast stage at 0, {:.0f} C",
+                                              g.stall_shift * 1e3, d.temperature_C));
     });
     const std::string all_md = with_notes(a->out + "/report.md", md, notes);
     std::cout << all_md;

@@ -40,7 +40,7 @@ nlohmann::json solve_result_json(const study::MagnetostaticStudy& s) {
   return j;
 }
 
-void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& dir) {
+void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& dir, const std::string& title) {
   ensure_directory(dir);
   const auto& m = s.model();
   const auto& sys = s.system();
@@ -73,7 +73,7 @@ void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& 
   }
   write_atomically(dir + "/field.vtu",
                    [&](std::ostream& o) { solver::write_vtu(o, sys, s.solution(), tags, {demag}); });
-  FieldMapView v{1e300, -1e300, 1e300, -1e300, m.file, 30, 0};
+  FieldMapView v{1e300, -1e300, 1e300, -1e300, title.empty() ? m.file : title, 30, 0};
   std::vector<Outline> outlines;
   for (const auto& r : m.regions) {
     v.r0 = std::min(v.r0, r.r0), v.r1 = std::max(v.r1, r.r1);

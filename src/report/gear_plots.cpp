@@ -1,0 +1,69 @@
+#include "report/gear_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+namespace zg::report {
+namespace {
+
+double input_period(const gear::GearDesign& d) { return d.tooth_pitch(); }
+double fast_period(const gear::GearDesign& d) { return 2 * d.L / d.fast.poles; }
+
+// The curve over [-P/2, P/2), closed (its first point repeated a period on), x scaled.
+PlotSeries periodic_series(const std::string& name, const gear::ForceCurve& c, double period, double x_scale) {
+  std::vector<std::pair<double, double>> pts;
+  for (size_t k = 0; k < c.shift.size(); ++k) {
+    const double x = c.shift[k] - period * std::floor(c.shift[k] / period + 0.5);
+    pts.push_back({x, c.force[k]});
+  }
+  std::sort(pts.begin(), pts.end());
+  if (!pts.empty()) pts.push_back({pts.front().first + period, pts.front().second});
+  PlotSeries s;
+  s.name = name;
+  for (const auto& [x, f] : pts) s.x.push_back(x * x_scale), s.y.push_back(f);
+  return s;
+}
+
+double image(double x, double period) { return x - period * std::floor(x / period + 0.5); }
+
+}  // namespace
+
+LinePlot curves_overview(const gear::GearDesign& d, const gear::GearFigures& g) {
+  LinePlot p;
+  p.title = "Force-shift curves (device forces), each over its own period";
+  p.x_label = fmt::format("shift / period of the moving stage [-] (input: tooth pitch {:.2f} mm; fast: pole-pair pitch {:.2f} mm)",
+                          input_period(d) * 1e3, fast_period(d) * 1e3);
+  p.y_label = "axial force on the moving stage [N]";
+  p.series = {periodic_series("input moved, fast locked", g.input_curve, input_period(d), 1 / input_period(d)),
+              periodic_series("fast moved, input locked", g.fast_curve, fast_period(d), 1 / fast_period(d))};
+  p.x_range = std::pair<double, double>{-0.5, 0.5};
+  return p;
+}
+
+LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, GearStage stage) {
+  LinePlot p;
+  const bool input = stage == GearStage::input;
+  const double P = input ? input_period(d) : fast_period(d);
+  p.title = input ? fmt::format("Input stage moved, fast stage locked (device forces, {:.0f} C)", g.temperature_C)
+                  : fmt::format("Fast stage moved, input locked (device forces, {:.0f} C)", g.temperature_C);
+  p.x_label = input ? "input shift [mm]" : "fast-stage shift [mm]";
+  p.y_label = input ? "axial force on the input [N]" : "axial force on the fast stage [N]";
+  p.series = {periodic_series(input ? "F_input" : "F_fast", input ? g.input_curve : g.fast_curve, P, 1e3)};
+  p.x_range = std::pair<double, double>{-0.5 * P * 1e3, 0.5 * P * 1e3};
+  if (input) {
+    p.markers.push_back({image(g.input_equilibrium, P) * 1e3, "equilibrium"});
+    if (g.stall_force > 0)
+      p.markers.push_back({image(g.stall_shift, P) * 1e3, fmt::format("stall {:.0f} N", g.stall_force)});
+  } else {
+    p.markers.push_back({image(g.fast_equilibrium, P) * 1e3, "equilibrium"});
+    if (g.working_amplitude > 0 && g.working_amplitude < 0.5 * P) {
+      const double x0 = image(g.fast_equilibrium, P);
+      p.markers.push_back({(x0 - g.working_amplitude) * 1e3, "-X"});
+      p.markers.push_back({(x0 + g.working_amplitude) * 1e3, fmt::format("+X = {:.1f} mm", g.working_amplitude * 1e3)});
+    }
+  }
+  return p;
+}
+
+}  // namespace zg::report

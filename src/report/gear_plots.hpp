@@ -1,0 +1,21 @@
+// The pictures of a gear analysis's force curves (report side: figures in, plots out).
+//   - curves_overview: both stages' curves against the shift as a fraction of each stage's
+//     own period (the input's tooth pitch is ~1/7 of the fast stage's pitch), closed over
+//     the period and centred on zero;
+//   - stage_curve: one stage's curve in mm over [-period/2, period/2) with its equilibrium,
+//     and the stall shift (input) or the working stroke (fast stage) marked.
+#pragma once
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+#include "report/line_plot.hpp"
+
+namespace zg::report {
+
+enum class GearStage { input, fast };
+
+LinePlot curves_overview(const gear::GearDesign& d, const gear::GearFigures& g);
+LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, GearStage stage);
+
+}  // namespace zg::report

@@ -1,0 +1,63 @@
+// The analysis's curve pictures (report/gear_plots.hpp): each stage's curve on its own period
+// (the input's tooth pitch is a seventh of the fast stage's pitch on the prototype: on one
+// shift axis the input curve was a squiggle in the corner), closed over the period and
+// centred on zero; the per-stage plots mark the equilibrium, the stall and the stroke.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gear/gear_design.hpp"
+#include "report/gear_plots.hpp"
+
+using namespace zg;
+
+namespace {
+// A sine-like curve sampled over [0, P) as the analysis stores it.
+gear::ForceCurve sampled(double period, int n, double amplitude) {
+  gear::ForceCurve c;
+  for (int k = 0; k < n; ++k) {
+    c.shift.push_back(period * k / n);
+    c.force.push_back(-amplitude * std::sin(2 * M_PI * k / n));
+  }
+  return c;
+}
+}  // namespace
+
+TEST(GearPlots, EachCurveOnItsOwnPeriodClosedAndCentred) {
+  const gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
+  gear::GearFigures g;
+  const double ls = d.tooth_pitch(), lf = 2 * d.L / d.fast.poles;
+  g.input_curve = sampled(ls, 24, 5000);
+  g.fast_curve = sampled(lf, 44, 700);
+  const report::LinePlot p = report::curves_overview(d, g);
+  ASSERT_EQ(p.series.size(), 2u);
+  for (const auto& s : p.series) {
+    ASSERT_GE(s.x.size(), 3u);
+    EXPECT_NEAR(s.x.front(), -0.5, 1e-12) << s.name;  // the sample at P/2 maps to -P/2
+    EXPECT_NEAR(s.x.back() - s.x.front(), 1.0, 1e-12) << s.name;  // closed over one period
+    EXPECT_EQ(s.y.back(), s.y.front()) << s.name;
+    for (size_t k = 1; k < s.x.size(); ++k) EXPECT_GT(s.x[k], s.x[k - 1]) << s.name;
+  }
+  EXPECT_NE(p.x_label.find("14.00 mm"), std::string::npos) << p.x_label;
+  EXPECT_NE(p.x_label.find("98.00 mm"), std::string::npos) << p.x_label;
+}
+
+TEST(GearPlots, StagePlotsMarkEquilibriumStallAndStroke) {
+  const gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
+  gear::GearFigures g;
+  const double ls = d.tooth_pitch(), lf = 2 * d.L / d.fast.poles;
+  g.input_curve = sampled(ls, 24, 5000);
+  g.fast_curve = sampled(lf, 44, 700);
+  g.stall_force = 5000, g.stall_shift = ls / 4 + ls;  // an image one pitch on: shown at ls / 4
+  g.fast_equilibrium = 0, g.working_amplitude = 7e-3;
+  const report::LinePlot in = report::stage_curve(d, g, report::GearStage::input);
+  ASSERT_EQ(in.markers.size(), 2u);
+  EXPECT_NEAR(in.markers[0].x, 0.0, 1e-9);
+  EXPECT_NEAR(in.markers[1].x, ls / 4 * 1e3, 1e-9);
+  EXPECT_NE(in.markers[1].label.find("5000 N"), std::string::npos);
+  const report::LinePlot fast = report::stage_curve(d, g, report::GearStage::fast);
+  ASSERT_EQ(fast.markers.size(), 3u);
+  EXPECT_NEAR(fast.markers[1].x, -7.0, 1e-9);
+  EXPECT_NEAR(fast.markers[2].x, 7.0, 1e-9);
+  EXPECT_NEAR(fast.x_range->first, -lf / 2 * 1e3, 1e-9);
+}
