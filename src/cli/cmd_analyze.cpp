@@ -12,11 +12,15 @@
 #include "cli/commands.hpp"
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
+#include "cli/progress.hpp"
 #include "gear/convergence_check.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
+#include "gear/design_overrides.hpp"
+#include "gear/sensitivity.hpp"
 #include "report/gear_plots.hpp"
+#include "report/sensitivity_report.hpp"
 #include "report/gear_report.hpp"
 #include "report/solve_report.hpp"
 #include "study/magnetostatic_study.hpp"
@@ -58,6 +62,8 @@ void add_analyze_command(CLI::App& app) {
     std::string design, out;
     GearAnalysisArgs analysis;
     bool check = false;
+    std::vector<std::string> sensitivity_keys;
+    double sensitivity_step_pct = 2;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -75,11 +81,20 @@ void add_analyze_command(CLI::App& app) {
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   add_gear_analysis_options(c, a->analysis);
+  c->add_option("--sensitivity", a->sensitivity_keys,
+                "KEY ...: after the results, the figures' sensitivity to design keys (dotted paths as for --set, "
+                "e.g. input.tooth.pitch_fraction stator.r_outer_mm): central differences, two cell analyses per "
+                "key without the temperature sweep; DIR/sensitivity.json, .csv, .md (% per % of each figure)")
+      ->expected(1, -1);
+  c->add_option("--sensitivity-step", a->sensitivity_step_pct, "relative step of --sensitivity (%, default 2)")
+      ->check(CLI::Range(0.01, 20.0));
   c->add_flag("--check", a->check,
               "also run the analysis on a mesh refined once with twice the curve samples, and report each "
               "figure's change (DIR/check.json, check.md; converged: every change within 0.2 %)");
-  c->callback([a] {
+  c->callback([a, c] {
     check_output_directory(a->out);
+    // The sensitivity keys are checked before any work (a typo found after minutes is no help).
+    for (const auto& k : a->sensitivity_keys) gear::design_number(a->design, a->analysis.overrides, k, "--sensitivity " + k);
     gear::GearDesign d;
     const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "analyze", d);
     report::ensure_directory(a->out);
@@ -121,6 +136,19 @@ void add_analyze_command(CLI::App& app) {
     });
     const std::string all_md = with_notes(a->out + "/report.md", md, notes);
     std::cout << all_md;
+    if (!a->sensitivity_keys.empty()) {
+      const double step = a->sensitivity_step_pct / 100;
+      Progress progress("zgear analyze --sensitivity", quiet_requested(*c), std::cerr, isatty(2) != 0);
+      const auto rows = gear::sensitivities(a->design, a->analysis.overrides, a->sensitivity_keys, step, d.mesh_quality,
+                                            analysis_options(a->analysis, d), [&](const std::string& s) { progress(s); });
+      const gear::SensitivityFigures base = gear::sensitivity_figures(g);
+      const std::string smd = report::sensitivity_markdown(rows, base, step, d.mesh_quality);
+      report::write_atomically(a->out + "/sensitivity.json",
+                               [&](std::ostream& os) { os << report::sensitivity_json(rows, base, step).dump(2) << "\n"; });
+      report::write_atomically(a->out + "/sensitivity.csv", [&](std::ostream& os) { os << report::sensitivity_csv(rows, base); });
+      report::write_atomically(a->out + "/sensitivity.md", [&](std::ostream& os) { os << smd; });
+      std::cout << "\n" << smd;
+    }
     if (a->check) {
       GearAnalysisArgs refined = a->analysis;
       refined.refined = true;
@@ -134,6 +162,7 @@ void add_analyze_command(CLI::App& app) {
       std::cout << "\n" << cmd;
     }
     std::cout << "wrote " << a->out << "/report.json, report.md, curves" << (notes.empty() ? ", plots, stall_field/" : "")
+              << (a->sensitivity_keys.empty() ? "" : ", sensitivity.json, .csv, .md") << (a->check ? ", check.json, .md" : "")
               << "\n";
   });
 }

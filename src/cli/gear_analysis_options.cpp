@@ -33,11 +33,7 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
       ->check(CLI::Range(1, 2));
 }
 
-gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
-                                    const std::string& command, gear::GearDesign& d) {
-  d = gear::load_gear_design_with(design_path, a.overrides);
-  for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
-  if (!a.mesh.empty()) d.mesh_quality = a.mesh;
+gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::GearDesign& d) {
   gear::AnalysisOptions o;
   o.input_steps = a.input_steps;
   o.fast_step = a.fast_step_mm * 1e-3;
@@ -46,6 +42,15 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   o.threads = a.threads;
   if (a.refined) o = gear::refined_options(o);
+  return o;
+}
+
+gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
+                                    const std::string& command, gear::GearDesign& d) {
+  d = gear::load_gear_design_with(design_path, a.overrides);
+  for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
+  if (!a.mesh.empty()) d.mesh_quality = a.mesh;
+  const gear::AnalysisOptions o = analysis_options(a, d);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);
   return gear::analyze_gear(d, o, [&](const std::string& s) { progress(s); });
 }

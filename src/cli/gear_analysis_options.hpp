@@ -23,6 +23,9 @@ struct GearAnalysisArgs {
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);
 
+// The analysis options these arguments give for design d.
+gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::GearDesign& d);
+
 // Loads the design (with the mesh override) and analyses it; `command` names the progress line.
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
                                     const std::string& command, gear::GearDesign& design);

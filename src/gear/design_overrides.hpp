@@ -14,5 +14,9 @@ namespace zg::gear {
 
 // Loads the design at `path` with every "KEY=VALUE" of `overrides` applied, in order.
 GearDesign load_gear_design_with(const std::string& path, const std::vector<std::string>& overrides);
+// The number at KEY in the design's YAML after the overrides (InputError if absent or not a
+// number, its message starting with `context`, e.g. the option that asked).
+double design_number(const std::string& path, const std::vector<std::string>& overrides, const std::string& key,
+                     const std::string& context);
 
 }  // namespace zg::gear
