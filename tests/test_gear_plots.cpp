@@ -61,3 +61,29 @@ TEST(GearPlots, StagePlotsMarkEquilibriumStallAndStroke) {
   EXPECT_NEAR(fast.markers[2].x, 7.0, 1e-9);
   EXPECT_NEAR(fast.x_range->first, -lf / 2 * 1e3, 1e-9);
 }
+
+// The amplitude curve of a real analysis (n = 4 gear, coarse): its value at the working
+// amplitude, from the grid of direct solves through cubic Hermite pieces, against the
+// describing quadrature's own direct solves at x0 + X sin t (two independent paths; measured
+// 1.7e-4 here, 3.3e-5 on the prototype), and what amplitude.png and amplitude.csv are made of.
+TEST(GearPlots, AmplitudeCurveAgreesWithTheQuadratureAtTheWorkingAmplitude) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  gear::AnalysisOptions o;
+  o.temperature_sweep = false;
+  o.amplitude_curve = true;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  const auto& c = g.amplitude_curve;
+  ASSERT_GT(c.amplitude.size(), 30u);
+  std::printf("grid %.3f mm, %zu amplitudes up to %.2f mm; at the working amplitude %.2f mm: %.4e from the quadrature\n",
+              g.amplitude_grid_step * 1e3, c.amplitude.size(), c.amplitude.back() * 1e3, g.working_amplitude * 1e3,
+              g.amplitude_curve_check);
+  EXPECT_LT(g.amplitude_curve_check, 1e-3);
+  EXPECT_GT(g.amplitude_curve_check, 0.0);  // a real comparison, not the same number
+  EXPECT_NEAR(c.amplitude.front(), 1e-4, 1e-12);
+  const report::LinePlot p = report::amplitude_plot(d, g);
+  ASSERT_EQ(p.series.size(), 1u);
+  EXPECT_EQ(p.series[0].x.size(), c.amplitude.size());
+  const std::string csv = report::amplitude_csv(g);
+  EXPECT_EQ(csv.rfind("fast_amplitude_mm,k_a_effective_N_per_mm,natural_frequency_Hz\n", 0), 0u);
+}

@@ -110,6 +110,10 @@ void add_analyze_command(CLI::App& app) {
     picture("input_curve.png", notes, [&] {
       report::write_line_plot_png(report::stage_curve(d, g, report::GearStage::input), a->out + "/input_curve.png");
     });
+    if (!g.amplitude_curve.amplitude.empty()) {
+      report::write_atomically(a->out + "/amplitude.csv", [&](std::ostream& os) { os << report::amplitude_csv(g); });
+      picture("amplitude.png", notes, [&] { report::write_line_plot_png(report::amplitude_plot(d, g), a->out + "/amplitude.png"); });
+    }
     picture("fast_curve.png", notes, [&] {
       report::write_line_plot_png(report::stage_curve(d, g, report::GearStage::fast), a->out + "/fast_curve.png");
     });

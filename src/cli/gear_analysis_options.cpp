@@ -29,6 +29,9 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                  "open boundary) and how far the cell is from it (default: the design's scope)")
       ->check(CLI::IsMember({"cell", "device"}));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
+  c->add_flag("--amplitude-curve", a.amplitude_curve,
+              "also k_a effective and f_n against the fast stage's amplitude, 0.1 mm to the slip amplitude "
+              "(direct solves on a grid of 1/8 of the fast curve's spacing; analyze: amplitude.csv, amplitude.png)");
   c->add_option("--threads", a.threads, "threads for the independent steps (1 or 2; the figures do not depend on it)")
       ->check(CLI::Range(1, 2));
 }
@@ -39,6 +42,7 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.fast_step = a.fast_step_mm * 1e-3;
   o.input_amplitude = a.amplitude_mm * 1e-3;
   o.temperature_sweep = !a.no_temperature;
+  o.amplitude_curve = a.amplitude_curve;
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   o.threads = a.threads;
   if (a.refined) o = gear::refined_options(o);

@@ -14,6 +14,7 @@ struct GearAnalysisArgs {
   int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
   double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
   bool no_temperature = false;
+  bool amplitude_curve = false;  // k_a effective and f_n against the fast stage's amplitude
   std::string scope;  // cell | device, overriding the design's
   int threads = 2;    // 1: every step on one thread (same figures)
   bool refined = false;  // the --check run: mesh refined once, samples doubled

@@ -343,7 +343,38 @@ class GearAnalysis {
     }
     g_.fast_stiffness_positions = fs_->positions() - before;
     fast_stable_ = g_.k_a > 0 || g_.k_a_effective > 0;
+    if (opt_.amplitude_curve && fast_stable_) {
+      const int start = fs_->positions();
+      amplitude_figures(h);
+      amplitude_positions_ = fs_->positions() - start;
+    }
     demag_fast_.take(*fs_, "fast", d_.temperature_C);
+  }
+
+  // --- k_a effective against amplitude: a grid of direct solves from the stable point to the
+  // slip amplitude (the fast stall's shift; on a mirror-symmetric cell one side only), its
+  // describing functions for 0.1 mm up to there (log-spaced, the working amplitude and the
+  // tests' amplitudes included), checked at the working amplitude against the quadrature.
+  void amplitude_figures(double h) {
+    say("fast-stage stiffness against amplitude");
+    const double x0 = g_.fast_equilibrium;
+    const double slip = std::abs(nearest_image(x_fast_peak_ - x0, lf_));
+    const double step = h * opt_.amplitude_grid_fraction;
+    const int n = static_cast<int>(std::ceil(slip / step));
+    std::vector<double> xs, fs;
+    for (int k = odd_ ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
+    for (size_t i = 0; i < xs.size(); ++i)
+      fs.push_back(i == 0 || std::abs(xs[i] - xs[i - 1]) > 2 * step ? fast_force_jump(xs[i]) : fast_force(xs[i]));
+    std::vector<double> X;
+    const double lo = 1e-4, hi = std::min(slip, n * step);
+    for (int k = 0; k <= 40; ++k) X.push_back(lo * std::pow(hi / lo, k / 40.0));
+    if (g_.working_amplitude > 0 && g_.working_amplitude <= hi) X.push_back(g_.working_amplitude);
+    std::sort(X.begin(), X.end());
+    g_.amplitude_curve = amplitude_curve(xs, fs, x0, X, odd_);
+    g_.amplitude_grid_step = step;
+    for (size_t i = 0; i < X.size(); ++i)
+      if (X[i] == g_.working_amplitude && g_.k_a_effective != 0)
+        g_.amplitude_curve_check = std::abs(g_.amplitude_curve.k_effective[i] / g_.k_a_effective - 1);
   }
 
   // --- Displacement ratio (the paper's Fig. 12): hold the input at -S and +S (the stroke),
@@ -514,11 +545,12 @@ class GearAnalysis {
   void collect_statistics() {
     g_.notes.push_back(fmt::format(
         "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples), fast "
-        "stiffnesses and stall {}, displacement ratio {}, temperatures {}",
+        "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, temperatures {}",
         input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
-        fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, displacement_positions_,
+        fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, amplitude_positions_,
+        displacement_positions_,
         in_->positions() + fs_->positions() - input_curve_positions_ - stall_positions_ - fast_curve_positions_ -
-            g_.fast_stiffness_positions - displacement_positions_));
+            g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_));
     g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
     g_.solves = in_->solves() + fs_->solves();
     g_.analyses = in_->analyses() + fs_->analyses();
@@ -548,6 +580,7 @@ class GearAnalysis {
   double per_device_ = 1, ls_ = 0, lf_ = 0, x_fast_peak_ = 0;
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
+  int amplitude_positions_ = 0;
   bool fast_stable_ = false;
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_, fs_;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gear/amplitude_curve.hpp"
 #include "gear/force_curve.hpp"
 #include "gear/gear_design.hpp"
 #include "solver/newton_solver.hpp"
@@ -63,6 +64,12 @@ struct GearFigures {
   // quadrature points and its measured change from half of them (fraction).
   double k_a_uncertainty = 0, k_a_effective_change = 0;
   int describing_points = 0, fast_stiffness_positions = 0;
+  // k_a effective against the fast stage's amplitude (AnalysisOptions::amplitude_curve): from
+  // a grid of direct solves between the stable point and the slip amplitude (the fast stall's
+  // shift), its spacing, and how far its value at the working amplitude is from the direct
+  // describing quadrature's (fraction; the grid's interpolation check).
+  AmplitudeCurve amplitude_curve;
+  double amplitude_grid_step = 0, amplitude_curve_check = 0;
   bool curves_converged = true;  // the input curve and the fast stiffnesses within tolerance
   int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
   int threads = 1;
@@ -104,6 +111,11 @@ struct AnalysisOptions {
   // Trapezoid points of k_a effective's first quadrature (a multiple of 4; 0: at least 64,
   // more when the amplitude spans many ripple periods); doubled under the same tolerance.
   int describing_points = 0;
+  // k_a effective against amplitude from 0.1 mm to the slip amplitude, from direct solves on
+  // a grid of `amplitude_grid_fraction` of the fast curve's spacing (1/8: ~7 points per
+  // 1.75 mm ripple period on the prototype), the stable point to the fast stall's shift.
+  bool amplitude_curve = false;
+  double amplitude_grid_fraction = 0.125;
   // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
   // numbers multiplied by `sample_factor`.
   int refine = 0;

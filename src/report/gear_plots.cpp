@@ -66,4 +66,39 @@ LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, Gear
   return p;
 }
 
+LinePlot amplitude_plot(const gear::GearDesign& d, const gear::GearFigures& g) {
+  (void)d;
+  LinePlot p;
+  p.title = fmt::format("Tuning against amplitude: f_n from k_a effective, m_a = {:.3f} kg; slip at {:.1f} mm",
+                        g.masses.fast, g.amplitude_curve.amplitude.empty() ? 0.0 : g.amplitude_curve.amplitude.back() * 1e3);
+  p.x_label = "fast-stage amplitude relative to the input [mm]";
+  p.y_label = "natural frequency [Hz]";
+  p.x_scale = AxisScale::log;
+  p.legend_bottom_left = true;  // the markers' labels run along the top
+  PlotSeries s;
+  s.name = "f_n(X) = sqrt(k_a,eff(X) / m_a) / 2 pi";
+  const auto& c = g.amplitude_curve;
+  for (size_t i = 0; i < c.amplitude.size(); ++i) {
+    s.x.push_back(c.amplitude[i] * 1e3);
+    s.y.push_back(c.k_effective[i] > 0 ? std::sqrt(c.k_effective[i] / g.masses.fast) / (2 * M_PI) : std::nan(""));
+  }
+  p.series = {s};
+  const double n = std::abs(g.ratio_kinematic);
+  if (g.working_amplitude > 0)
+    p.markers.push_back({g.working_amplitude * 1e3, fmt::format("working {:.2f} mm", g.working_amplitude * 1e3)});
+  if (n > 0) p.markers.push_back({n * 0.7, fmt::format("n x 0.7 mm = {:.2f} mm (resonance test)", n * 0.7)});
+  return p;
+}
+
+std::string amplitude_csv(const gear::GearFigures& g) {
+  std::string out = "fast_amplitude_mm,k_a_effective_N_per_mm,natural_frequency_Hz\n";
+  const auto& c = g.amplitude_curve;
+  for (size_t i = 0; i < c.amplitude.size(); ++i) {
+    const double k = c.k_effective[i];
+    out += fmt::format("{:.6g},{:.8g},{}\n", c.amplitude[i] * 1e3, k * 1e-3,
+                       k > 0 && g.masses.fast > 0 ? fmt::format("{:.8g}", std::sqrt(k / g.masses.fast) / (2 * M_PI)) : "");
+  }
+  return out;
+}
+
 }  // namespace zg::report

@@ -3,7 +3,8 @@
 //     own period (the input's tooth pitch is ~1/7 of the fast stage's pitch), closed over
 //     the period and centred on zero;
 //   - stage_curve: one stage's curve in mm over [-period/2, period/2) with its equilibrium,
-//     and the stall shift (input) or the working stroke (fast stage) marked.
+//     and the stall shift (input) or the working stroke (fast stage) marked;
+//   - amplitude_plot: the tuning against the fast stage's amplitude.
 #pragma once
 #include <string>
 
@@ -17,5 +18,11 @@ enum class GearStage { input, fast };
 
 LinePlot curves_overview(const gear::GearDesign& d, const gear::GearFigures& g);
 LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, GearStage stage);
+// f_n (from k_a effective and m_a) against the fast stage's amplitude, log axis, with the
+// working amplitude and the resonance test's (n x 0.7 mm of input, the kinematic relative
+// amplitude) marked, the slip amplitude in the title.
+LinePlot amplitude_plot(const gear::GearDesign& d, const gear::GearFigures& g);
+// amplitude.csv: fast_amplitude_mm, k_a_effective_N_per_mm, natural_frequency_Hz.
+std::string amplitude_csv(const gear::GearFigures& g);
 
 }  // namespace zg::report

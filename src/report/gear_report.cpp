@@ -101,6 +101,21 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                 {"newton_iterations", g.newton_iterations},
                 {"symbolic_analyses", g.analyses},
                 {"time_s", g.time_s}};
+  if (!g.amplitude_curve.amplitude.empty()) {
+    nlohmann::json a;
+    a["what"] = "k_a effective (describing function) and f_n against the fast stage's amplitude, from a grid of "
+                "direct solves between the stable point and the slip amplitude";
+    a["grid_step_mm"] = g.amplitude_grid_step * 1e3;
+    a["check_at_working_amplitude"] = g.amplitude_curve_check;
+    for (size_t i = 0; i < g.amplitude_curve.amplitude.size(); ++i) {
+      const double k = g.amplitude_curve.k_effective[i];
+      a["amplitude_mm"].push_back(g.amplitude_curve.amplitude[i] * 1e3);
+      a["k_a_effective_N_per_mm"].push_back(k * 1e-3);
+      a["natural_frequency_Hz"].push_back(k > 0 && g.masses.fast > 0 ? nlohmann::json(std::sqrt(k / g.masses.fast) / (2 * M_PI))
+                                                                      : nlohmann::json(nullptr));
+    }
+    j["amplitude_curve"] = a;
+  }
   j["notes"] = g.notes;
   return j;
 }

@@ -148,7 +148,7 @@ void draw_plot(cairo_t* cr, const LinePlot& p) {
   draw_text(cr, p.x_label, (f.left + f.right) / 2, H - 28, 0.5, 0.0, 13);
   draw_text(cr, p.y_label, 22, (f.top + f.bottom) / 2, 0.5, 0.0, 13, true);
 
-  // Legend, top right inside the frame.
+  // Legend, top right (or bottom left) inside the frame.
   if (p.series.empty()) return;
   cairo_set_font_size(cr, 12);
   double wmax = 0;
@@ -158,7 +158,8 @@ void draw_plot(cairo_t* cr, const LinePlot& p) {
     wmax = std::max(wmax, e.x_advance);
   }
   const double row = 18, bw = wmax + 50, bh = row * p.series.size() + 8;
-  const double bx = f.right - bw - 8, by = f.top + 8;
+  const double bx = p.legend_bottom_left ? f.left + 8 : f.right - bw - 8;
+  const double by = p.legend_bottom_left ? f.bottom - bh - 8 : f.top + 8;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
   cairo_rectangle(cr, bx, by, bw, bh);
   cairo_fill_preserve(cr);

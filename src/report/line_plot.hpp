@@ -32,6 +32,7 @@ struct LinePlot {
   std::optional<std::pair<double, double>> y_range;
   std::vector<PlotSeries> series;
   std::vector<MarkerLine> markers;
+  bool legend_bottom_left = false;  // else top right (marker labels are written at the top)
   int width_px = 960;
   int height_px = 640;
 };
