@@ -45,7 +45,7 @@ search:
   algorithm: cobyla
   starts: 1                    # the base design's point; more starts multiply the cost
   seed: 7
-  max_evaluations: 8            # ~20 s each on this 2-core machine (coarse mesh, measured)
+  max_evaluations: 8            # ~10 s each on this 2-core machine (coarse mesh, measured)
   max_time_s: 3000
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
