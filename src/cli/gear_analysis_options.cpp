@@ -22,7 +22,8 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
       ->allow_extra_args(false);
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
-  c->add_option("--input-amplitude", a.amplitude_mm, "input amplitude defining the working amplitude (mm)")
+  c->add_option("--input-amplitude", a.amplitude_mm,
+                "input amplitude defining the working amplitude (mm; default: the design's operating_case, else 1 mm)")
       ->check(CLI::Range(1e-3, 100.0));
   c->add_option("--scope", a.scope,
                  "cell: the periodic cell only; device: also the full finite device's stall force (re-meshed, "

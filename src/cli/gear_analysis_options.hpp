@@ -12,7 +12,7 @@ namespace zg::cli {
 struct GearAnalysisArgs {
   std::string mesh;  // preset overriding the design's, or empty
   int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
-  double fast_step_mm = 0, amplitude_mm = 1.0;  // fast_step 0: from the counts
+  double fast_step_mm = 0, amplitude_mm = 0;  // 0: from the counts / the design's operating case
   bool no_temperature = false;
   bool amplitude_curve = false;  // k_a effective and f_n against the fast stage's amplitude
   std::string scope;  // cell | device, overriding the design's

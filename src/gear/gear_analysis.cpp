@@ -319,7 +319,7 @@ class GearAnalysis {
     const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(x); }, g_.fast_equilibrium, h / 16);
     g_.k_a = loc.k;
     g_.k_a_uncertainty = loc.uncertainty;
-    g_.working_amplitude = std::abs(g_.ratio_kinematic) * opt_.input_amplitude;
+    g_.working_amplitude = working_amplitude();
     if (g_.working_amplitude > 0) {
       say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
       // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
@@ -349,6 +349,29 @@ class GearAnalysis {
       amplitude_positions_ = fs_->positions() - start;
     }
     demag_fast_.take(*fs_, "fast", d_.temperature_C);
+  }
+
+  // The fast stage's working amplitude and, once, a note saying where it comes from.
+  double working_amplitude() {
+    const double n = std::abs(g_.ratio_kinematic);
+    if (opt_.input_amplitude > 0) {
+      note(fmt::format("working amplitude {:.2f} mm = n x {:.2f} mm of input amplitude (given to the analysis)",
+                       n * opt_.input_amplitude * 1e3, opt_.input_amplitude * 1e3));
+      return n * opt_.input_amplitude;
+    }
+    if (d_.operating_fast_amplitude > 0) {
+      note(fmt::format("working amplitude {:.2f} mm: the design's operating case ({})", d_.operating_fast_amplitude * 1e3,
+                       d_.operating_source));
+      return d_.operating_fast_amplitude;
+    }
+    if (d_.operating_input_amplitude > 0) {
+      note(fmt::format("working amplitude {:.2f} mm = n x {:.2f} mm of input: the design's operating case ({})",
+                       n * d_.operating_input_amplitude * 1e3, d_.operating_input_amplitude * 1e3, d_.operating_source));
+      return n * d_.operating_input_amplitude;
+    }
+    note(fmt::format("working amplitude {:.2f} mm = n x 1 mm of input: a default, the design states no operating_case",
+                     n * 1e3));
+    return n * 1e-3;
   }
 
   // --- k_a effective against amplitude: a grid of direct solves from the stable point to the

@@ -93,7 +93,9 @@ struct AnalysisOptions {
   // fast stage), so that the trigonometric interpolant resolves the cogging harmonics.
   int input_steps = 0;           // over one tooth pitch
   double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch
-  double input_amplitude = 1e-3; // m: the working amplitude is the fast-stage amplitude n times this
+  // m: the working amplitude is the fast-stage amplitude n times this; 0: the design's
+  // operating case (its input or fast-stage amplitude), else 1 mm of input (said in a note).
+  double input_amplitude = 0;
   // m: half the input's travel in the static test whose figures are reproduced (the paper's
   // Fig. 10: about 9 mm peak to peak); 0: not computed.
   double static_test_half_range = 4.5e-3;

@@ -249,7 +249,8 @@ GearDesign Parser::parse() {
 
 GearDesign Parser::parse_document(const YAML::Node& root) {
   y_.allow_keys(root, "", {"model", "description", "temperature_C", "temperature_range_C", "scope", "mesh_quality",
-                           "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast"});
+                           "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast",
+                           "operating_case"});
   const std::string kind = y_.text(root["model"], "model");
   if (kind != "tubular_gear") y_.fail("model", "expected 'tubular_gear' here (got '" + kind + "')");
   GearDesign d;
@@ -285,6 +286,19 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
     const auto& presets = mesh_presets();
     if (std::find(presets.begin(), presets.end(), d.mesh_quality) == presets.end())
       y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + d.mesh_quality + "')");
+  }
+  if (const YAML::Node oc = root["operating_case"]) {
+    // The motion the working-amplitude figures (k_a effective, f_n effective) are for: the
+    // input's amplitude (the fast stage's is n times it) or the fast stage's own, and where
+    // it comes from.
+    y_.require_map(oc, "operating_case");
+    y_.allow_keys(oc, "operating_case", {"input_amplitude_mm", "fast_amplitude_mm", "source"});
+    if (!oc["source"]) y_.fail("operating_case.source", "missing: say where the amplitude comes from");
+    d.operating_source = y_.text(oc["source"], "operating_case.source");
+    if (!oc["input_amplitude_mm"] == !oc["fast_amplitude_mm"])
+      y_.fail("operating_case", "give exactly one of input_amplitude_mm and fast_amplitude_mm");
+    if (oc["input_amplitude_mm"]) d.operating_input_amplitude = length(oc["input_amplitude_mm"], "operating_case.input_amplitude_mm");
+    if (oc["fast_amplitude_mm"]) d.operating_fast_amplitude = length(oc["fast_amplitude_mm"], "operating_case.fast_amplitude_mm");
   }
   d.periods = count(root["periods"], "periods", false);
   d.structural_mass = y_.number_or(root, "structural_mass_kg", "structural_mass_kg", 0);

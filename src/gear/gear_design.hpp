@@ -62,6 +62,10 @@ struct GearDesign {
   double L = 0;                          // m, common length of all three stages
   int periods = 1;                       // common lengths in the device
   double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
+  // The stated operating case (operating_case:): an input amplitude or a fast-stage amplitude
+  // (m; 0: not given) and where it comes from.
+  double operating_input_amplitude = 0, operating_fast_amplitude = 0;
+  std::string operating_source;
   std::vector<std::string> warnings;     // plausibility doubts about a valid design, for the user
 
   MagnetStack stator;
