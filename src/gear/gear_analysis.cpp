@@ -384,6 +384,12 @@ class GearAnalysis {
     const double slip = std::abs(nearest_image(x_fast_peak_ - x0, lf_));
     const double step = h * opt_.amplitude_grid_fraction;
     const int n = static_cast<int>(std::ceil(slip / step));
+    if (n < 4 || !(slip > 1e-4)) {
+      note(fmt::format("amplitude curve not computed: the slip amplitude ({:.3f} mm) spans fewer than 4 grid steps "
+                       "of {:.3f} mm",
+                       slip * 1e3, step * 1e3));
+      return;
+    }
     std::vector<double> xs, fs;
     for (int k = odd_ ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
     for (size_t i = 0; i < xs.size(); ++i)
