@@ -65,6 +65,20 @@ inline model::RegionsModel finish(model::RegionsModel m, double radius, double s
   return m;
 }
 
+// The saturated case of the Newton tests: an axially magnetised N48H-like ring (Br 1.39 T)
+// with a thin AISI 1010 washer on its face, whose flux has to turn radially inside the 1 mm
+// washer (|B| well above 2 T next to the magnet's edges); open boundary, mesh size `size` (m).
+inline model::RegionsModel saturated_washer(double size = 1e-3) {
+  constexpr double mm = 1e-3;
+  model::RegionsModel m;
+  m.materials.push_back(magnet_material("pm", 1.39, 1.05));
+  m.materials.push_back(steel_1010());
+  m.regions.push_back(magnet("magnet", "magnet", "pm", 10 * mm, 20 * mm, 0, 10 * mm, 90));
+  m.regions.push_back(rect("washer", "washer", "steel", 8 * mm, 22 * mm, 10.5 * mm, 11.5 * mm));
+  m.boundary.type = model::Boundary::Type::Open;
+  return finish(m, 150 * mm, size, size / 8);
+}
+
 // Largest element-centroid |B| (T) over the elements of the given label.
 inline double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {
   const auto A = sys.field_values(x);

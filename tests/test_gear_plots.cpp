@@ -21,14 +21,19 @@ gear::ForceCurve sampled(double period, int n, double amplitude) {
   }
   return c;
 }
+// The prototype design with sine-like curves over its two periods in place of solved ones.
+gear::GearFigures with_curves(const gear::GearDesign& d) {
+  gear::GearFigures g;
+  g.input_curve = sampled(d.tooth_pitch(), 24, 5000);
+  g.fast_curve = sampled(2 * d.L / d.fast.poles, 44, 700);
+  return g;
+}
+const std::string kPrototype = std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml";
 }  // namespace
 
 TEST(GearPlots, EachCurveOnItsOwnPeriodClosedAndCentred) {
-  const gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
-  gear::GearFigures g;
-  const double ls = d.tooth_pitch(), lf = 2 * d.L / d.fast.poles;
-  g.input_curve = sampled(ls, 24, 5000);
-  g.fast_curve = sampled(lf, 44, 700);
+  const gear::GearDesign d = gear::load_gear_design(kPrototype);
+  const gear::GearFigures g = with_curves(d);
   const report::LinePlot p = report::curves_overview(d, g);
   ASSERT_EQ(p.series.size(), 2u);
   for (const auto& s : p.series) {
@@ -43,11 +48,9 @@ TEST(GearPlots, EachCurveOnItsOwnPeriodClosedAndCentred) {
 }
 
 TEST(GearPlots, StagePlotsMarkEquilibriumStallAndStroke) {
-  const gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
-  gear::GearFigures g;
+  const gear::GearDesign d = gear::load_gear_design(kPrototype);
+  gear::GearFigures g = with_curves(d);
   const double ls = d.tooth_pitch(), lf = 2 * d.L / d.fast.poles;
-  g.input_curve = sampled(ls, 24, 5000);
-  g.fast_curve = sampled(lf, 44, 700);
   g.stall_force = 5000, g.stall_shift = ls / 4 + ls;  // an image one pitch on: shown at ls / 4
   g.fast_equilibrium = 0, g.working_amplitude = 7e-3;
   const report::LinePlot in = report::stage_curve(d, g, report::GearStage::input);

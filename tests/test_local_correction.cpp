@@ -35,16 +35,6 @@ Eigen::SparseMatrix<double> chain(int n) {
   return K;
 }
 
-model::RegionsModel saturated_washer() {
-  model::RegionsModel m;
-  m.materials.push_back(zg::testing::magnet_material("pm", 1.39, 1.05));
-  m.materials.push_back(zg::testing::steel_1010());
-  m.regions.push_back(zg::testing::magnet("magnet", "magnet", "pm", 10 * mm, 20 * mm, 0, 10 * mm, 90));
-  m.regions.push_back(zg::testing::rect("washer", "washer", "steel", 8 * mm, 22 * mm, 10.5 * mm, 11.5 * mm));
-  m.boundary.type = model::Boundary::Type::Open;
-  return zg::testing::finish(m, 150 * mm, 1 * mm, 1 * mm / 8);
-}
-
 }  // namespace
 
 TEST(LocalCorrection, StepSolvesTheSubBlock) {
@@ -60,7 +50,9 @@ TEST(LocalCorrection, StepSolvesTheSubBlock) {
   const Eigen::VectorXd R1 = Kd * (x + dx) - b;
   for (int i : set) EXPECT_NEAR(R1[i], 0.0, 1e-13) << "unknown " << i;
   for (int i = 0; i < n; ++i)
-    if (std::find(set.begin(), set.end(), i) == set.end()) EXPECT_EQ(dx[i], 0.0);
+    if (std::find(set.begin(), set.end(), i) == set.end()) {
+      EXPECT_EQ(dx[i], 0.0);
+    }
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   ASSERT_TRUE(solver::LocalCorrection::step(K, R, all, dx));
@@ -91,7 +83,7 @@ TEST(LocalCorrection, SetIsTheResidualGrownByRings) {
 TEST(LocalCorrection, NewtonReachesTheSameFieldWithFewerFactorisations) {
   study::StudyOptions opt;
   opt.force_check = false;
-  study::MagnetostaticStudy s(saturated_washer(), opt);
+  study::MagnetostaticStudy s(zg::testing::saturated_washer(), opt);
   s.setup();
   solver::NewtonOptions plain;
   plain.residual_tol = 1e-12;

@@ -21,16 +21,6 @@ namespace {
 
 constexpr double mm = 1e-3;
 
-model::RegionsModel saturated_model(double size = 1 * mm) {
-  model::RegionsModel m;
-  m.materials.push_back(zg::testing::magnet_material("pm", 1.39, 1.05));
-  m.materials.push_back(zg::testing::steel_1010());
-  m.regions.push_back(zg::testing::magnet("magnet", "magnet", "pm", 10 * mm, 20 * mm, 0, 10 * mm, 90));
-  m.regions.push_back(zg::testing::rect("washer", "washer", "steel", 8 * mm, 22 * mm, 10.5 * mm, 11.5 * mm));
-  m.boundary.type = model::Boundary::Type::Open;
-  return zg::testing::finish(m, 150 * mm, size, size / 8);
-}
-
 using zg::testing::max_b_in_label;
 
 }  // namespace
@@ -52,7 +42,7 @@ using zg::testing::max_b_in_label;
 TEST(Newton, QuadraticConvergenceOnASaturatedCase) {
   study::StudyOptions opt;
   opt.force_check = false;
-  study::MagnetostaticStudy s(saturated_model(), opt);
+  study::MagnetostaticStudy s(zg::testing::saturated_washer(), opt);
   s.setup();
   solver::NewtonOptions nopt;
   nopt.residual_tol = 1e-12;
@@ -93,7 +83,7 @@ TEST(Newton, NonConvergedSolveIsAnErrorWithItsHistory) {
   opt.force_check = false;
   opt.newton.max_iterations = 2;
   {
-    study::MagnetostaticStudy s(saturated_model(2 * mm), opt);
+    study::MagnetostaticStudy s(zg::testing::saturated_washer(2 * mm), opt);
     s.setup();
     solver::NewtonSolver newton(s.system(), opt.newton);
     Eigen::VectorXd x;
@@ -112,7 +102,7 @@ TEST(Newton, NonConvergedSolveIsAnErrorWithItsHistory) {
       EXPECT_NE(rep.message.find(v.str()), std::string::npos) << "missing " << v.str() << " in: " << rep.message;
     }
   }
-  study::MagnetostaticStudy s(saturated_model(2 * mm), opt);
+  study::MagnetostaticStudy s(zg::testing::saturated_washer(2 * mm), opt);
   s.setup();
   bool thrown = false;
   try {

@@ -58,7 +58,9 @@ TEST(Sliding, MatchesRemeshedSolves) {
     // Both are discretisations at the same nominal size (re-meshed solves carry their own
     // mesh noise): measured 8.8e-3 at 0.5 mm, 2.9e-3 at 0.25 mm. Asserted where they have
     // converged: within 0.5 % of the force amplitude.
-    if (h < 0.3 * mm) EXPECT_LT(worst, 5e-3 * amp) << "h = " << h;
+    if (h < 0.3 * mm) {
+      EXPECT_LT(worst, 5e-3 * amp) << "h = " << h;
+    }
   }
 }
 
