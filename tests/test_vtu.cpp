@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "fem_fixtures.hpp"
@@ -50,13 +51,19 @@ std::vector<double> points_of(const std::string& vtu) {
   for (double x; in >> x;) v.push_back(x);
   return v;
 }
+// The model solved (no energy-difference force check: the fields are what is written).
+std::unique_ptr<study::MagnetostaticStudy> solve(model::Boundary::Type type) {
+  study::StudyOptions o;
+  o.force_check = false;
+  auto s = std::make_unique<study::MagnetostaticStudy>(ring_and_washer(type), o);
+  s->run();
+  return s;
+}
 }  // namespace
 
 TEST(Vtu, SharedNodesInMillimetresWithTheSolutionsValues) {
-  study::StudyOptions o;
-  o.force_check = false;
-  study::MagnetostaticStudy s(ring_and_washer(model::Boundary::Type::Open), o);
-  s.run();
+  const auto solved = solve(model::Boundary::Type::Open);
+  const study::MagnetostaticStudy& s = *solved;
   std::ostringstream out;
   const size_t n = solver::write_vtu(out, s.system(), s.solution(), {});
   const std::string vtu = out.str();
@@ -80,10 +87,8 @@ TEST(Vtu, SharedNodesInMillimetresWithTheSolutionsValues) {
 }
 
 TEST(Vtu, PeriodicEndsAddOnlyTheirOwnPoints) {
-  study::StudyOptions o;
-  o.force_check = false;
-  study::MagnetostaticStudy s(ring_and_washer(model::Boundary::Type::Periodic), o);
-  s.run();
+  const auto solved = solve(model::Boundary::Type::Periodic);
+  const study::MagnetostaticStudy& s = *solved;
   std::ostringstream out;
   const size_t n = solver::write_vtu(out, s.system(), s.solution(), {});
   const auto& space = s.system().space();
@@ -93,10 +98,8 @@ TEST(Vtu, PeriodicEndsAddOnlyTheirOwnPoints) {
 }
 
 TEST(Vtu, SolveOutputsCarryNamesAndTheDemagnetisationMargin) {
-  study::StudyOptions o;
-  o.force_check = false;
-  study::MagnetostaticStudy s(ring_and_washer(model::Boundary::Type::Open), o);
-  s.run();
+  const auto solved = solve(model::Boundary::Type::Open);
+  const study::MagnetostaticStudy& s = *solved;
   const std::string dir = (std::filesystem::temp_directory_path() / ("zgear_vtu_" + std::to_string(::getpid()))).string();
   report::write_solve_outputs(s, dir);
   std::ifstream f(dir + "/field.vtu");
