@@ -57,7 +57,7 @@ TEST(OperatingCase, TheStatedAmplitudeIsTheWorkingAmplitudeAndTheReportSaysSo) {
   plain.mesh_quality = "coarse";
   const gear::GearFigures p = gear::analyze_gear(plain, o);
   EXPECT_NEAR(p.working_amplitude, 4e-3, 1e-15);  // n = 4 x the 1 mm default
-  EXPECT_TRUE(has_note(p, "a default, the design states no operating_case"));
+  EXPECT_TRUE(has_note(p, "working amplitude 4.00 mm = n x 1 mm of input: a default, the design states no operating_case"));
   // The describing stiffness does depend on the amplitude (n4's cogging): a real change.
   EXPECT_GT(std::abs(g.k_a_effective / p.k_a_effective - 1), 1e-3);
 }

@@ -370,7 +370,7 @@ class GearAnalysis {
       return n * d_.operating_input_amplitude;
     }
     note(fmt::format("working amplitude {:.2f} mm = n x 1 mm of input: a default, the design states no operating_case",
-                     n * 1e3));
+                     n));
     return n * 1e-3;
   }
 
