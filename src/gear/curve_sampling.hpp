@@ -8,6 +8,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,23 @@ struct SampledCurve {
 };
 
 SampledCurve sample_curve(study::SlidingStudy& st, const CurveSampling& s);
+
+// One uniform pass (no refinement) solved in parts, each part a sweep of its own on its own
+// study of the same strips (SlidingStudy::twin), so that parts may run on different threads:
+// part [first, last) of the to_solve() positions, ascending. Which study solves which
+// positions is the caller's fixed choice, so the result does not depend on the threads.
+class SplitCurve {
+ public:
+  explicit SplitCurve(const CurveSampling& s);
+  ~SplitCurve();
+  int to_solve() const;
+  void solve(study::SlidingStudy& st, int first, int last);  // disjoint ranges: thread-safe
+  SampledCurve finish();                                     // every part solved
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Interpolation error of a uniformly sampled periodic curve (even count): the interpolant of
 // the even samples against the odd ones (fraction of the peak), and the largest change of

@@ -96,23 +96,67 @@ class GearAnalysis {
   GearFigures run() {
     const auto t0 = Clock::now();
     in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
-    fs_ = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
-    // Input study: its curve and the stall; fast study: its curve and stiffnesses. Then the
-    // input study finds the fast stage's equilibria and the stall over temperature, while the
-    // fast study takes its temperatures and the device is solved. (Measured: the device run
-    // beside the fast curve instead took 89 s rather than 37 s and slowed the curve by 40 s:
-    // two large factorisations at once share the memory bandwidth.)
-    in_parallel([&] { timed("input curve", [&] { sample_input_curve(); }); timed("stall", [&] { find_stall(); }); },
-                [&] { timed("fast curve", [&] { sample_fast_curve(); }); });
+    fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
+    in_parallel([&] { in_->setup(); }, [&] {
+      fa_.st->setup();
+      fb_.st = fa_.st->twin();
+    });
+    // Two fast-stage studies of the same strips share the fast stage's work; which study
+    // solves what is fixed here, so the figures do not depend on the threads. Thread A: the
+    // input curve, the stall (also over temperature), then the last quarter of the fast
+    // curve (study B); thread B: the rest of the fast curve (study A). (Measured on the
+    // prototype, draft: a fast position costs ~2.2 input positions, and the input's work
+    // is ~60 % of the fast curve's.) Then, with the curve known: A takes k_a effective and
+    // the fast stage over temperature, B the stencil, the fast stall, the displacement ratio
+    // and the device. (Measured: the device beside the fast curve took 89 s rather than
+    // 37 s and slowed the curve by 40 s: two large factorisations at once share the memory
+    // bandwidth; beside the short steps it costs less.)
+    SplitCurve fast(fast_sampling());
+    const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 4;
     in_parallel(
         [&] {
-          timed("displacement ratio", [&] { displacement_ratio(); });
+          timed("input curve", [&] { sample_input_curve(); });
+          timed("stall", [&] { find_stall(); });
           timed("input over temperature", [&] { input_over_temperature(); });
+          timed("fast curve, last quarter", [&] { fast.solve(*fb_.st, cut, n_fast); });
         },
-        [&] {
-          timed("fast over temperature", [&] { fast_over_temperature(); });
-          if (opt_.device) timed("device", [&] { device_figures(); });
-        });
+        [&] { timed("fast curve", [&] { fast.solve(*fa_.st, 0, cut); }); });
+    fast_curve_positions_ = fa_.st->positions() + fb_.st->positions();
+    fast_curve_figures(fast.finish());
+    if (fast_stable_) {
+      timed("fast equilibrium", [&] { fast_equilibrium(); });
+      const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
+      int b1 = b0;
+      in_parallel(
+          [&] {
+            timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
+            b1 = fb_.st->positions();
+            demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
+            timed("fast over temperature", [&] { fast_over_temperature(); });
+          },
+          [&] {
+            timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
+            g_.fast_stiffness_positions = fa_.st->positions() - a0;
+            timed("displacement ratio", [&] { displacement_ratio(); });
+            if (opt_.device) timed("device", [&] { device_figures(); });
+          });
+      g_.fast_stiffness_positions += b1 - b0;
+      if (opt_.amplitude_curve) {
+        const int start = fa_.st->positions();
+        timed("amplitude curve", [&] { amplitude_figures(); });
+        amplitude_positions_ = fa_.st->positions() - start;
+      }
+    } else {
+      in_parallel(
+          [&] {
+            demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
+            timed("fast over temperature", [&] { fast_over_temperature(); });
+          },
+                  [&] {
+                    if (opt_.device) timed("device", [&] { device_figures(); });
+                  });
+    }
+    demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
     derive_ratios();
     summarise_demagnetisation();
     collect_statistics();
@@ -132,7 +176,8 @@ class GearAnalysis {
     std::lock_guard<std::mutex> lock(progress_mutex_);
     g_.step_times.push_back({name, seconds_since(t0)});
   }
-  // Runs a and b, on two threads when allowed; rethrows the first failure.
+  // Runs a and b, on two threads when allowed (else a, then b); rethrows the first failure.
+  // Neither may wait for the other: each works on its own studies.
   void in_parallel(const std::function<void()>& a, const std::function<void()>& b) {
     if (g_.threads < 2) {
       a();
@@ -160,7 +205,6 @@ class GearAnalysis {
 
   // --- Input curve over one tooth pitch, the fast stage locked.
   void sample_input_curve() {
-    in_->setup();
     const int n0 = opt_.input_steps > 0 ? opt_.input_steps
                                         : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
     CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
@@ -240,115 +284,123 @@ class GearAnalysis {
   // figures that see the ripple come from direct solves: the peak by a parabola, the local
   // k_a by a five-point stencil at the stable point, k_a effective by the describing
   // function's quadrature on the working stroke, each with its measured convergence.
-  // The fast stage's force at x (solved once per position; on a mirror-symmetric cell the
-  // negative shifts are the positive ones' mirror images).
-  double fast_force(double x) {
-    if (odd_ && x < 0) return -fast_force(-x);
-    const auto it = fast_memo_.find(x);
-    if (it != fast_memo_.end()) return it->second;
-    return fast_memo_[x] = per_device_ * fs_->solve_at(x)[i_fast_];
+  // A fast-stage study and the forces it has solved (the fast stage's force at x, solved once
+  // per position and study; on a mirror-symmetric cell the negative shifts are the positive
+  // ones' mirror images).
+  struct FastSide {
+    std::unique_ptr<study::SlidingStudy> st;
+    std::map<double, double> memo;
+  };
+  double fast_force(FastSide& side, double x) {
+    if (odd_ && x < 0) return -fast_force(side, -x);
+    const auto it = side.memo.find(x);
+    if (it != side.memo.end()) return it->second;
+    return side.memo[x] = per_device_ * side.st->solve_at(x)[i_fast_];
   }
   // The first solve of a series of direct solves away from the last one starts from the
   // curve's two samples around it, interpolated linearly (the rest of a series follows as a
   // sweep: each start extrapolated from the two before).
-  double fast_force_jump(double x) {
-    if (odd_ && x < 0) return -fast_force_jump(-x);
+  double fast_force_jump(FastSide& side, double x) {
+    if (odd_ && x < 0) return -fast_force_jump(side, -x);
     const int n = static_cast<int>(fast_solutions_.size());
-    if (n > 1 && !fast_memo_.count(x)) {
+    if (n > 1 && !side.memo.count(x)) {
       const double u = (x - std::floor(x / lf_) * lf_) / lf_ * n;
       const int k = std::min(static_cast<int>(u), n - 1);
       const double w = u - k;
       const Eigen::VectorXd& a = fast_solutions_[k];
       const Eigen::VectorXd* b = k + 1 < n && fast_solutions_[k + 1].size() > 0 ? &fast_solutions_[k + 1] : nullptr;
       if (a.size() > 0 && b && b->size() == a.size())
-        fs_->set_warm_start((1 - w) * a + w * *b);
+        side.st->set_warm_start((1 - w) * a + w * *b);
       else if (a.size() > 0 || b)
-        fs_->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
+        side.st->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
     }
-    return fast_force(x);
+    return fast_force(side, x);
   }
-  void sample_fast_curve() {
-    fs_->setup();
+  CurveSampling fast_sampling() {
     const int h_fast =
         2 * std::max(std::lcm(d_.fast.poles, d_.teeth), std::lcm(d_.fast.poles, d_.stator.poles)) / d_.fast.poles;
     int nf = opt_.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
                                 : samples_for(h_fast, 24);
     nf += nf % 2;  // even: the interpolation error takes every other sample
     nf *= opt_.sample_factor;
+    nf_ = nf;
+    h_fast_ = lf_ / nf;  // the curve's sample spacing
     CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
     cs.keep_solutions = true;
-    SampledCurve sc = sample_curve(*fs_, cs);
+    return cs;
+  }
+  // The curve's own figures: gearing harmonic, cogging, where the peak and the stable point lie.
+  void fast_curve_figures(SampledCurve sc) {
     g_.fast_curve = std::move(sc.curve);
     g_.fast_curve_error = sc.error;
     fast_solutions_ = std::move(sc.solutions);
-    fast_curve_positions_ = fs_->positions();
     ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
-    const int before = fs_->positions();
-    const double h = lf_ / nf;  // the curve's sample spacing
     g_.gearing_force_fast = ffast_->harmonic_amplitude(1);
     g_.k_a_gearing = 2 * kPi / lf_ * g_.gearing_force_fast;
     g_.cogging_fast = ffast_->ripple_without(1);
     g_.cogging_period_fast = dominant_period(*ffast_);
-    say("fast-stage stall force");
-    peak_abs(*ffast_, x_fast_peak_);
-    {
-      const double d = h / 4;
-      const double fm = std::abs(fast_force_jump(x_fast_peak_ - d)), f0 = std::abs(fast_force(x_fast_peak_)),
-                   fp = std::abs(fast_force(x_fast_peak_ + d));
-      g_.fast_stall_force = parabola_peak(fm, f0, fp, x_fast_peak_, d, x_fast_peak_);
-    }
+    peak_abs(*ffast_, x_fast_peak_curve_);
+    x_fast_peak_ = x_fast_peak_curve_;
     const auto eq_fast = stable_points(*ffast_);
     if (eq_fast.empty()) {
       note("the fast-stage curve has no stable equilibrium");
-      demag_fast_.take(*fs_, "fast", d_.temperature_C);
       return;
     }
-    // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
+    fast_eq_guess_ = nearest(eq_fast, 0.0, lf_);
+    fast_eq_guess_.x = nearest_image(fast_eq_guess_.x, lf_);
+    fast_stable_ = true;
+  }
+  // The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
+  void fast_equilibrium() {
     say("fast-stage stiffness at the stable point");
-    Equilibrium e = nearest(eq_fast, 0.0, lf_);
-    e.x = nearest_image(e.x, lf_);
+    const Equilibrium& e = fast_eq_guess_;
+    const double h = h_fast_;
     if (odd_ && std::abs(e.x) < 0.5 * h) {
       g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
-      fast_force_jump(h / 8);   // where the stencil starts (its negative side is mirrored)
     } else {
-      const double f_e = fast_force_jump(e.x);
+      const double f_e = fast_force_jump(fa_, e.x);
       g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
     }
+  }
+  // Study A: the local k_a by a five-point stencil at the stable point, then the fast stall
+  // by a parabola through three solves around the curve's peak.
+  void fast_local_stiffness_and_stall() {
+    const double h = h_fast_;
+    if (odd_ && g_.fast_equilibrium == 0) fast_force_jump(fa_, h / 8);  // where the stencil starts (its negative side is mirrored)
     // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
     // ((k delta)^4 / 30 < 1e-3 there), and its steps stay above the band's re-meshing jitter.
-    const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(x); }, g_.fast_equilibrium, h / 16);
+    const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(fa_, x); }, g_.fast_equilibrium, h / 16);
     g_.k_a = loc.k;
     g_.k_a_uncertainty = loc.uncertainty;
+    say("fast-stage stall force");
+    const double d = h / 4, x = x_fast_peak_curve_;
+    const double fm = std::abs(fast_force_jump(fa_, x - d)), f0 = std::abs(fast_force(fa_, x)),
+                 fp = std::abs(fast_force(fa_, x + d));
+    g_.fast_stall_force = parabola_peak(fm, f0, fp, x, d, x_fast_peak_);
+  }
+  // Study B: k_a effective, the describing function's quadrature over the working stroke.
+  void fast_effective_stiffness() {
     g_.working_amplitude = working_amplitude();
-    if (g_.working_amplitude > 0) {
-      say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
-      // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
-      const double phase = 2 * kPi * (nf / 2) / lf_ * g_.working_amplitude;
-      // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
-      // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
-      const int m0 = opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
-                                                : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
-      double last = g_.fast_equilibrium + 2 * h / 16;  // where the stencil ended
-      const DescribingStiffness ds = describing_stiffness_by_solves(
-          [&](double x) {
-            // Each round starts a sweep at the stroke's far end: a jump.
-            const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(x) : fast_force(x);
-            last = x;
-            return f;
-          },
-          g_.fast_equilibrium, g_.working_amplitude, m0, opt_.curve_tolerance, opt_.max_doublings);
-      g_.k_a_effective = ds.k;
-      g_.k_a_effective_change = ds.change;
-      g_.describing_points = ds.points;
-    }
-    g_.fast_stiffness_positions = fs_->positions() - before;
-    fast_stable_ = g_.k_a > 0 || g_.k_a_effective > 0;
-    if (opt_.amplitude_curve && fast_stable_) {
-      const int start = fs_->positions();
-      amplitude_figures(h);
-      amplitude_positions_ = fs_->positions() - start;
-    }
-    demag_fast_.take(*fs_, "fast", d_.temperature_C);
+    if (!(g_.working_amplitude > 0)) return;
+    say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
+    // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
+    const double phase = 2 * kPi * (nf_ / 2) / lf_ * g_.working_amplitude;
+    // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
+    // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
+    const int m0 = opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
+                                              : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+    double last = std::numeric_limits<double>::infinity();
+    const DescribingStiffness ds = describing_stiffness_by_solves(
+        [&](double x) {
+          // Each round starts a sweep at the stroke's far end: a jump.
+          const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
+          last = x;
+          return f;
+        },
+        g_.fast_equilibrium, g_.working_amplitude, m0, opt_.curve_tolerance, opt_.max_doublings);
+    g_.k_a_effective = ds.k;
+    g_.k_a_effective_change = ds.change;
+    g_.describing_points = ds.points;
   }
 
   // The fast stage's working amplitude and, once, a note saying where it comes from.
@@ -378,7 +430,8 @@ class GearAnalysis {
   // slip amplitude (the fast stall's shift; on a mirror-symmetric cell one side only), its
   // describing functions for 0.1 mm up to there (log-spaced, the working amplitude and the
   // tests' amplitudes included), checked at the working amplitude against the quadrature.
-  void amplitude_figures(double h) {
+  void amplitude_figures() {
+    const double h = h_fast_;
     say("fast-stage stiffness against amplitude");
     const double x0 = g_.fast_equilibrium;
     const double slip = std::abs(nearest_image(x_fast_peak_ - x0, lf_));
@@ -393,7 +446,7 @@ class GearAnalysis {
     std::vector<double> xs, fs;
     for (int k = odd_ ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
     for (size_t i = 0; i < xs.size(); ++i)
-      fs.push_back(i == 0 || std::abs(xs[i] - xs[i - 1]) > 2 * step ? fast_force_jump(xs[i]) : fast_force(xs[i]));
+      fs.push_back(i == 0 || std::abs(xs[i] - xs[i - 1]) > 2 * step ? fast_force_jump(fa_, xs[i]) : fast_force(fa_, xs[i]));
     std::vector<double> X;
     const double lo = 1e-4, hi = std::min(slip, n * step);
     for (int k = 0; k <= 40; ++k) X.push_back(lo * std::pow(hi / lo, k / 40.0));
@@ -460,6 +513,8 @@ class GearAnalysis {
       g_.stall_vs_T.push_back(stall_near(g_.stall_shift, s_at));
       demag_in_.take(*in_, "input", T_C);
     }
+    in_->set_materials(cell_.materials);  // back at the design's temperature (displacement ratio)
+    in_->reset_magnet_margin();
     const int n = static_cast<int>(T.size());
     double mt = 0, mf = 0, stt = 0, stf = 0;
     for (int k = 0; k < n; ++k) mt += g_.temperatures_C[k] / n, mf += g_.stall_vs_T[k] / n;
@@ -469,13 +524,14 @@ class GearAnalysis {
     }
     g_.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
   }
-  // The fast stage at its own force peak at each temperature: its magnets' working points.
+  // The fast stage at its own force peak (the curve's) at each temperature: its magnets'
+  // working points. (Study B: its materials change.)
   void fast_over_temperature() {
     for (double T_C : temperatures()) {
-      fs_->set_materials(materials_at(T_C));
-      fs_->reset_magnet_margin();
-      fs_->solve_at(x_fast_peak_);
-      demag_fast_.take(*fs_, "fast", T_C);
+      fb_.st->set_materials(materials_at(T_C));
+      fb_.st->reset_magnet_margin();
+      fb_.st->solve_at(x_fast_peak_curve_);
+      demag_fast_b_.take(*fb_.st, "fast", T_C);
     }
   }
 
@@ -561,6 +617,7 @@ class GearAnalysis {
   void summarise_demagnetisation() {
     DemagRecord demag = demag_in_;
     demag.take(demag_fast_);
+    demag.take(demag_fast_b_);
     if (std::isfinite(demag.margin)) {
       g_.demag_min_margin = demag.margin;
       g_.demag_ok = demag.margin >= 0;
@@ -578,13 +635,17 @@ class GearAnalysis {
         input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
         fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, amplitude_positions_,
         displacement_positions_,
-        in_->positions() + fs_->positions() - input_curve_positions_ - stall_positions_ - fast_curve_positions_ -
-            g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_));
-    g_.unknowns = std::max(in_->unknowns(), fs_->unknowns());
-    g_.solves = in_->solves() + fs_->solves();
-    g_.analyses = in_->analyses() + fs_->analyses();
-    g_.positions = in_->positions() + fs_->positions();
-    g_.newton_iterations = in_->newton_iterations() + fs_->newton_iterations();
+        in_->positions() + fa_.st->positions() + fb_.st->positions() - input_curve_positions_ - stall_positions_ -
+            fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_));
+    const std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
+    g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
+    for (const auto* st : all) {
+      g_.unknowns = std::max(g_.unknowns, st->unknowns());
+      g_.solves += st->solves();
+      g_.analyses += st->analyses();
+      g_.positions += st->positions();
+      g_.newton_iterations += st->newton_iterations();
+    }
   }
 
   void note(const std::string& s) {
@@ -606,18 +667,22 @@ class GearAnalysis {
   std::function<void(const std::string&)> progress_;
   std::mutex progress_mutex_;
   const model::RegionsModel cell_;
-  double per_device_ = 1, ls_ = 0, lf_ = 0, x_fast_peak_ = 0;
+  double per_device_ = 1, ls_ = 0, lf_ = 0;
+  double x_fast_peak_curve_ = 0, x_fast_peak_ = 0;  // the fast curve's peak; refined by the stall's parabola
+  double h_fast_ = 0;                               // the fast curve's sample spacing
+  int nf_ = 0;                                      // its samples
+  Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
   int amplitude_positions_ = 0;
   bool fast_stable_ = false;
   study::StudyOptions so_;
-  std::unique_ptr<study::SlidingStudy> in_, fs_;
+  std::unique_ptr<study::SlidingStudy> in_;
+  FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
-  std::map<double, double> fast_memo_;            // fast_force's solved positions
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
-  DemagRecord demag_in_, demag_fast_;
+  DemagRecord demag_in_, demag_fast_, demag_fast_b_;
   GearFigures g_;
 };
 

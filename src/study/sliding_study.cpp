@@ -125,6 +125,12 @@ void SlidingStudy::setup() {
   for (const auto& s : strip_specs_) strips_.push_back(mesh::mesh_strip(s));
 }
 
+std::unique_ptr<SlidingStudy> SlidingStudy::twin() const {
+  auto t = std::make_unique<SlidingStudy>(model_, opt_, moving_);
+  t->strips_ = strips_;
+  return t;
+}
+
 void SlidingStudy::set_materials(std::vector<model::Material> materials) {
   if (materials.size() != model_.materials.size())
     throw std::invalid_argument("set_materials: the material list must match the model's");

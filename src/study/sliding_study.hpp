@@ -28,6 +28,10 @@ class SlidingStudy {
   // `moving` (a body) — callers fall back to re-meshing.
   SlidingStudy(model::RegionsModel model, StudyOptions options, const std::string& moving);
   void setup();
+  // A second study of the same strips (meshes copied, nothing shared: no factorisation,
+  // element cache, warm start or counter), for another part of a sweep on another thread.
+  // Its results are those of a study set up anew on the same model.
+  std::unique_ptr<SlidingStudy> twin() const;
   // Forces (N, per body in model order) with the moving body shifted by `shift` (m).
   std::vector<double> solve_at(double shift);
   // Several bodies shifted (m): each strip moves with the bodies in it, so a body may be
