@@ -7,9 +7,13 @@
 // ("chord": no analysis), positions per second, and where the time goes per position: band/space/
 // pattern build, force masks, symbolic analysis, assembly, numeric factorisation, solves,
 // forces, magnet working points.
-// Usage: bench_gear_sweep [design.yaml (prototype)] [mesh preset (the design's)]
+// Usage: bench_gear_sweep [design.yaml (prototype)] [mesh preset (the design's)] [auto|cholmod|ldlt]
+// Run single-threaded as zgear runs (it sets these itself):
+//   OMP_THREAD_LIMIT=1 OMP_WAIT_POLICY=passive OPENBLAS_NUM_THREADS=1 ./bench_gear_sweep ...
+// The linear solver's column is what solver::cholmod_crossover is set from on gear cells.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "gear/gear_analysis.hpp"
@@ -25,10 +29,17 @@ int main(int argc, char** argv) {
   study::StudyOptions so;
   so.force_check = false;
   so.newton = gear::gear_newton_options();  // as the gear analysis
-  std::printf("%s, mesh %s\n", file.c_str(), d.mesh_quality.c_str());
+  if (argc > 3) so.newton.linear_solver = solver::parse_solver_choice(argv[3]);
+  std::printf("%s, mesh %s, linear solver %s;", file.c_str(), d.mesh_quality.c_str(), argc > 3 ? argv[3] : "auto");
+  for (const char* v : {"OMP_THREAD_LIMIT", "OMP_WAIT_POLICY", "OPENBLAS_NUM_THREADS"}) {
+    const char* e = std::getenv(v);
+    std::printf(" %s=%s", v, e ? e : "(unset)");
+  }
+  std::printf("\n");
   std::printf("%-6s %6s %8s %6s %8s %6s %7s %7s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step",
               "unknowns", "pos", "analyses", "chord", "Nwt/pos", "fac/pos", "loc/pos", "pos/s", "build", "masks", "analyz", "assem",
               "factor", "solve", "local", "forces", "demag");
+  std::string solvers;
   for (const char* stage : {"input", "fast"}) {
     const bool input = std::string(stage) == "input";
     const double period = input ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
@@ -45,6 +56,8 @@ int main(int argc, char** argv) {
                 stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n,
                 double(st.factorizations()) / n, double(st.local_corrections()) / n, n / t, s.build * ms, s.masks * ms,
                 s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms, s.local * ms, s.forces * ms, s.demag * ms);
+    solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
   }
+  std::printf("linear solvers: %s\n", solvers.c_str());
   return 0;
 }

@@ -38,9 +38,12 @@ using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
 }  // namespace
 
-// Measured by bench/bench_solve (per-factorisation CPU time, one thread, OpenBLAS): CHOLMOD
-// supernodal overtakes SimplicialLDLT at ~51-56 k unknowns for P2 and ~95 k for P1.
-int cholmod_crossover(int order) { return order == 1 ? 100000 : 55000; }
+// Measured per factorisation, one thread, OpenBLAS: on bench/bench_solve's rings CHOLMOD
+// supernodal overtakes SimplicialLDLT at ~51-56 k unknowns for P2 and ~95 k for P1; on the
+// gear cells, which is what zgear solves (bench/bench_gear_sweep ... cholmod|ldlt, the
+// prototype cell, P2), not before ~100 k: 60 k unknowns 93 ms (LDLT) against 135 ms, 84 k
+// 244 against 269 ms, 102 k 366 against 327 ms.
+int cholmod_crossover(int /*order*/) { return 100000; }
 
 std::unique_ptr<SymmetricSolver> make_symmetric_solver(SolverChoice choice, int unknowns, int order) {
   if (choice == SolverChoice::Auto)

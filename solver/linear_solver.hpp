@@ -4,7 +4,8 @@
 //   - CHOLMOD supernodal (SuiteSparse, through Eigen's CholmodSupport, on OpenBLAS):
 //     fastest on large systems, where dense supernodal kernels pay off;
 //   - Eigen SimplicialLDLT: less overhead, fastest on small and mid-size systems.
-// `Auto` picks by the number of unknowns at a crossover measured by bench/bench_linear.
+// `Auto` picks by the number of unknowns at a crossover measured by bench/bench_solve and
+// bench/bench_gear_sweep.
 #pragma once
 #include <Eigen/Sparse>
 #include <memory>

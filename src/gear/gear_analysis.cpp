@@ -131,13 +131,12 @@ class GearAnalysis {
           [&] {
             timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
             b1 = fb_.st->positions();
-            demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
-            timed("fast over temperature", [&] { fast_over_temperature(); });
           },
           [&] {
             timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
             g_.fast_stiffness_positions = fa_.st->positions() - a0;
             timed("displacement ratio", [&] { displacement_ratio(); });
+            timed("fast over temperature", [&] { fast_over_temperature(); });
             if (opt_.device) timed("device", [&] { device_figures(); });
           });
       g_.fast_stiffness_positions += b1 - b0;
@@ -147,16 +146,13 @@ class GearAnalysis {
         amplitude_positions_ = fa_.st->positions() - start;
       }
     } else {
-      in_parallel(
-          [&] {
-            demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
-            timed("fast over temperature", [&] { fast_over_temperature(); });
-          },
+      in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(); }); },
                   [&] {
                     if (opt_.device) timed("device", [&] { device_figures(); });
                   });
     }
     demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
+    demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
     derive_ratios();
     summarise_demagnetisation();
     collect_statistics();
@@ -524,15 +520,20 @@ class GearAnalysis {
     }
     g_.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
   }
-  // The fast stage at its own force peak (the curve's) at each temperature: its magnets'
-  // working points. (Study B: its materials change.)
+  // The fast stage at its own force peak at each temperature: its magnets' working points
+  // (study A, then back at the design's temperature).
   void fast_over_temperature() {
-    for (double T_C : temperatures()) {
-      fb_.st->set_materials(materials_at(T_C));
-      fb_.st->reset_magnet_margin();
-      fb_.st->solve_at(x_fast_peak_curve_);
-      demag_fast_b_.take(*fb_.st, "fast", T_C);
+    const auto T = temperatures();
+    if (T.empty()) return;
+    demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
+    for (double T_C : T) {
+      fa_.st->set_materials(materials_at(T_C));
+      fa_.st->reset_magnet_margin();
+      fa_.st->solve_at(x_fast_peak_);
+      demag_fast_.take(*fa_.st, "fast", T_C);
     }
+    fa_.st->set_materials(cell_.materials);
+    fa_.st->reset_magnet_margin();
   }
 
   // --- The finite device in its open boundary, re-meshed per position (no sliding band: the

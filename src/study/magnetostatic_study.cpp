@@ -160,7 +160,6 @@ double coenergy(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x
   const auto& s = sys.space();
   double total = 0;
   for (size_t e = 0; e < s.elements.size(); ++e) {
-    const auto& el = s.elements[e];
     const auto& p0 = s.corners[e][0];
     const auto& p1 = s.corners[e][1];
     const auto& p2 = s.corners[e][2];
