@@ -30,6 +30,8 @@ struct GearMaterial {
   std::string name;
   Kind kind = Kind::Linear;
   double density = 0;          // kg/m^3
+  double conductivity = 0;     // S/m (eddy damping)
+  bool laminated = false;      // no azimuthal current
   // magnets (values at T_ref_C; alpha are fractional per C)
   double Br = 0, mu_rec = 1, Hcj = 0;  // T, -, A/m
   double alpha_Br = 0, alpha_Hcj = 0, T_ref_C = 20, T_max_C = 1e9;

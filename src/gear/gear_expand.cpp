@@ -153,7 +153,7 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
   if (std::none_of(m.materials.begin(), m.materials.end(), [&](const model::Material& x) { return x.name == p.mat->name; })) {
     const GearMaterial& s = *p.mat;
     model::Material x;
-    x.name = s.name, x.density = s.density;
+    x.name = s.name, x.density = s.density, x.conductivity = s.conductivity, x.laminated = s.laminated;
     switch (s.kind) {
       case GearMaterial::Kind::Magnet:
         x.type = model::Material::Type::Magnet;

@@ -51,6 +51,7 @@ MagnetGrade magnet_grade(const std::string& name) {
     g.alpha_Hcj_per_C = std::stod(row.at("alpha_Hcj_pct_per_C")) / 100;
     g.T_max_C = std::stod(row.at("T_max_C"));
     g.density_kg_per_m3 = std::stod(row.at("density_kg_per_m3"));
+    if (row.count("conductivity_MS_per_m")) g.conductivity_S_per_m = 1e6 * std::stod(row.at("conductivity_MS_per_m"));
     return g;
   }
   throw std::out_of_range("unknown magnet grade '" + name + "'");

@@ -16,6 +16,7 @@ struct MagnetGrade {
   double alpha_Hcj_per_C = 0;
   double T_max_C = 0;
   double density_kg_per_m3 = 0;
+  double conductivity_S_per_m = 0;
 };
 
 std::string data_directory();

@@ -31,14 +31,19 @@ Material parse_material(const YamlAccess& y, const std::string& name, const YAML
   m.name = name;
   const std::string type = y.text(n["type"], key + ".type");
   m.density = y.number_or(n, "density_kg_per_m3", key + ".density_kg_per_m3", 0);
+  m.conductivity = y.number_or(n, "conductivity_S_per_m", key + ".conductivity_S_per_m", 0);
+  if (m.conductivity < 0 || m.conductivity > 1e9)
+    y.fail(key + ".conductivity_S_per_m", "expected 0 .. 1e9 S/m (copper: 5.8e7)");
+  if (n["laminated"]) m.laminated = y.boolean(n["laminated"], key + ".laminated");
   if (type == "magnet") {
-    y.allow_keys(n, key, {"type", "Br_T", "mu_rec", "grade", "Hcj_kA_per_m", "density_kg_per_m3"});
+    y.allow_keys(n, key, {"type", "Br_T", "mu_rec", "grade", "Hcj_kA_per_m", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
     m.type = Material::Type::Magnet;
     if (n["grade"]) {
       try {
         const MagnetGrade g = magnet_grade(y.text(n["grade"], key + ".grade"));
         m.Br = g.Br_T, m.mu_rec = g.mu_rec, m.Hcj = g.Hcj_kA_per_m * 1e3;
         if (m.density == 0) m.density = g.density_kg_per_m3;
+        if (!n["conductivity_S_per_m"]) m.conductivity = g.conductivity_S_per_m;
       } catch (const std::out_of_range& e) {
         y.fail(key + ".grade", e.what());
       }
@@ -49,11 +54,11 @@ Material parse_material(const YamlAccess& y, const std::string& name, const YAML
     if (n["mu_rec"]) m.mu_rec = y.positive(n["mu_rec"], key + ".mu_rec");
     if (n["Hcj_kA_per_m"]) m.Hcj = 1e3 * y.positive(n["Hcj_kA_per_m"], key + ".Hcj_kA_per_m");
   } else if (type == "linear") {
-    y.allow_keys(n, key, {"type", "mu_r", "density_kg_per_m3"});
+    y.allow_keys(n, key, {"type", "mu_r", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
     m.type = Material::Type::Linear;
     m.mu_r = y.positive(n["mu_r"], key + ".mu_r");
   } else if (type == "bh_table") {
-    y.allow_keys(n, key, {"type", "table", "file", "density_kg_per_m3"});
+    y.allow_keys(n, key, {"type", "table", "file", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
     m.type = Material::Type::BHTable;
     try {
       if (n["table"]) {

@@ -20,6 +20,8 @@ struct Material {
   std::shared_ptr<const solver::BHCurve> curve;  // B-H table
   double density = 0;    // kg/m^3 (0 if not given)
   double Hcj = 0;        // A/m, intrinsic coercivity (magnets; 0 if not given)
+  double conductivity = 0;  // S/m (0: an insulator, or not given); eddy damping only
+  bool laminated = false;   // carries no azimuthal current (laminations, bonded powder)
   bool is_vacuum() const { return type == Type::Linear && mu_r == 1.0; }
 };
 

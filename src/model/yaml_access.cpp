@@ -69,6 +69,17 @@ double YamlAccess::number(const YAML::Node& n, const std::string& key) const {
   }
 }
 
+bool YamlAccess::boolean(const YAML::Node& n, const std::string& key) const {
+  if (!n) fail(key, "missing");
+  if (n.IsScalar()) {
+    const std::string v = n.Scalar();
+    if (v == "true") return true;
+    if (v == "false") return false;
+    fail(key, "expected true or false, got '" + v + "'");
+  }
+  fail(key, "expected true or false");
+}
+
 double YamlAccess::number_or(const YAML::Node& parent, const char* child, const std::string& path,
                              double fallback) const {
   const YAML::Node n = parent[child];

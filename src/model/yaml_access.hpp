@@ -30,6 +30,7 @@ class YamlAccess {
   double number_or(const YAML::Node& parent, const char* child, const std::string& path, double fallback) const;
   double positive(const YAML::Node& n, const std::string& key) const;
   std::string text(const YAML::Node& n, const std::string& key) const;
+  bool boolean(const YAML::Node& n, const std::string& key) const;  // true / false
   // A two-element list [a, b] with a < b.
   std::pair<double, double> interval(const YAML::Node& n, const std::string& key) const;
 

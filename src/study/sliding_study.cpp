@@ -277,6 +277,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   t_stage = std::chrono::steady_clock::now();
   record_magnet_margins(sys, x, shift);
   times_.demag += seconds_since(t_stage);
+  if (visitor_) visitor_(sys, x, sm.strip_triangles);
   if (x_.size() >= common) x_prev_ = x_.head(common);
   else x_prev_.resize(0);
   shifts_prev_ = shifts_last_;

@@ -8,6 +8,7 @@
 // re-meshing at every position, and the result says so.
 #pragma once
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -44,6 +45,11 @@ class SlidingStudy {
   // position between them.
   Eigen::VectorXd common_solution() const { return x_.head(std::min<Eigen::Index>(common_dofs_, x_.size())); }
   void set_warm_start(Eigen::VectorXd common) { warm_start_ = std::move(common); }
+  // Called after each solved position with its system, its solution and how many of its
+  // first elements are the strips' (the same elements, moved, at every position): for
+  // integrals over the bodies, e.g. study/eddy_damping.hpp. Empty: none.
+  using PositionVisitor = std::function<void(const solver::MagnetostaticSystem&, const Eigen::VectorXd&, int)>;
+  void set_visitor(PositionVisitor v) { visitor_ = std::move(v); }
 
   // New material data for the same regions (e.g. magnets at another temperature): the
   // meshes, band topologies and their analyses stay valid.
@@ -110,6 +116,7 @@ class SlidingStudy {
   std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
   int last_dofs_ = 0, foreign_chords_ = 0;
   solver::NewtonReport last_report_;
+  PositionVisitor visitor_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   int common_dofs_ = 0;
