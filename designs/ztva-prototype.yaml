@@ -35,6 +35,10 @@ periods: 3
 # 3.300, input 1.322, stator 2.404, housing 1.357), leaving 0.917 kg, plausible for two
 # titanium end caps (~0.3 kg) plus bushings, rod end and bolts.
 structural_mass_kg: 0.9168
+# The published teeth are laminated: the same steel, magnetically as solid (no stacking factor),
+# but no azimuthal eddy currents (zgear analyze's damping skips laminated parts).
+materials:
+  AISI1010_laminated: {type: bh_table, table: aisi1010, density_kg_per_m3: 7870, conductivity_S_per_m: 6.5e6, laminated: true}
 stator:
   # 12 poles per 98 mm: 6 pole pairs, so that teeth - p_0 = 7 - 6 = 1 fast pole pair and
   # n = 7 / (7 - 6) = 7 (the BRIEF's example for n = 7). Pole pitch 8.167 mm = a 7.167 mm
@@ -57,7 +61,7 @@ stator:
 input:
   teeth: 7                     # n = 7 by design (see stator.poles)
   tooth:
-    material: AISI1010         # published: laminated AISI 1010 teeth (laminations not modelled)
+    material: AISI1010_laminated  # published: laminated AISI 1010 teeth (magnetically as solid)
     length_mm: 9               # derived: 14 mm period - 5 mm published spacer
     # 4 mm radial: thick enough not to saturate at the stator's flux (~1 T over 8 mm poles into
     # 9 mm teeth), thin enough that the two gaps stay close (modulation falls with the spread).

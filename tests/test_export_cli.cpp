@@ -44,12 +44,13 @@ TEST(ExportCli, GearToAbsorberFileReadByTva) {
   EXPECT_TRUE(fs::exists(dir / "tva" / "tva.json"));
 }
 
-TEST(ExportCli, RefusesMissingDampingAndBadExtensionWithoutOutput) {
+// Both dampings at once are refused (without either, export takes the computed eddy c_a).
+TEST(ExportCli, RefusesTwoDampingsAndBadExtensionWithoutOutput) {
   const fs::path dir = fs::temp_directory_path() / "zgear_export_bad";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
-  EXPECT_EQ(run("export " + design + " --out " + (dir / "a.yaml").string(), (dir / "log1").string()), 2);
+  EXPECT_EQ(run("export " + design + " --out " + (dir / "a.yaml").string() + " --zeta 0.1 --c-a 20", (dir / "log1").string()), 2);
   EXPECT_NE(slurp(dir / "log1").find("--zeta"), std::string::npos);
   EXPECT_EQ(run("export " + design + " --out " + (dir / "a.txt").string() + " --zeta 0.1", (dir / "log2").string()), 2);
   EXPECT_FALSE(fs::exists(dir / "a.yaml"));

@@ -29,13 +29,15 @@ void add_export_command(CLI::App& app) {
       "Z-TVA parameters of a gear design, from `analyze`'s figures: n (kinematic), k_a (the\n"
       "effective, describing-function stiffness at the working amplitude by default, or the local\n"
       "one at the stable equilibrium), m_a, k_in, f_n, stall force and its temperature slope,\n"
-      "masses, envelope, and the damping and input friction, which zgear does not compute (eddy\n"
-      "currents, bearings): give --zeta or --c-a. Writes YAML or JSON by the --out extension;\n"
-      "the file is the --absorber input of `zgear tva`.");
+      "masses, envelope, and the damping: by default the computed eddy-current c_a (the fast\n"
+      "stage moving, the input held; parts within their skin depth and not laminated), or --zeta /\n"
+      "--c-a to override it (e.g. with bushing friction's share); input friction with --friction-N.\n"
+      "Writes YAML or JSON by the --out extension; the file is the --absorber input of `zgear tva`.");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output file (.yaml or .json)")->required();
-  c->add_option("--zeta", a->zeta, "fast-stage damping ratio (damper to the stator)")->check(CLI::Range(0.0, 0.999));
-  c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m)")->check(CLI::PositiveNumber);
+  c->add_option("--zeta", a->zeta, "fast-stage damping ratio (damper to the stator; default: computed)")
+      ->check(CLI::Range(0.0, 0.999));
+  c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m; default: computed)")->check(CLI::PositiveNumber);
   c->add_option("--friction-N", a->friction, "Coulomb friction force of the input bearings (N)")->check(CLI::Range(0.0, 1e6));
   c->add_option("--stiffness", a->stiffness, "effective | local")->check(CLI::IsMember({"effective", "local"}));
   add_gear_analysis_options(c, a->analysis);
@@ -44,8 +46,8 @@ void add_export_command(CLI::App& app) {
     if (ext != "yaml" && ext != "yml" && ext != "json")
       throw InputError(a->out, "--out", "expected a .yaml or .json file name");
     check_output_file(a->out, /*parent_may_be_created=*/true);
-    if (std::isnan(a->zeta) == std::isnan(a->c_a))
-      throw InputError(a->design, "--zeta/--c-a", "give exactly one of --zeta and --c-a (eddy damping is not computed)");
+    if (!std::isnan(a->zeta) && !std::isnan(a->c_a))
+      throw InputError(a->design, "--zeta/--c-a", "give at most one of --zeta and --c-a (default: the computed eddy damping)");
     gear::GearDesign d;
     const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "export", d);
     const double k = a->stiffness == "effective" ? g.k_a_effective : g.k_a;
@@ -61,7 +63,20 @@ void add_export_command(CLI::App& app) {
     p.n = g.ratio_kinematic;
     p.k_a = k;
     p.m_a = g.masses.fast;
-    p.zeta = std::isnan(a->zeta) ? a->c_a / (2 * std::sqrt(k * g.masses.fast)) : a->zeta;
+    // Damping: given, or the computed eddy c_a of the parts where the low-frequency estimate holds.
+    std::string damping_source = "given (--zeta)";
+    double c_a = a->c_a;
+    if (std::isnan(a->zeta) && std::isnan(a->c_a)) {
+      if (!g.damping_done) throw std::runtime_error(a->design + ": eddy damping was not computed: give --zeta or --c-a");
+      c_a = g.c_a_valid;
+      damping_source = fmt::format("computed eddy-current c_a {:.2f} N s/m (parts within their skin depth at {:.1f} Hz; "
+                                   "all conducting parts in the field model: {:.2f} N s/m; no bushing friction)",
+                                   g.c_a_valid, g.damping_frequency, g.c_a);
+    } else if (!std::isnan(a->c_a)) {
+      damping_source = "given (--c-a)";
+    }
+    p.zeta = std::isnan(a->zeta) ? c_a / (2 * std::sqrt(k * g.masses.fast)) : a->zeta;
+    p.source += "; damping " + damping_source;
     p.k_in = dev && g.device_k_input > 0 ? g.device_k_input : g.k_input;
     p.f_n = std::sqrt(k / g.masses.fast) / (2 * M_PI);
     p.stall_force = dev ? g.device_stall_force : g.stall_force;

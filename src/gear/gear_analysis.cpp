@@ -14,6 +14,7 @@
 #include "gear/gear_equilibrium.hpp"
 #include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
+#include "study/eddy_damping.hpp"
 #include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
@@ -131,12 +132,13 @@ class GearAnalysis {
           [&] {
             timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
             b1 = fb_.st->positions();
+            timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
           },
           [&] {
             timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
             g_.fast_stiffness_positions = fa_.st->positions() - a0;
             timed("displacement ratio", [&] { displacement_ratio(); });
-            timed("fast over temperature", [&] { fast_over_temperature(); });
+            if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
             if (opt_.device) timed("device", [&] { device_figures(); });
           });
       g_.fast_stiffness_positions += b1 - b0;
@@ -146,7 +148,7 @@ class GearAnalysis {
         amplitude_positions_ = fa_.st->positions() - start;
       }
     } else {
-      in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(); }); },
+      in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); }); },
                   [&] {
                     if (opt_.device) timed("device", [&] { device_figures(); });
                   });
@@ -154,6 +156,7 @@ class GearAnalysis {
     demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
     demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
     derive_ratios();
+    summarise_damping();
     summarise_demagnetisation();
     collect_statistics();
     g_.time_s = seconds_since(t0);
@@ -520,20 +523,75 @@ class GearAnalysis {
     }
     g_.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
   }
-  // The fast stage at its own force peak at each temperature: its magnets' working points
-  // (study A, then back at the design's temperature).
-  void fast_over_temperature() {
+  // The fast stage at the curve's force peak at each temperature: its magnets' working
+  // points (study B, then back at the design's temperature).
+  void fast_over_temperature(study::SlidingStudy& st, double x) {
     const auto T = temperatures();
     if (T.empty()) return;
-    demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
+    demag_fast_b_.take(st, "fast", d_.temperature_C);
     for (double T_C : T) {
-      fa_.st->set_materials(materials_at(T_C));
-      fa_.st->reset_magnet_margin();
-      fa_.st->solve_at(x_fast_peak_);
-      demag_fast_.take(*fa_.st, "fast", T_C);
+      st.set_materials(materials_at(T_C));
+      st.reset_magnet_margin();
+      st.solve_at(x);
+      demag_fast_b_.take(st, "fast", T_C);
     }
-    fa_.st->set_materials(cell_.materials);
-    fa_.st->reset_magnet_margin();
+    st.set_materials(cell_.materials);
+    st.reset_magnet_margin();
+  }
+
+  // --- Eddy-current damping at the equilibrium (input and fast stage at their stable
+  // points), on the input study, which moves both: central differences a sixteenth of the
+  // shorter sample spacing apart (second order; the step's error is below 1e-4 there).
+  void damping_at_equilibrium() {
+    say("eddy-current damping at the equilibrium");
+    const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
+    const int before = in_->positions();
+    damping_ = study::eddy_damping(*in_, {{"input", g_.input_equilibrium}, {"fast", g_.fast_equilibrium}},
+                                   {"input", "fast"}, step);
+    damping_positions_ = in_->positions() - before;
+  }
+  void summarise_damping() {
+    if (damping_.C.rows() != 2) return;
+    g_.damping_done = true;
+    g_.damping_step = damping_.step;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) g_.damping_matrix[i][j] = per_device_ * damping_.C(i, j);
+    g_.c_a = g_.damping_matrix[1][1];
+    g_.damping_frequency = g_.natural_frequency_effective > 0 ? g_.natural_frequency_effective : g_.natural_frequency;
+    std::vector<std::string> thick;
+    for (const auto& c : damping_.conductors) {
+      GearFigures::DampingShare s;
+      s.region = c.region, s.body = c.body, s.material = c.material, s.conductivity = c.conductivity;
+      s.c_input = per_device_ * c.C(0, 0), s.c_fast = per_device_ * c.C(1, 1);
+      s.skin_depth = study::skin_depth(c.conductivity, c.mu_r, g_.damping_frequency);
+      s.thickness = c.thickness;
+      if (s.thickness <= s.skin_depth) g_.c_a_valid += s.c_fast;
+      else if (std::find(thick.begin(), thick.end(), c.material) == thick.end()) thick.push_back(c.material);
+      g_.damping_shares.push_back(s);
+    }
+    // Magnetically air (titanium, copper, aluminium): not in the field model (gear_expand),
+    // so their currents are not computed.
+    std::vector<std::string> unseen;
+    for (const GearMaterial* x : {&d_.tube, &d_.spacer, &d_.shaft, &d_.housing})
+      if (x->magnetically_air() && x->conductivity > 0 && !x->laminated &&
+          std::find(unseen.begin(), unseen.end(), x->name) == unseen.end())
+        unseen.push_back(x->name);
+    if (!unseen.empty()) {
+      std::string list;
+      for (const auto& t : unseen) list += (list.empty() ? "" : ", ") + t;
+      note("eddy damping: conducting parts that are magnetically air (" + list +
+           ": tube, spacers, shaft, housing) are not in the field model; their currents are not included");
+    }
+    const double m = g_.masses.fast, k = g_.k_a_effective > 0 ? g_.k_a_effective : g_.k_a;
+    if (k > 0 && m > 0) g_.zeta_a = g_.c_a / (2 * std::sqrt(k * m));
+    if (!thick.empty()) {
+      std::string list;
+      for (const auto& t : thick) list += (list.empty() ? "" : ", ") + t;
+      note(fmt::format("eddy damping: parts of {} are thicker than their skin depth at {:.1f} Hz (low-frequency "
+                       "estimate not valid there: their share is an upper bound); c_a from the parts where it "
+                       "holds: {:.2f} N s/m of {:.2f}",
+                       list, g_.damping_frequency, g_.c_a_valid, g_.c_a));
+    }
   }
 
   // --- The finite device in its open boundary, re-meshed per position (no sliding band: the
@@ -632,12 +690,13 @@ class GearAnalysis {
   void collect_statistics() {
     g_.notes.push_back(fmt::format(
         "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples), fast "
-        "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, temperatures {}",
+        "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
         input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
         fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, amplitude_positions_,
-        displacement_positions_,
+        displacement_positions_, damping_positions_,
         in_->positions() + fa_.st->positions() + fb_.st->positions() - input_curve_positions_ - stall_positions_ -
-            fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_));
+            fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ -
+            damping_positions_));
     const std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
     g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
     for (const auto* st : all) {
@@ -675,7 +734,7 @@ class GearAnalysis {
   Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
-  int amplitude_positions_ = 0;
+  int amplitude_positions_ = 0, damping_positions_ = 0;
   bool fast_stable_ = false;
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
@@ -684,6 +743,7 @@ class GearAnalysis {
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
   DemagRecord demag_in_, demag_fast_, demag_fast_b_;
+  study::EddyDamping damping_;  // at the equilibrium, the cell's
   GearFigures g_;
 };
 

@@ -78,6 +78,20 @@ struct GearFigures {
   std::vector<std::pair<std::string, double>> step_times;
   // Full finite device (open boundary, real stack lengths and ends), when asked: its stall
   // force from re-meshed solves around the cell's stall shift, and how far the cell is off.
+  // Motional eddy-current damping at the equilibrium (study/eddy_damping.hpp), on the
+  // device's scale (the cell's times its periods): the damping matrix over (input, fast) in
+  // N s/m; c_a = C(fast, fast), the fast stage moving with the input held; zeta_a = c_a /
+  // (2 sqrt(k_a_effective m_fast)). Each conducting part's share, its skin depth at the
+  // effective natural frequency and thickness: the low-frequency estimate holds where the
+  // part is thinner than its skin depth (c_a_valid: those parts only).
+  struct DampingShare {
+    std::string region, body, material;
+    double conductivity = 0, c_input = 0, c_fast = 0, skin_depth = 0, thickness = 0;  // S/m, N s/m, m
+  };
+  bool damping_done = false;
+  double damping_matrix[2][2] = {{0, 0}, {0, 0}};
+  double c_a = 0, c_a_valid = 0, zeta_a = 0, damping_step = 0, damping_frequency = 0;
+  std::vector<DampingShare> damping_shares;
   bool device_done = false;
   double device_stall_force = 0, device_stall_shift = 0, device_time_s = 0;
   double device_k_input = 0;  // N/m
@@ -117,6 +131,8 @@ struct AnalysisOptions {
   // a grid of `amplitude_grid_fraction` of the fast curve's spacing (1/8: ~7 points per
   // 1.75 mm ripple period on the prototype), the stable point to the fast stall's shift.
   bool amplitude_curve = false;
+  // The eddy-current damping matrix at the equilibrium (5 input-study solves).
+  bool damping = true;
   double amplitude_grid_fraction = 0.125;
   // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
   // numbers multiplied by `sample_factor`.

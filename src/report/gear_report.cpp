@@ -70,6 +70,36 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"unknowns", g.device_unknowns},
                    {"solves", g.device_solves},
                    {"time_s", g.device_time_s}};
+  if (g.damping_done) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (const auto& p : g.damping_shares)
+      parts.push_back({{"region", p.region},
+                       {"body", p.body},
+                       {"material", p.material},
+                       {"conductivity_MS_per_m", p.conductivity * 1e-6},
+                       {"c_input_N_s_per_m", p.c_input},
+                       {"c_fast_N_s_per_m", p.c_fast},
+                       {"skin_depth_mm", std::isfinite(p.skin_depth) ? nlohmann::json(p.skin_depth * 1e3) : nlohmann::json(nullptr)},
+                       {"thickness_mm", p.thickness * 1e3},
+                       {"low_frequency_valid", p.thickness <= p.skin_depth}});
+    j["damping"] = {
+        {"matrix_N_s_per_m", {{g.damping_matrix[0][0], g.damping_matrix[0][1]}, {g.damping_matrix[1][0], g.damping_matrix[1][1]}}},
+        {"stages", {"input", "fast"}},
+        {"c_a_N_s_per_m", g.c_a},
+        {"c_a_valid_parts_N_s_per_m", g.c_a_valid},
+        {"zeta_a", g.zeta_a},
+        {"skin_depth_frequency_Hz", g.damping_frequency},
+        {"difference_step_mm", g.damping_step * 1e3},
+        {"by_region", parts},
+        {"scope", "cell x periods (no end effects), at the equilibrium"},
+        {"definition",
+         "motional eddy currents at low magnetic Reynolds number: C_jl = sum over conductors of sigma * integral "
+         "D_j A D_l A dV, D_j A the derivative of A_phi in the conductor's frame for stage j's motion (central "
+         "differences of sliding solves); c_a = C(fast, fast), the fast stage moving with the input held; zeta_a = "
+         "c_a / (2 sqrt(k_a_effective m_fast)); parts thicker than their skin depth at the frequency "
+         "(mu_r: a B-H table's largest B/(mu0 H)) are outside the estimate's validity (an upper bound there); "
+         "bushing friction and other losses are not included"}};
+  }
   j["curve_sampling"] = {{"input_positions", g.input_curve.shift.size()},
                          {"fast_positions", g.fast_curve.shift.size()},
                          {"input_interpolation_error", g.input_curve_error},
@@ -157,6 +187,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
     row("static test (Fig. 10) on the cell: k_in,test / k_a,test / sqrt ratio",
         fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked)",
                     g.k_input_test * 1e-3, g.k_a_test * 1e-3, g.ratio_stiffness_test, g.static_test_half_range * 1e3));
+  if (g.damping_done)
+    row("eddy damping c_a (fast stage moving, input held) / zeta_a",
+        fmt::format("{:.2f} N s/m / {:.4f} (input stage {:.1f} N s/m, coupling {:.2f} N s/m; parts within their skin "
+                    "depth at {:.1f} Hz: c_a {:.2f} N s/m)",
+                    g.c_a, g.zeta_a, g.damping_matrix[0][0], g.damping_matrix[0][1], g.damping_frequency, g.c_a_valid));
   row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
                            g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
   row("curve sampling (positions; interpolation error; slope change)",
