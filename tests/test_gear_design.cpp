@@ -277,7 +277,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadGear{"ShaftIntoTheMagnets", "r_outer_mm: 9.4\n", "r_outer_mm: 11\n", "fast.shaft.r_outer_mm", "overlaps"},
         BadGear{"StrokeBeyondHousing", "stroke_mm: 6", "stroke_mm: 9", "input.stroke_mm", "housing"},
         BadGear{"ConflictingPitch", "teeth: 7 ", "teeth: 7\n  tooth_pitch_mm: 15 ", "input.tooth_pitch_mm", "98"},
-        BadGear{"ToothNotMagnetic", "material: AISI1010         # published: laminated", "material: Ti6Al4V #", "input.tooth.material", "soft magnetic"},
+        BadGear{"ToothNotMagnetic", "material: AISI1010_laminated  # published: laminated", "material: Ti6Al4V #", "input.tooth.material", "soft magnetic"},
         BadGear{"MissingPeriods", "periods: 3", "", "periods", "missing"},
         BadGear{"WrongModel", "model: tubular_gear", "model: regions", "model", "tubular_gear"},
         BadGear{"ShortHousing", "length_mm: 493", "length_mm: 250", "stator.housing.length_mm", "stator stack"}),
