@@ -28,6 +28,10 @@ natural_frequency_Hz:
   {value: 18, tolerance: 1, tolerance_source: published, note: "fast stage",
    test: "resonance sweep at 0.7 mm input amplitude (damped 17.5 Hz, zeta 0.18)",
    role: derived, relation: "sqrt(k_a / m_a) with k_a and m_a calibrated"}
+damping_ratio:
+  {value: 0.18, tolerance: 0.02, tolerance_source: published, note: "fast stage, from the resonance's width",
+   test: "resonance sweep at 0.7 mm input amplitude (damped 17.5 Hz): every loss together (eddy currents and the input bushings' friction)",
+   role: predicted}
 fast_mass_kg:
   {value: 3.3, tolerance: 0.033, tolerance_source: assumed, note: "1 % assumed", test: "weighed",
    role: calibrated, calibrated_by: "the bore and the shaft"}

@@ -84,6 +84,11 @@ void add_validate_command(CLI::App& app) {
          fmt::format("sqrt(k_a,eff / m_a) with k_a effective at {:.2f} mm fast-stage amplitude (the test: a "
                      "resonance sweep at 0.7 mm input, whose fast-side amplitude is not modelled here)",
                      g.working_amplitude * 1e3)},
+        {"damping_ratio", g.damping_done && g.zeta_a > 0 ? g.zeta_a : nan, "cell x periods",
+         fmt::format("eddy currents only: c_a / (2 sqrt(k_a,eff m_a)), c_a {:.2f} N s/m from every conducting part in "
+                     "the field model ({:.2f} N s/m from those thinner than their skin depth; titanium parts and "
+                     "bushing friction not modelled): not like for like with the measured total",
+                     g.c_a, g.c_a_valid)},
         {"fast_mass_kg", g.masses.fast, "design", "fast stage's parts"},
         {"total_mass_kg", g.masses.total, "design", "all parts and the structural allowance"},
         {"stall_force_slope_N_per_C", g.temperatures_C.size() >= 2 ? g.stall_slope_N_per_C : nan, "cell",

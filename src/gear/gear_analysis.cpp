@@ -107,11 +107,11 @@ class GearAnalysis {
     // input curve, the stall (also over temperature), then the last quarter of the fast
     // curve (study B); thread B: the rest of the fast curve (study A). (Measured on the
     // prototype, draft: a fast position costs ~2.2 input positions, and the input's work
-    // is ~60 % of the fast curve's.) Then, with the curve known: A takes k_a effective and
-    // the fast stage over temperature, B the stencil, the fast stall, the displacement ratio
-    // and the device. (Measured: the device beside the fast curve took 89 s rather than
-    // 37 s and slowed the curve by 40 s: two large factorisations at once share the memory
-    // bandwidth; beside the short steps it costs less.)
+    // is ~60 % of the fast curve's.) Then, with the curve known: A takes k_a effective, the
+    // fast stage over temperature and the device's two k_in solves, B the stencil, the fast
+    // stall, the displacement ratio, the eddy damping and the device's three stall solves
+    // (measured on the prototype, draft with the device: 49 s with all five device solves on
+    // B, 38 s split so; each device solve is a study of its own).
     SplitCurve fast(fast_sampling());
     const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 4;
     in_parallel(
@@ -133,13 +133,14 @@ class GearAnalysis {
             timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
             b1 = fb_.st->positions();
             timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
+            if (opt_.device) timed("device k_in", [&] { device_k_input(); });
           },
           [&] {
             timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
             g_.fast_stiffness_positions = fa_.st->positions() - a0;
             timed("displacement ratio", [&] { displacement_ratio(); });
             if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
-            if (opt_.device) timed("device", [&] { device_figures(); });
+            if (opt_.device) timed("device stall", [&] { device_stall(); });
           });
       g_.fast_stiffness_positions += b1 - b0;
       if (opt_.amplitude_curve) {
@@ -150,7 +151,8 @@ class GearAnalysis {
     } else {
       in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); }); },
                   [&] {
-                    if (opt_.device) timed("device", [&] { device_figures(); });
+                    if (opt_.device) timed("device stall", [&] { device_stall(); });
+                    if (opt_.device) timed("device k_in", [&] { device_k_input(); });
                   });
     }
     demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
@@ -599,17 +601,25 @@ class GearAnalysis {
   // by two solves at -/+ dd about the input's stable point, scaled against the cell's
   // interpolant over the same interval (which cancels the curvature error of the central
   // difference, leaving the device-to-cell ratio).
+  // Each solve is a study of its own: the stall's three and k_in's two may run on two threads.
   double device_input_force(double input_shift) {
     study::MagnetostaticStudy dev(expand_gear(d_, Scope::Device, input_shift, 0), so_);
     dev.run();
     const auto& r = dev.result();
-    g_.device_unknowns = r.unknowns;
-    g_.device_solves += r.newton.solves;
+    {
+      std::lock_guard<std::mutex> lock(progress_mutex_);
+      g_.device_unknowns = std::max(g_.device_unknowns, r.unknowns);  // re-meshed: counts differ a little
+      g_.device_solves += r.newton.solves;
+    }
     for (const auto& b : r.bodies)
       if (b.name == "input") return b.fz;
     return 0;
   }
-  void device_figures() {
+  void device_time(Clock::time_point t0) {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    g_.device_time_s += seconds_since(t0);
+  }
+  void device_stall() {
     const auto td = Clock::now();
     const double dd = ls_ / 24;
     double f[3];
@@ -618,18 +628,22 @@ class GearAnalysis {
       f[k] = std::abs(device_input_force(g_.stall_shift + (k - 1) * dd));
     }
     g_.device_stall_force = parabola_peak(f[0], f[1], f[2], g_.stall_shift, dd, g_.device_stall_shift);
-    if (g_.k_input > 0) {
-      double fk[2];
-      for (int k = 0; k < 2; ++k) {
-        say(fmt::format("device: input stiffness, solve {}/2", k + 1));
-        fk[k] = device_input_force(g_.input_equilibrium + (2 * k - 1) * dd);
-      }
-      const double cell_diff = fin_->value(g_.input_equilibrium + dd) - fin_->value(g_.input_equilibrium - dd);
-      if (cell_diff != 0) g_.device_k_input = g_.k_input * (fk[1] - fk[0]) / cell_diff;
-    }
     g_.device_done = true;
-    g_.device_time_s = seconds_since(td);
     g_.scope = "cell + device";
+    device_time(td);
+  }
+  void device_k_input() {
+    if (!(g_.k_input > 0)) return;
+    const auto td = Clock::now();
+    const double dd = ls_ / 24;
+    double fk[2];
+    for (int k = 0; k < 2; ++k) {
+      say(fmt::format("device: input stiffness, solve {}/2", k + 1));
+      fk[k] = device_input_force(g_.input_equilibrium + (2 * k - 1) * dd);
+    }
+    const double cell_diff = fin_->value(g_.input_equilibrium + dd) - fin_->value(g_.input_equilibrium - dd);
+    if (cell_diff != 0) g_.device_k_input = g_.k_input * (fk[1] - fk[0]) / cell_diff;
+    device_time(td);
   }
 
   void derive_ratios() {
