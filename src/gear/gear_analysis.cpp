@@ -114,6 +114,7 @@ class GearAnalysis {
     // B, 38 s split so; each device solve is a study of its own).
     SplitCurve fast(fast_sampling());
     const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 4;
+    fast_on_input_thread_ = n_fast - cut;
     in_parallel(
         [&] {
           timed("input curve", [&] { sample_input_curve(); });
@@ -703,10 +704,11 @@ class GearAnalysis {
 
   void collect_statistics() {
     g_.notes.push_back(fmt::format(
-        "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples), fast "
+        "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples, {} of them on "
+        "the input's thread), fast "
         "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
         input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
-        fast_curve_positions_, g_.fast_curve.shift.size(), g_.fast_stiffness_positions, amplitude_positions_,
+        fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_input_thread_, g_.fast_stiffness_positions, amplitude_positions_,
         displacement_positions_, damping_positions_,
         in_->positions() + fa_.st->positions() + fb_.st->positions() - input_curve_positions_ - stall_positions_ -
             fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ -
@@ -748,7 +750,7 @@ class GearAnalysis {
   Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
-  int amplitude_positions_ = 0, damping_positions_ = 0;
+  int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_input_thread_ = 0;
   bool fast_stable_ = false;
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
