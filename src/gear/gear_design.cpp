@@ -71,7 +71,7 @@ class Parser {
   double length(const YAML::Node& n, const std::string& key, bool zero_ok = false) const {
     const double v = y_.number(n, key) * kMm;
     if (zero_ok ? v < 0 : !(v > 0)) y_.fail(key, zero_ok ? "must be >= 0" : "must be > 0 (got " + n.Scalar() + ")");
-    if (v > 0 && v < kMinFeature) y_.fail(key, "is below 0.01 mm: too small to mesh");
+    if (v > 0 && v < kMinFeature) y_.fail(key, "is below 0.01 mm: too small to mesh (lengths are in mm: typed in metres?)");
     if (v > kMaxLength) y_.fail(key, "is above 1e5 mm");
     return v;
   }
@@ -324,7 +324,11 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   if (d.structural_mass > kMaxStructuralMass)
     y_.fail("structural_mass_kg", "is " + root["structural_mass_kg"].Scalar() +
                                       " kg: implausible for a gear's bearings, end caps and fasteners (kg expected: grams?); at most 100 kg");
-  if (root["common_length_mm"]) common_length(length(root["common_length_mm"], "common_length_mm"), "common_length_mm", d);
+  if (root["common_length_mm"]) {
+    const double L = length(root["common_length_mm"], "common_length_mm");
+    if (L < 1 * kMm) y_.fail("common_length_mm", "is " + root["common_length_mm"].Scalar() + " mm: below 1 mm no gear fits (lengths are in mm: typed in metres?)");
+    common_length(L, "common_length_mm", d);
+  }
 
   // --- stator and housing
   const YAML::Node st = root["stator"];

@@ -25,6 +25,24 @@ std::vector<std::string> split_csv(const std::string& line) {
 }
 }  // namespace
 
+std::vector<std::string> magnet_grade_names() {
+  const std::string path = data_directory() + "/magnets.csv";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the magnet library " + path);
+  std::vector<std::string> names;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    names.push_back(split_csv(line).at(0));
+  }
+  return names;
+}
+
 MagnetGrade magnet_grade(const std::string& name) {
   const std::string path = data_directory() + "/magnets.csv";
   std::ifstream in(path);
@@ -44,6 +62,9 @@ MagnetGrade magnet_grade(const std::string& name) {
     MagnetGrade g;
     g.name = name;
     g.Br_T = std::stod(row.at("Br_typ_T"));
+    g.Br_min_T = std::stod(row.at("Br_min_T"));
+    g.Br_max_T = std::stod(row.at("Br_max_T"));
+    g.BHmax_min_kJ_per_m3 = std::stod(row.at("BHmax_min_kJ_per_m3"));
     g.Hcb_kA_per_m = std::stod(row.at("Hcb_min_kA_per_m"));
     g.Hcj_kA_per_m = std::stod(row.at("Hcj_min_kA_per_m"));
     g.mu_rec = std::stod(row.at("mu_rec"));
