@@ -9,15 +9,20 @@
 #include "cli/progress.hpp"
 #include "gear/any_model.hpp"
 #include "model/regions_model.hpp"
+#include "common/input_error.hpp"
+#include "report/atomic_file.hpp"
 #include "report/solve_report.hpp"
+#include "study/eddy_damping.hpp"
 #include "study/magnetostatic_study.hpp"
+#include "study/sliding_study.hpp"
 
 namespace zg::cli {
 
 void add_solve_command(CLI::App& app) {
   struct Args {
     std::string model, out, solver = "auto";
-    double mesh_size_mm = 0;
+    double mesh_size_mm = 0, damping_step_mm = 0, damping_frequency = 0;
+    std::string damping;
     int refine = 0, order = 0;
     bool no_check = false;
   };
@@ -37,6 +42,13 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--order", args->order, "element order 1 or 2 (default: the model's, 2)")->check(CLI::Range(1, 2));
   c->add_option("--linear-solver", args->solver, "auto | cholmod | ldlt")->check(CLI::IsMember({"auto", "cholmod", "ldlt"}));
   c->add_flag("--no-force-check", args->no_check, "skip the energy-difference force check");
+  c->add_option("--damping", args->damping,
+                "also the eddy-current damping coefficient of BODY moving with the others held (N s/m, per "
+                "conducting region; periodic models: through a sliding band)");
+  c->add_option("--damping-step", args->damping_step_mm, "its central differences' half step (mm; default period / 400)")
+      ->check(CLI::Range(1e-4, 1e3));
+  c->add_option("--damping-frequency", args->damping_frequency, "give each conductor's skin depth at this frequency (Hz)")
+      ->check(CLI::Range(0.0, 1e6));
   c->callback([args, c] {
     check_output_directory(args->out);
     std::vector<std::string> warnings;
@@ -48,6 +60,20 @@ void add_solve_command(CLI::App& app) {
     opt.order = args->order;
     opt.force_check = !args->no_check;
     opt.newton.linear_solver = solver::parse_solver_choice(args->solver);
+    // The damping's sliding study, checked before any work (a periodic model with a clean
+    // band around the body).
+    std::unique_ptr<study::SlidingStudy> sliding;
+    if (!args->damping.empty()) {
+      if (m.body_index(args->damping) < 0) throw InputError(args->model, "--damping", "no body named '" + args->damping + "'");
+      try {
+        study::StudyOptions so = opt;
+        so.force_check = false;
+        sliding = std::make_unique<study::SlidingStudy>(m, so, args->damping);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(args->model, "--damping", std::string("cannot move '") + args->damping + "' through a sliding band: " + e.what());
+      }
+    }
+    const double period = m.boundary.z1 - m.boundary.z0;
     study::MagnetostaticStudy s(std::move(m), opt);
     Progress progress(*c);
     progress("meshing...");
@@ -58,6 +84,34 @@ void add_solve_command(CLI::App& app) {
     s.compute_forces();
     report::write_solve_outputs(s, args->out);
     const auto& r = s.result();
+    // Written after the solve's own results (which stay if this fails).
+    if (sliding) {
+      progress("eddy damping of " + args->damping + "...");
+      sliding->setup();
+      const double h = args->damping_step_mm > 0 ? args->damping_step_mm * 1e-3 : period / 400;
+      const study::EddyDamping ed = study::eddy_damping(*sliding, {{args->damping, 0.0}}, {args->damping}, h);
+      nlohmann::json j = report::solve_result_json(s), regions = nlohmann::json::array();
+      for (const auto& cd : ed.conductors) {
+        nlohmann::json x = {{"region", cd.region},        {"body", cd.body},
+                            {"material", cd.material},    {"conductivity_MS_per_m", cd.conductivity * 1e-6},
+                            {"c_N_s_per_m", cd.C(0, 0)},  {"thickness_mm", cd.thickness * 1e3}};
+        if (args->damping_frequency > 0) {
+          const double d = study::skin_depth(cd.conductivity, cd.mu_r, args->damping_frequency);
+          x["skin_depth_mm"] = d * 1e3;
+          x["low_frequency_valid"] = cd.thickness <= d;
+        }
+        regions.push_back(x);
+      }
+      j["damping"][args->damping] = {
+          {"c_N_s_per_m", ed.C(0, 0)},
+          {"by_region", regions},
+          {"difference_step_mm", h * 1e3},
+          {"definition", "motional eddy currents at low magnetic Reynolds number: sigma * integral (D A)^2 dV over "
+                         "the conducting, non-laminated regions, D A the derivative of A_phi in each conductor's "
+                         "frame as the body moves (central differences of sliding solves)"}};
+      report::write_atomically(args->out + "/result.json", [&](std::ostream& o) { o << j.dump(2) << '\n'; });
+      std::cout << fmt::format("eddy damping of {}: {:.6g} N s/m\n", args->damping, ed.C(0, 0));
+    }
     progress.finish();
     std::cout << fmt::format("{} unknowns, order {}, {} Newton iterations, residual {:.2e}, {:.3f} s\n",
                              r.unknowns, r.order, r.newton.iterations, r.newton.residual, r.t_total);
