@@ -49,19 +49,30 @@ double parabola_peak(double fm, double f0, double fp, double x0, double d, doubl
 }
 
 // The worst magnet working point seen by a study, kept with where it happened.
+// The stage's shift is given as its periodic image in [-period/2, period/2); the least margin
+// per temperature is kept as well.
 struct DemagRecord {
   double margin = std::numeric_limits<double>::infinity();
   std::string where;
-  void take(const study::SlidingStudy& s, const std::string& stage, double T_C) {
+  std::map<double, double> by_T;  // C -> least margin (A/m)
+  void take(const study::SlidingStudy& s, const std::string& stage, double T_C, double period) {
     const auto& w = s.worst_magnet_margin();
+    if (!std::isfinite(w.margin)) return;
+    const auto it = by_T.find(T_C);
+    if (it == by_T.end() || w.margin < it->second) by_T[T_C] = w.margin;
     if (w.margin < margin) {
       margin = w.margin;
-      where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage,
-                          w.shift * 1e3, T_C, w.field * 1e-3);
+      const double x = period > 0 ? w.shift - period * std::floor(w.shift / period + 0.5) : w.shift;
+      where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage, x * 1e3,
+                          T_C, w.field * 1e-3);
     }
   }
   void take(const DemagRecord& o) {
-    if (o.margin < margin) *this = o;
+    for (const auto& [T, m] : o.by_T) {
+      const auto it = by_T.find(T);
+      if (it == by_T.end() || m < it->second) by_T[T] = m;
+    }
+    if (o.margin < margin) margin = o.margin, where = o.where;
   }
 };
 
@@ -156,8 +167,8 @@ class GearAnalysis {
                     if (opt_.device) timed("device k_in", [&] { device_k_input(); });
                   });
     }
-    demag_fast_.take(*fa_.st, "fast", d_.temperature_C);
-    demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C);
+    demag_fast_.take(*fa_.st, "fast", d_.temperature_C, lf_);
+    demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C, lf_);
     derive_ratios();
     summarise_damping();
     summarise_demagnetisation();
@@ -231,7 +242,7 @@ class GearAnalysis {
     } else {
       note("the input curve has no stable equilibrium");
     }
-    demag_in_.take(*in_, "input", d_.temperature_C);
+    demag_in_.take(*in_, "input", d_.temperature_C, ls_);
   }
 
   // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
@@ -275,7 +286,7 @@ class GearAnalysis {
     // Force ratio at stall, as a bench holding both stages measures it: the input's force
     // over the force the fast stage's lock carries, in the same configuration.
     if (std::abs(f_stall[i_fast_]) > 0) g_.ratio_force = std::abs(f_stall[i_in_] / f_stall[i_fast_]);
-    demag_in_.take(*in_, "input", d_.temperature_C);
+    demag_in_.take(*in_, "input", d_.temperature_C, ls_);
     stall_positions_ = in_->positions() - before;
   }
 
@@ -513,7 +524,7 @@ class GearAnalysis {
       double s_at = 0;
       g_.temperatures_C.push_back(T_C);
       g_.stall_vs_T.push_back(stall_near(g_.stall_shift, s_at));
-      demag_in_.take(*in_, "input", T_C);
+      demag_in_.take(*in_, "input", T_C, ls_);
     }
     in_->set_materials(cell_.materials);  // back at the design's temperature (displacement ratio)
     in_->reset_magnet_margin();
@@ -531,12 +542,12 @@ class GearAnalysis {
   void fast_over_temperature(study::SlidingStudy& st, double x) {
     const auto T = temperatures();
     if (T.empty()) return;
-    demag_fast_b_.take(st, "fast", d_.temperature_C);
+    demag_fast_b_.take(st, "fast", d_.temperature_C, lf_);
     for (double T_C : T) {
       st.set_materials(materials_at(T_C));
       st.reset_magnet_margin();
       st.solve_at(x);
-      demag_fast_b_.take(st, "fast", T_C);
+      demag_fast_b_.take(st, "fast", T_C, lf_);
     }
     st.set_materials(cell_.materials);
     st.reset_magnet_margin();
@@ -696,6 +707,7 @@ class GearAnalysis {
       g_.demag_min_margin = demag.margin;
       g_.demag_ok = demag.margin >= 0;
       g_.demag_worst = demag.where;
+      for (const auto& [T, m] : demag.by_T) g_.demag_margin_vs_T.push_back({T, m});
       if (!g_.demag_ok) note("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
     } else {
       note("demagnetisation margins not computed: no magnet material gives Hcj");

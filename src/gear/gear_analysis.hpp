@@ -43,6 +43,7 @@ struct GearFigures {
   double demag_min_margin = std::numeric_limits<double>::quiet_NaN();
   bool demag_ok = true;
   std::string demag_worst;  // which magnet, where and at what temperature
+  std::vector<std::pair<double, double>> demag_margin_vs_T;  // (C, least margin A/m) per temperature solved
   GearMasses masses;
   ForceCurve input_curve, fast_curve;
   ForceCurve fast_force_vs_input;  // the locked fast stage's force along the input curve

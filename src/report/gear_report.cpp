@@ -59,6 +59,13 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["demagnetisation"] = {{"min_margin_kA_per_m", or_null(g.demag_min_margin * 1e-3, demag)},
                           {"ok", demag ? nlohmann::json(g.demag_ok) : nlohmann::json(nullptr)},
                           {"worst", g.demag_worst},
+                          {"margin_by_temperature",
+                           [&] {
+                             nlohmann::json a = nlohmann::json::array();
+                             for (const auto& [T, m] : g.demag_margin_vs_T)
+                               a.push_back({{"temperature_C", T}, {"min_margin_kA_per_m", m * 1e-3}});
+                             return a;
+                           }()},
                           {"definition",
                            "least H.M_hat + Hcj(T) over magnets, positions solved and temperatures; H.M_hat is "
                            "the value all but 0.5 % of a magnet's volume stays above (element means)"}};
@@ -181,6 +188,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   if (std::isfinite(g.demag_min_margin))
     row("demagnetisation: least margin to the knee", fmt::format("{:.0f} kA/m ({}) — {}", g.demag_min_margin * 1e-3,
                                                                    g.demag_ok ? "ok" : "LOST", g.demag_worst));
+  if (g.demag_margin_vs_T.size() > 1) {
+    std::string t;
+    for (const auto& [T, m] : g.demag_margin_vs_T) t += fmt::format("{}{:.0f} kA/m at {:.0f} C", t.empty() ? "" : ", ", m * 1e-3, T);
+    row("demagnetisation margin by temperature", t);
+  }
   row("stall force slope", g.temperatures_C.size() >= 2 ? fmt::format("{:.2f} N/C", g.stall_slope_N_per_C)
                                                          : std::string("not computed (no temperature sweep)"));
   if (g.k_input_test > 0)

@@ -1,0 +1,44 @@
+// The demagnetisation margin per temperature (report.json demagnetisation.margin_by_temperature):
+// one entry per temperature solved, the overall margin their least, and falling with
+// temperature (Hcj(T) falls faster than Br(T) eases the field: N48H's alpha_Hcj -0.60 %/C
+// against alpha_Br -0.12 %/C); the worst point's stage shift is a periodic image in
+// [-pitch/2, pitch/2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+
+using namespace zg;
+
+TEST(DemagByTemperature, OnePerTemperatureFallingAndTheLeastIsTheMargin) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  gear::AnalysisOptions o;
+  o.input_steps = 16;
+  o.fast_step = 5e-3;
+  o.max_doublings = 0;
+  o.temperature_points = 3;
+  o.damping = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  ASSERT_EQ(g.demag_margin_vs_T.size(), 3u);
+  double least = 1e300;
+  for (size_t k = 0; k < g.demag_margin_vs_T.size(); ++k) {
+    std::printf("%.0f C: %.1f kA/m\n", g.demag_margin_vs_T[k].first, g.demag_margin_vs_T[k].second * 1e-3);
+    least = std::min(least, g.demag_margin_vs_T[k].second);
+    if (k > 0) {
+      EXPECT_GT(g.demag_margin_vs_T[k].first, g.demag_margin_vs_T[k - 1].first);
+      EXPECT_LT(g.demag_margin_vs_T[k].second, g.demag_margin_vs_T[k - 1].second);
+    }
+  }
+  EXPECT_EQ(least, g.demag_min_margin);
+  // "... stage at X mm, ...": |X| at most half the stage's pitch (the fast pole-pair pitch at most).
+  const auto at = g.demag_worst.find(" stage at ");
+  ASSERT_NE(at, std::string::npos) << g.demag_worst;
+  const double x_mm = std::atof(g.demag_worst.c_str() + at + 10);
+  EXPECT_LE(std::abs(x_mm), 0.5 * 2 * d.L / d.fast.poles * 1e3 + 1e-9) << g.demag_worst;
+}
