@@ -154,6 +154,11 @@ TEST(GearDesign, MassesAreVolumesTimesDensities) {
   EXPECT_NEAR(m.fast, fast, 1e-12 * fast);
   EXPECT_EQ(m.structural, 0.5);
   EXPECT_NEAR(m.total, stator + housing + input + fast + 0.5, 1e-12 * m.total);
+  // The magnets alone (the report's magnet block): the 20 stator and 4 fast magnets above.
+  EXPECT_NEAR(m.stator_magnet_volume, ring(30, 35, 20 * 4.5), 1e-12 * m.stator_magnet_volume);
+  EXPECT_NEAR(m.fast_magnet_volume, ring(8, 22.5, 4 * 28), 1e-12 * m.fast_magnet_volume);
+  EXPECT_NEAR(m.stator_magnet_mass, ring(30, 35, 20 * 4.5) * 7500, 1e-12 * m.stator_magnet_mass);
+  EXPECT_NEAR(m.fast_magnet_mass, ring(8, 22.5, 4 * 28) * 7500, 1e-12 * m.fast_magnet_mass);
   std::printf("masses: fast %.4f, input %.4f, stator %.4f, housing %.4f, total %.4f kg\n", m.fast, m.input, m.stator,
               m.housing, m.total);
 }

@@ -127,6 +127,9 @@ struct GearMasses {
   double housing = 0;     // wall + fins
   double structural = 0;  // as given
   double total = 0;
+  // The magnets alone (the cost driver), per stack: volume (m^3) and mass (kg).
+  double stator_magnet_volume = 0, stator_magnet_mass = 0;
+  double fast_magnet_volume = 0, fast_magnet_mass = 0;
 };
 GearMasses gear_masses(const GearDesign& d);
 

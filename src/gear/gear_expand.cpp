@@ -39,10 +39,14 @@ double ring(double ri, double ro, double h) { return solver::kPi * (ro * ro - ri
 
 // Magnets and concentrators of a device stack: periods * poles magnets, closed by a
 // concentrator at each end (periods * poles + 1 of them).
+double stack_magnet_volume(const MagnetStack& s, int periods, double L) {
+  const double c = s.has_concentrator ? s.concentrator_length : 0;
+  return ring(s.r_inner, s.r_outer, periods * s.poles * (L / s.poles - c));
+}
 double stack_mass(const MagnetStack& s, int periods, double L) {
   const int n = periods * s.poles;
-  const double tau = L / s.poles, c = s.has_concentrator ? s.concentrator_length : 0;
-  double m = ring(s.r_inner, s.r_outer, n * (tau - c)) * s.magnet.density;
+  const double c = s.has_concentrator ? s.concentrator_length : 0;
+  double m = stack_magnet_volume(s, periods, L) * s.magnet.density;
   if (s.has_concentrator) m += ring(s.r_inner, s.r_outer, (n + 1) * c) * s.concentrator.density;
   return m;
 }
@@ -62,6 +66,10 @@ GearMasses gear_masses(const GearDesign& d) {
   m.housing = ring(d.stator.r_outer, d.housing_r_outer, d.housing_length) * d.housing.density;
   if (d.has_fins) m.housing += d.fins_fill * ring(d.housing_r_outer, d.fins_r_outer, d.housing_length) * d.housing.density;
   m.structural = d.structural_mass;
+  m.stator_magnet_volume = stack_magnet_volume(d.stator, d.periods, d.L);
+  m.fast_magnet_volume = stack_magnet_volume(d.fast, d.periods, d.L);
+  m.stator_magnet_mass = m.stator_magnet_volume * d.stator.magnet.density;
+  m.fast_magnet_mass = m.fast_magnet_volume * d.fast.magnet.density;
   m.total = m.fast + m.input + m.stator + m.housing + m.structural;
   return m;
 }

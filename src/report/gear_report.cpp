@@ -37,6 +37,13 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["working_amplitude_mm"] = g.working_amplitude * 1e3;
   j["mass_kg"] = {{"fast", g.masses.fast},       {"input", g.masses.input},           {"stator", g.masses.stator},
                   {"housing", g.masses.housing}, {"structural", g.masses.structural}, {"total", g.masses.total}};
+  j["geometry"] = {{"envelope_outer_diameter_mm", 2 * d.envelope_radius() * 1e3},
+                   {"housing_length_mm", d.housing_length * 1e3},
+                   {"active_length_mm", d.periods * d.L * 1e3},
+                   {"common_length_mm", d.L * 1e3},
+                   {"periods", d.periods},
+                   {"magnet_volume_cm3", {{"stator", g.masses.stator_magnet_volume * 1e6}, {"fast", g.masses.fast_magnet_volume * 1e6}}},
+                   {"magnet_mass_kg", {{"stator", g.masses.stator_magnet_mass}, {"fast", g.masses.fast_magnet_mass}}}};
   j["natural_frequency_Hz"] = g.natural_frequency;
   j["natural_frequency_effective_Hz"] = g.natural_frequency_effective;
   j["temperature_C"] = g.temperature_C;
@@ -183,6 +190,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("masses fast / input / stator / housing / structural / total",
       fmt::format("{:.3f} / {:.3f} / {:.3f} / {:.3f} / {:.3f} / {:.3f} kg", g.masses.fast, g.masses.input, g.masses.stator,
                   g.masses.housing, g.masses.structural, g.masses.total));
+  row("envelope, active length; magnets stator / fast",
+      fmt::format("{:.1f} mm OD x {:.0f} mm, {} x {:.1f} mm active; {:.0f} / {:.0f} cm3, {:.3f} / {:.3f} kg",
+                  2 * d.envelope_radius() * 1e3, d.housing_length * 1e3, d.periods, d.L * 1e3,
+                  g.masses.stator_magnet_volume * 1e6, g.masses.fast_magnet_volume * 1e6, g.masses.stator_magnet_mass,
+                  g.masses.fast_magnet_mass));
   row("cogging input / fast (largest period)", fmt::format("{:.1f} N ({:.2f} mm) / {:.1f} N ({:.2f} mm)", g.cogging_input,
                                                             g.cogging_period_input * 1e3, g.cogging_fast, g.cogging_period_fast * 1e3));
   if (std::isfinite(g.demag_min_margin))
