@@ -23,6 +23,19 @@ gear::GearFigures analyse(bool laminated_teeth) {
   o.max_doublings = 0;
   return gear::analyze_gear(d, o);
 }
+}  // namespace
+
+// One material name, one material: a part that changes a shared material's properties without
+// renaming it is refused (it would silently take the first part's).
+TEST(GearDamping, ARenamedMaterialIsRequiredForDifferentProperties) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.tooth.laminated = true;  // still named AISI1010, like the concentrators
+  EXPECT_THROW(gear::expand_gear(d, gear::Scope::Cell), std::invalid_argument);
+  d.tooth.name = "AISI1010_laminated";
+  EXPECT_NO_THROW(gear::expand_gear(d, gear::Scope::Cell));
+}
+
+namespace {
 double share(const gear::GearFigures& g, const std::string& body, bool fast) {
   double c = 0;
   for (const auto& s : g.damping_shares)

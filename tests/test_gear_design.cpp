@@ -284,7 +284,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadGear{"ConflictingPitch", "teeth: 7 ", "teeth: 7\n  tooth_pitch_mm: 15 ", "input.tooth_pitch_mm", "98"},
         BadGear{"ToothNotMagnetic", "material: AISI1010_laminated  # published: laminated", "material: Ti6Al4V #", "input.tooth.material", "soft magnetic"},
         BadGear{"MissingPeriods", "periods: 3", "", "periods", "missing"},
-        BadGear{"CommonLengthInMetres", "common_length_mm: 98", "common_length_mm: 0.098", "common_length_mm", "typed in metres"},
         BadGear{"WrongModel", "model: tubular_gear", "model: regions", "model", "tubular_gear"},
         BadGear{"ShortHousing", "length_mm: 493", "length_mm: 250", "stator.housing.length_mm", "stator stack"}),
     [](const ::testing::TestParamInfo<BadGear>& i) { return i.param.name; });

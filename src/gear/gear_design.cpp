@@ -324,11 +324,7 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   if (d.structural_mass > kMaxStructuralMass)
     y_.fail("structural_mass_kg", "is " + root["structural_mass_kg"].Scalar() +
                                       " kg: implausible for a gear's bearings, end caps and fasteners (kg expected: grams?); at most 100 kg");
-  if (root["common_length_mm"]) {
-    const double L = length(root["common_length_mm"], "common_length_mm");
-    if (L < 1 * kMm) y_.fail("common_length_mm", "is " + root["common_length_mm"].Scalar() + " mm: below 1 mm no gear fits (lengths are in mm: typed in metres?)");
-    common_length(L, "common_length_mm", d);
-  }
+  if (root["common_length_mm"]) common_length(length(root["common_length_mm"], "common_length_mm"), "common_length_mm", d);
 
   // --- stator and housing
   const YAML::Node st = root["stator"];

@@ -158,7 +158,18 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
   g.r0 = p.r0, g.r1 = p.r1, g.z0 = z0, g.z1 = z1;
   if (p.sign != 0) g.has_magnetization = true, g.magnetization_angle = p.sign > 0 ? kHalfPi : -kHalfPi;
   m.regions.push_back(g);
-  if (std::none_of(m.materials.begin(), m.materials.end(), [&](const model::Material& x) { return x.name == p.mat->name; })) {
+  const auto same_name = std::find_if(m.materials.begin(), m.materials.end(),
+                                       [&](const model::Material& x) { return x.name == p.mat->name; });
+  if (same_name != m.materials.end()) {
+    // One name, one material: two parts with one name but different properties would
+    // silently share the first one's.
+    const model::Material& x = *same_name;
+    const GearMaterial& s = *p.mat;
+    if (x.density != s.density || x.conductivity != s.conductivity || x.laminated != s.laminated ||
+        (s.kind == GearMaterial::Kind::Linear && x.mu_r != s.mu_r) ||
+        (s.kind == GearMaterial::Kind::Magnet && x.mu_rec != s.mu_rec))
+      throw std::invalid_argument("expand_gear: two parts name the material '" + s.name + "' with different properties");
+  } else {
     const GearMaterial& s = *p.mat;
     model::Material x;
     x.name = s.name, x.density = s.density, x.conductivity = s.conductivity, x.laminated = s.laminated;
