@@ -1,7 +1,8 @@
 // Benchmark: `analyze` on gear designs: wall time of the periodic-cell analysis and of the
 // full device's stall force and k_in, unknowns, positions solved, Newton (and chord) steps per
 // position, linear solves, symbolic analyses, the curves' measured interpolation errors,
-// and the wall time of every named step (steps on the two threads overlap).
+// and the wall time of every named step (steps on the two threads overlap); for the device,
+// its static test's figures, positions and Newton steps.
 // Usage: bench_analyze [mesh preset (the design's)|-] [threads (2)] [design.yaml ...]
 // (default: the shipped n = 4, n = 5 and prototype designs; the device for the prototype).
 #include <cstdio>
@@ -39,6 +40,14 @@ int main(int argc, char** argv) {
     std::printf("\n    figures: stall %.1f N, k_in %.1f N/mm, k_a %.2f (+- %.2f) / eff %.2f N/mm (%d points), f_n %.3f Hz, device stall %.1f N\n",
                 g.stall_force, g.k_input * 1e-3, g.k_a * 1e-3, g.k_a_uncertainty * 1e-3, g.k_a_effective * 1e-3, g.describing_points, g.natural_frequency,
                 g.device_stall_force);
+    if (g.device.done) {
+      const auto& t = g.device;
+      std::printf("    device static test (box %.0f x %.0f mm): %d positions, %.2f Newton/pos, %d analyses; stall %.1f N at %.3f mm, "
+                  "k_in %.1f N/mm, k_in,test %.1f N/mm, k_a,test %.2f N/mm, ratio %.3f; interpolation check %.1e\n",
+                  t.box_length * 1e3, t.box_radius * 1e3, t.positions, double(t.newton_iterations) / t.positions,
+                  t.analyses, t.stall_force, t.stall_shift * 1e3, t.k_input * 1e-3, t.k_input_test * 1e-3,
+                  t.k_a_test * 1e-3, t.ratio_test, t.interpolation_change);
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -8,6 +8,7 @@
 // pattern build, force masks, symbolic analysis, assembly, numeric factorisation, solves,
 // forces, magnet working points.
 // Usage: bench_gear_sweep [design.yaml (prototype)] [mesh preset (the design's)] [auto|cholmod|ldlt]
+//        [corner factor (the preset's)]
 // Run single-threaded as zgear runs (it sets these itself):
 //   OMP_THREAD_LIMIT=1 OMP_WAIT_POLICY=passive OPENBLAS_NUM_THREADS=1 ./bench_gear_sweep ...
 // The linear solver's column is what solver::cholmod_crossover is set from on gear cells.
@@ -25,12 +26,14 @@ int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/ztva-prototype.yaml";
   gear::GearDesign d = gear::load_gear_design(file);
   if (argc > 2) d.mesh_quality = argv[2];
-  const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
+  model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
+  if (argc > 4) cell.mesh.corner_factor = std::atof(argv[4]);
   study::StudyOptions so;
   so.force_check = false;
   so.newton = gear::gear_newton_options();  // as the gear analysis
   if (argc > 3) so.newton.linear_solver = solver::parse_solver_choice(argv[3]);
-  std::printf("%s, mesh %s, linear solver %s;", file.c_str(), d.mesh_quality.c_str(), argc > 3 ? argv[3] : "auto");
+  std::printf("%s, mesh %s (corner factor %.2f), linear solver %s;", file.c_str(), d.mesh_quality.c_str(),
+              cell.mesh.corner_factor, argc > 3 ? argv[3] : "auto");
   for (const char* v : {"OMP_THREAD_LIMIT", "OMP_WAIT_POLICY", "OPENBLAS_NUM_THREADS"}) {
     const char* e = std::getenv(v);
     std::printf(" %s=%s", v, e ? e : "(unset)");

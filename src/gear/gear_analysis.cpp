@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "gear/curve_sampling.hpp"
+#include "gear/device_static_test.hpp"
 #include "gear/gear_equilibrium.hpp"
 #include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
@@ -135,6 +136,7 @@ class GearAnalysis {
         },
         [&] { timed("fast curve", [&] { fast.solve(*fa_.st, 0, cut); }); });
     fast_curve_positions_ = fa_.st->positions() + fb_.st->positions();
+    if (opt_.device) plan_device();
     fast_curve_figures(fast.finish());
     if (fast_stable_) {
       timed("fast equilibrium", [&] { fast_equilibrium(); });
@@ -145,14 +147,14 @@ class GearAnalysis {
             timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
             b1 = fb_.st->positions();
             timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
-            if (opt_.device) timed("device k_in", [&] { device_k_input(); });
+            if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
           },
           [&] {
             timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
             g_.fast_stiffness_positions = fa_.st->positions() - a0;
             timed("displacement ratio", [&] { displacement_ratio(); });
             if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
-            if (opt_.device) timed("device stall", [&] { device_stall(); });
+            if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
           });
       g_.fast_stiffness_positions += b1 - b0;
       if (opt_.amplitude_curve) {
@@ -163,12 +165,15 @@ class GearAnalysis {
     } else {
       in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); }); },
                   [&] {
-                    if (opt_.device) timed("device stall", [&] { device_stall(); });
-                    if (opt_.device) timed("device k_in", [&] { device_k_input(); });
+                    if (device_) timed("device static test", [&] {
+                      device_part(1);
+                      device_part(0);
+                    });
                   });
     }
     demag_fast_.take(*fa_.st, "fast", d_.temperature_C, lf_);
     demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C, lf_);
+    if (device_) device_figures();
     derive_ratios();
     summarise_damping();
     summarise_demagnetisation();
@@ -608,54 +613,36 @@ class GearAnalysis {
     }
   }
 
-  // --- The finite device in its open boundary, re-meshed per position (no sliding band: the
-  // boundary is not periodic). Three solves around the cell's stall shift, a parabola; k_in
-  // by two solves at -/+ dd about the input's stable point, scaled against the cell's
-  // interpolant over the same interval (which cancels the curvature error of the central
-  // difference, leaving the device-to-cell ratio).
-  // Each solve is a study of its own: the stall's three and k_in's two may run on two threads.
-  double device_input_force(double input_shift) {
-    study::MagnetostaticStudy dev(expand_gear(d_, Scope::Device, input_shift, 0), so_);
-    dev.run();
-    const auto& r = dev.result();
-    {
-      std::lock_guard<std::mutex> lock(progress_mutex_);
-      g_.device_unknowns = std::max(g_.device_unknowns, r.unknowns);  // re-meshed: counts differ a little
-      g_.device_solves += r.newton.solves;
+  // --- The full device (gear/device_static_test.hpp): the paper's static test solved on the
+  // finite stacks in a periodic box, the input sliding, the fast stage locked; its stall force
+  // and k_in come from the same curves. Planned once the cell's input curve is known.
+  void plan_device() {
+    if (g_.input_curve.force.empty() || g_.fast_force_vs_input.force.empty()) {
+      note("device: not solved (the cell's input curve is missing)");
+      return;
     }
-    for (const auto& b : r.bodies)
-      if (b.name == "input") return b.fz;
-    return 0;
+    CellInputCurves c;
+    c.input = &g_.input_curve, c.fast = &g_.fast_force_vs_input, c.period = ls_;
+    c.equilibrium = g_.input_equilibrium, c.stall_shift = g_.stall_shift, c.ratio = g_.ratio_kinematic;
+    const double h = opt_.static_test_half_range > 0 ? opt_.static_test_half_range : 4.5e-3;
+    device_ = std::make_unique<DeviceStaticTestSweep>(d_, so_, c, h);
   }
-  void device_time(Clock::time_point t0) {
-    std::lock_guard<std::mutex> lock(progress_mutex_);
-    g_.device_time_s += seconds_since(t0);
-  }
-  void device_stall() {
+  void device_part(int part) {
     const auto td = Clock::now();
-    const double dd = ls_ / 24;
-    double f[3];
-    for (int k = 0; k < 3; ++k) {
-      say(fmt::format("device: stall force, solve {}/3", k + 1));
-      f[k] = std::abs(device_input_force(g_.stall_shift + (k - 1) * dd));
-    }
-    g_.device_stall_force = parabola_peak(f[0], f[1], f[2], g_.stall_shift, dd, g_.device_stall_shift);
+    say(fmt::format("device: static test, {} of {} positions", part == 0 ? "first part" : "second part",
+                    device_->positions()));
+    device_->solve_part(part);
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    g_.device_time_s += seconds_since(td);
+  }
+  void device_figures() {
+    g_.device = device_->figures();
+    const DeviceStaticTest& t = g_.device;
     g_.device_done = true;
     g_.scope = "cell + device";
-    device_time(td);
-  }
-  void device_k_input() {
-    if (!(g_.k_input > 0)) return;
-    const auto td = Clock::now();
-    const double dd = ls_ / 24;
-    double fk[2];
-    for (int k = 0; k < 2; ++k) {
-      say(fmt::format("device: input stiffness, solve {}/2", k + 1));
-      fk[k] = device_input_force(g_.input_equilibrium + (2 * k - 1) * dd);
-    }
-    const double cell_diff = fin_->value(g_.input_equilibrium + dd) - fin_->value(g_.input_equilibrium - dd);
-    if (cell_diff != 0) g_.device_k_input = g_.k_input * (fk[1] - fk[0]) / cell_diff;
-    device_time(td);
+    g_.device_stall_force = t.stall_force, g_.device_stall_shift = t.stall_shift;
+    g_.device_k_input = t.k_input;
+    g_.device_unknowns = t.unknowns, g_.device_solves = t.newton_iterations;
   }
 
   void derive_ratios() {
@@ -772,6 +759,7 @@ class GearAnalysis {
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
   DemagRecord demag_in_, demag_fast_, demag_fast_b_;
   study::EddyDamping damping_;  // at the equilibrium, the cell's
+  std::unique_ptr<DeviceStaticTestSweep> device_;
   GearFigures g_;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gear/amplitude_curve.hpp"
+#include "gear/device_static_test.hpp"
 #include "gear/force_curve.hpp"
 #include "gear/gear_design.hpp"
 #include "solver/newton_solver.hpp"
@@ -77,8 +78,6 @@ struct GearFigures {
   bool mirror_symmetric = false;  // the curves' negative shifts were mirrored, not solved
   // Wall time of each named step (s), in the order they ran (steps on two threads overlap).
   std::vector<std::pair<std::string, double>> step_times;
-  // Full finite device (open boundary, real stack lengths and ends), when asked: its stall
-  // force from re-meshed solves around the cell's stall shift, and how far the cell is off.
   // Motional eddy-current damping at the equilibrium (study/eddy_damping.hpp), on the
   // device's scale (the cell's times its periods): the damping matrix over (input, fast) in
   // N s/m; c_a = C(fast, fast), the fast stage moving with the input held; zeta_a = c_a /
@@ -93,6 +92,10 @@ struct GearFigures {
   double damping_matrix[2][2] = {{0, 0}, {0, 0}};
   double c_a = 0, c_a_valid = 0, zeta_a = 0, damping_step = 0, damping_frequency = 0;
   std::vector<DampingShare> damping_shares;
+  // Full finite device (real stack lengths and ends, in a periodic box), when asked: the
+  // paper's static test on it (gear/device_static_test.hpp), and from its curves the device's
+  // stall force and k_in (copied below; device_solves: its Newton steps).
+  DeviceStaticTest device;
   bool device_done = false;
   double device_stall_force = 0, device_stall_shift = 0, device_time_s = 0;
   double device_k_input = 0;  // N/m

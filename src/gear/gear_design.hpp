@@ -144,4 +144,13 @@ Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_arg
 model::RegionsModel expand_gear(const GearDesign& d, Scope scope, double input_shift_m = 0,
                                 double fast_shift_m = 0);
 
+// The full device in a long periodic box instead of its open boundary, so that a stage can
+// slide through bands in the air gaps (study/sliding_study.hpp) without re-meshing: the
+// stacks with one common length L of air beyond their ends on either side (the image of
+// the device one period away sits 2 L off: its field decays as exp(-2 pi z / L) and
+// faster), A = 0 at a radius of the device's length or envelope + L/2, whichever is larger.
+// Measured on the prototype (draft, input force at stall): margin 2 L moves it by 7e-5,
+// radius 1.5x by 2e-5; the open-boundary device, re-meshed, is 9e-4 below.
+model::RegionsModel expand_device_in_box(const GearDesign& d);
+
 }  // namespace zg::gear

@@ -326,4 +326,16 @@ model::RegionsModel expand_gear(const GearDesign& d, Scope scope, double input_s
   return Expander(d, scope).run(input_shift_m, fast_shift_m);
 }
 
+model::RegionsModel expand_device_in_box(const GearDesign& d) {
+  model::RegionsModel m = expand_gear(d, Scope::Device);
+  double zlo = 1e300, zhi = -1e300;
+  for (const auto& g : m.regions) zlo = std::min(zlo, g.z0), zhi = std::max(zhi, g.z1);
+  m.file = d.file + " (expanded: device in a periodic box)";
+  m.boundary = model::Boundary{};
+  m.boundary.type = model::Boundary::Type::Periodic;
+  m.boundary.z0 = zlo - d.L, m.boundary.z1 = zhi + d.L;
+  m.boundary.r_max = std::max(d.envelope_radius() + d.L / 2, zhi - zlo);
+  return m;
+}
+
 }  // namespace zg::gear

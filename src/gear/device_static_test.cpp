@@ -1,0 +1,174 @@
+#include "gear/device_static_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unsupported/Eigen/Splines>
+
+#include "gear/mirror_symmetry.hpp"
+
+namespace zg::gear {
+namespace {
+
+constexpr int kStepsPerPitch = 24;
+
+// An interpolating cubic spline through (x_k, y_k), x ascending and uniform (Eigen's
+// B-spline interpolation; clamped to the samples' range).
+class SampleSpline {
+ public:
+  SampleSpline(const std::vector<double>& x, const std::vector<double>& y) : x0_(x.front()), span_(x.back() - x.front()) {
+    const int n = static_cast<int>(x.size());
+    Eigen::RowVectorXd pts(n), u(n);
+    for (int k = 0; k < n; ++k) pts[k] = y[k], u[k] = (x[k] - x0_) / span_;
+    s_ = Eigen::SplineFitting<Spline>::Interpolate(pts, std::min(3, n - 1), u);
+  }
+  double value(double x) const { return s_(param(x))(0); }
+  double slope(double x) const { return s_.derivatives(param(x), 1)(0, 1) / span_; }
+
+ private:
+  using Spline = Eigen::Spline<double, 1>;
+  double param(double x) const { return std::clamp((x - x0_) / span_, 0.0, 1.0); }
+  double x0_, span_;
+  Spline s_;
+};
+
+// A device curve: the cell's interpolant (when given) plus a spline of the samples' difference
+// from it.
+class DeviceCurve {
+ public:
+  DeviceCurve(const std::vector<double>& x, const std::vector<double>& f, const TrigInterpolant* cell)
+      : cell_(cell), diff_(x, difference(x, f, cell)) {}
+  double value(double x) const { return (cell_ ? cell_->value(x) : 0.0) + diff_.value(x); }
+  double slope(double x) const { return (cell_ ? cell_->slope(x) : 0.0) + diff_.slope(x); }
+
+ private:
+  static std::vector<double> difference(const std::vector<double>& x, std::vector<double> f, const TrigInterpolant* c) {
+    if (c)
+      for (size_t k = 0; k < x.size(); ++k) f[k] -= c->value(x[k]);
+    return f;
+  }
+  const TrigInterpolant* cell_;
+  SampleSpline diff_;
+};
+
+struct Figures {
+  double stall = 0, stall_at = 0, eq = 0, k_in = 0, k_in_test = 0, k_a_test = 0;
+};
+
+// The figures of one pair of curves. The equilibrium: F_in's zero nearest the cell's, by
+// bisection on the bracket found within one sample step; the stall: the largest |F_in| on a
+// grid of step / 100 about the cell's stall shift, refined by a parabola; the test's
+// stiffnesses: the largest slopes over +-half_range about the device's equilibrium, at 1/100
+// of the range (as the cell's static test reads its curves).
+Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCurves& cell, double step, double H) {
+  Figures r;
+  r.eq = cell.equilibrium;
+  {
+    double a = cell.equilibrium - step, b = cell.equilibrium + step;
+    if (fin.value(a) * fin.value(b) < 0) {
+      for (int it = 0; it < 60; ++it) {
+        const double m = 0.5 * (a + b);
+        (fin.value(a) * fin.value(m) <= 0 ? b : a) = m;
+      }
+      r.eq = 0.5 * (a + b);
+    }
+  }
+  r.k_in = -fin.slope(r.eq);
+  {
+    const double d = step / 100;
+    int best = 0;
+    double fb = -1;
+    for (int k = -100; k <= 100; ++k) {
+      const double f = std::abs(fin.value(cell.stall_shift + k * d));
+      if (f > fb) fb = f, best = k;
+    }
+    const double x = cell.stall_shift + best * d;
+    const double fm = std::abs(fin.value(x - d)), f0 = fb, fp = std::abs(fin.value(x + d));
+    const double curv = fm - 2 * f0 + fp;
+    const double t = curv < 0 ? std::clamp(0.5 * (fm - fp) / curv, -1.0, 1.0) : 0.0;
+    r.stall_at = x + t * d;
+    r.stall = f0 + 0.25 * (fp - fm) * t;
+  }
+  for (int k = -100; k <= 100; ++k) {
+    const double x = r.eq + H * k / 100;
+    r.k_in_test = std::max(r.k_in_test, std::abs(fin.slope(x)));
+    r.k_a_test = std::max(r.k_a_test, std::abs(ffast.slope(x)));
+  }
+  if (cell.ratio != 0) r.k_a_test /= std::abs(cell.ratio);
+  return r;
+}
+
+}  // namespace
+
+DeviceStaticTestSweep::DeviceStaticTestSweep(const GearDesign& d, const study::StudyOptions& so,
+                                             const CellInputCurves& cell, double half_range)
+    : box_(expand_device_in_box(d)), so_(so), cell_(cell), half_range_(half_range) {
+  if (!cell.input || !cell.fast || !(cell.period > 0) || !(half_range > 0))
+    throw std::invalid_argument("device static test: needs the cell's input curves and a positive range");
+  // Samples every tooth pitch / 12 (1.17 mm on the prototype), over the range and one step
+  // past the stall shift, an even number of steps either side (every other sample then covers
+  // the same range: the interpolation check).
+  const double step = cell.period / kStepsPerPitch;
+  const double reach = std::max(half_range, std::abs(cell.stall_shift - cell.equilibrium) + step);
+  split_ = static_cast<int>(std::ceil(reach / step - 1e-9));
+  split_ += split_ % 2;
+  // A device mirror-symmetric at zero shifts (found, never assumed) has odd forces about
+  // x = 0: only the positive shifts are solved, and the equilibrium is x = 0 exactly.
+  odd_ = find_mirror_plane(box_).has_value();
+  const double x0 = odd_ ? 0.0 : cell.equilibrium;
+  for (int k = -split_; k <= split_; ++k) x_.push_back(x0 + k * step);
+  f_in_.assign(x_.size(), 0.0);
+  f_fast_.assign(x_.size(), 0.0);
+}
+
+int DeviceStaticTestSweep::positions() const { return odd_ ? split_ : static_cast<int>(x_.size()); }
+
+void DeviceStaticTestSweep::solve_part(int part) {
+  study::SlidingStudy st(box_, so_, "input");
+  st.setup();
+  const int i_in = box_.body_index("input"), i_fast = box_.body_index("fast");
+  // Part 0 ascends from the equilibrium, part 1 descends below it; with odd forces both
+  // take positive shifts: part 0 the nearer half ascending, part 1 the farther half descending
+  // from the far end, each negative shift the mirror image of its positive one.
+  const int n = static_cast<int>(x_.size()), half = split_ / 2;
+  int first, last;
+  if (odd_) first = part == 0 ? split_ + 1 : n - 1, last = part == 0 ? split_ + half : split_ + half + 1;
+  else first = part == 0 ? split_ : split_ - 1, last = part == 0 ? n - 1 : 0;
+  const int dir = last >= first ? 1 : -1;
+  for (int k = first; dir > 0 ? k <= last : k >= last; k += dir) {
+    const std::vector<double> f = st.solve_at(x_[k]);
+    f_in_[k] = f[i_in], f_fast_[k] = f[i_fast];
+    if (odd_) f_in_[2 * split_ - k] = -f[i_in], f_fast_[2 * split_ - k] = -f[i_fast];
+  }
+  unknowns_[part] = st.unknowns(), newton_[part] = st.newton_iterations(), analyses_[part] = st.analyses();
+}
+
+DeviceStaticTest DeviceStaticTestSweep::figures() const {
+  DeviceStaticTest t;
+  t.shift = x_, t.f_input = f_in_, t.f_fast = f_fast_;
+  t.half_range = half_range_;
+  t.box_length = box_.boundary.z1 - box_.boundary.z0;
+  t.box_radius = box_.boundary.r_max;
+  t.unknowns = std::max(unknowns_[0], unknowns_[1]);
+  t.positions = positions();
+  t.mirror_symmetric = odd_;
+  t.newton_iterations = newton_[0] + newton_[1];
+  t.analyses = analyses_[0] + analyses_[1];
+  const double step = cell_.period / kStepsPerPitch;
+  const TrigInterpolant cin(*cell_.input, cell_.period), cfast(*cell_.fast, cell_.period);
+  const Figures a = read(DeviceCurve(x_, f_in_, &cin), DeviceCurve(x_, f_fast_, &cfast), cell_, step, half_range_);
+  std::vector<double> xh, fih, ffh;  // every other sample, the equilibrium's included
+  for (size_t k = 0; k < x_.size(); k += 2) xh.push_back(x_[k]), fih.push_back(f_in_[k]), ffh.push_back(f_fast_[k]);
+  const Figures b = read(DeviceCurve(xh, fih, &cin), DeviceCurve(xh, ffh, &cfast), cell_, step, half_range_);
+  t.stall_force = a.stall, t.stall_shift = a.stall_at;
+  t.equilibrium = a.eq, t.k_input = a.k_in;
+  t.k_input_test = a.k_in_test, t.k_a_test = a.k_a_test;
+  if (t.k_a_test > 0) t.ratio_test = std::sqrt(t.k_input_test / t.k_a_test);
+  auto rel = [](double p, double q) { return q != 0 ? std::abs(p / q - 1) : 0.0; };
+  t.interpolation_change = std::max({rel(b.stall, a.stall), rel(b.k_in, a.k_in), rel(b.k_in_test, a.k_in_test),
+                                     rel(b.k_a_test, a.k_a_test)});
+  t.done = true;
+  return t;
+}
+
+}  // namespace zg::gear

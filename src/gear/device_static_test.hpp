@@ -1,0 +1,70 @@
+// The paper's static test (its Fig. 10) on the full device: the fast stage locked to a load
+// cell, the input moved quasi-statically over +-half_range about its equilibrium, the input's
+// and the fast stage's forces recorded against the input's displacement. zgear solves the
+// same on the finite device (gear/gear_design.hpp: expand_device_in_box), the input sliding
+// through bands in the two air gaps, so that neighbouring positions share their meshes and
+// the curve carries no re-meshing noise.
+//
+// The curves are sampled every tooth pitch / 12 over the range (and over the stall shift,
+// when it lies beyond), and read through an interpolant shaped by the periodic cell: the
+// device's force is the cell's trigonometric interpolant plus a cubic spline of the device
+// minus the cell at the samples (the end effects vary slowly; the ripple the samples could
+// not resolve is the cell's). The same figures from every other sample are the
+// interpolation check (an upper bound of the error: the spline's error falls as step^4).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "gear/force_curve.hpp"
+#include "gear/gear_design.hpp"
+#include "study/sliding_study.hpp"
+
+namespace zg::gear {
+
+struct DeviceStaticTest {
+  std::vector<double> shift, f_input, f_fast;  // m, N: the solved samples, by shift
+  double half_range = 0;                       // m
+  double stall_force = 0, stall_shift = 0;     // the largest |F_in| near the cell's stall shift
+  double equilibrium = 0, k_input = 0;         // F_in = 0 near the cell's equilibrium; -dF_in/dx there
+  double k_input_test = 0, k_a_test = 0, ratio_test = 0;  // max |dF_in/dx|, max |dF_fast/dx| / n, sqrt ratio
+  // Largest relative change of stall, k_in, k_in,test and k_a,test when every other sample is
+  // dropped: what the interpolation may still be off by (an upper bound).
+  double interpolation_change = 0;
+  double box_length = 0, box_radius = 0;       // m: the periodic box the device is solved in
+  int unknowns = 0, positions = 0, newton_iterations = 0, analyses = 0;
+  bool mirror_symmetric = false;  // only the positive shifts were solved (F(-x) = -F(x))
+  bool done = false;
+};
+
+// What the device's curves are read against: the cell's curves over one tooth pitch (device
+// scale) and where the cell found the equilibrium and the stall.
+struct CellInputCurves {
+  const ForceCurve* input = nullptr;  // F_in (x_in), fast locked
+  const ForceCurve* fast = nullptr;   // F_fast (x_in)
+  double period = 0, equilibrium = 0, stall_shift = 0, ratio = 0;  // m, m, m, n (kinematic)
+};
+
+// The device's static test, set up once and solved in two parts (on two threads, each its
+// own study: the positions at and above the equilibrium ascending, those below descending),
+// then read. Each part's results depend only on that part: the figures do not depend on the
+// threads.
+class DeviceStaticTestSweep {
+ public:
+  DeviceStaticTestSweep(const GearDesign& d, const study::StudyOptions& so, const CellInputCurves& cell,
+                        double half_range);
+  int positions() const;  // solved (with odd forces: the positive shifts only)
+  void solve_part(int part);  // 0 or 1
+  DeviceStaticTest figures() const;
+
+ private:
+  model::RegionsModel box_;
+  study::StudyOptions so_;
+  CellInputCurves cell_;
+  double half_range_ = 0;
+  std::vector<double> x_, f_in_, f_fast_;  // by shift
+  int split_ = 0;                           // x_[split_] is the equilibrium
+  bool odd_ = false;                        // mirror-symmetric at zero shifts: F(-x) = -F(x)
+  int unknowns_[2] = {0, 0}, newton_[2] = {0, 0}, analyses_[2] = {0, 0};
+};
+
+}  // namespace zg::gear
