@@ -73,8 +73,9 @@ void add_analyze_command(CLI::App& app) {
       "stall force, k_in and k_a at the real stable equilibria, effective k_a at the working\n"
       "amplitude, gear ratio four ways (kinematic, displacement over the stroke, force at stall,\n"
       "stiffness), cogging of each stage, masses, natural frequency, stall force over temperature,\n"
-      "demagnetisation margins; with --scope device also the full device's stall force (re-meshed,\n"
-      "open boundary) and the cell's distance from it. Writes DIR/report.json, report.md,\n"
+      "demagnetisation margins; with --scope device also the paper's static test on the full device\n"
+      "(fast stage locked, input over +-4.5 mm, sliding in a periodic box: its stall force, k_in,\n"
+      "k_in,test, k_a,test; device_static_test.csv and .png). Writes DIR/report.json, report.md,\n"
       "input_curve.csv, fast_curve.csv, curves.png (both curves over their own periods),\n"
       "input_curve.png and fast_curve.png (each in mm, equilibrium, stall and stroke marked),\n"
       "stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
@@ -104,7 +105,14 @@ void add_analyze_command(CLI::App& app) {
     const std::string md = report::gear_figures_markdown(d, g);
     report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << md; });
     report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+    if (g.device.done)
+      report::write_atomically(a->out + "/device_static_test.csv",
+                               [&](std::ostream& os) { os << report::device_static_test_csv(g); });
     std::vector<std::string> notes;
+    if (g.device.done)
+      picture("device_static_test.png", notes, [&] {
+        report::write_line_plot_png(report::device_static_test_plot(d, g), a->out + "/device_static_test.png");
+      });
     picture("curves.png", notes,
             [&] { report::write_line_plot_png(report::curves_overview(d, g), a->out + "/curves.png"); });
     picture("input_curve.png", notes, [&] {

@@ -70,16 +70,20 @@ void add_validate_command(CLI::App& app) {
         {"k_input_N_per_mm", (dev && g.device_k_input > 0 ? g.device_k_input : g.k_input_test) * 1e-3,
          dev && g.device_k_input > 0 ? "device" : "cell x periods",
          dev && g.device_k_input > 0
-             ? fmt::format("slope at the input's stable point (the cell's largest slope over +-{:.1f} mm is {:+.2f} % "
-                           "from its local one)",
-                           g.static_test_half_range * 1e3,
-                           g.k_input > 0 ? 100 * (g.k_input_test / g.k_input - 1) : 0.0)
+             ? fmt::format("slope at the input's stable point (the device's largest slope over +-{:.1f} mm is {:+.2f} % "
+                           "from it)",
+                           g.device.half_range * 1e3,
+                           g.device_k_input > 0 ? 100 * (g.device.k_input_test / g.device_k_input - 1) : 0.0)
              : "static test: max |dF_in/dx| over the test's range"},
-        {"k_a_N_per_mm", g.k_a_test > 0 ? g.k_a_test * 1e-3 : nan, "cell x periods (device not computed)",
-         fmt::format("static test: max |dF_fast/dx_in| / n over +-{:.1f} mm of input, fast stage locked",
-                     g.static_test_half_range * 1e3)},
-        {"gear_ratio_stiffness", g.ratio_stiffness_test > 0 ? g.ratio_stiffness_test : nan, "cell",
-         "sqrt(k_in,test / k_a,test), eq. 24"},
+        {"k_a_N_per_mm", (dev ? g.device.k_a_test : g.k_a_test > 0 ? g.k_a_test : nan) * 1e-3,
+         dev ? "device" : "cell x periods",
+         dev ? fmt::format("static test: max |dF_fast/dx_in| / n over +-{:.1f} mm of input, fast stage locked (the "
+                           "cell's: {:.2f} N/mm)",
+                           g.device.half_range * 1e3, g.k_a_test * 1e-3)
+             : fmt::format("static test: max |dF_fast/dx_in| / n over +-{:.1f} mm of input, fast stage locked",
+                           g.static_test_half_range * 1e3)},
+        {"gear_ratio_stiffness", dev ? g.device.ratio_test : g.ratio_stiffness_test > 0 ? g.ratio_stiffness_test : nan,
+         dev ? "device" : "cell", "sqrt(k_in,test / k_a,test), eq. 24"},
         {"natural_frequency_Hz", g.natural_frequency_effective > 0 ? g.natural_frequency_effective : nan, "cell",
          fmt::format("sqrt(k_a,eff / m_a) with k_a effective at {:.2f} mm fast-stage amplitude (the test: a "
                      "resonance sweep at 0.7 mm input, whose fast-side amplitude is not modelled here)",

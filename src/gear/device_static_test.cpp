@@ -52,7 +52,7 @@ class DeviceCurve {
 };
 
 struct Figures {
-  double stall = 0, stall_at = 0, eq = 0, k_in = 0, k_in_test = 0, k_a_test = 0;
+  double stall = 0, stall_at = 0, eq = 0, k_in = 0, k_in_test = 0, k_a_test = 0, k_a_test_at = 0;
 };
 
 // The figures of one pair of curves. The equilibrium: F_in's zero nearest the cell's, by
@@ -92,7 +92,7 @@ Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCu
   for (int k = -100; k <= 100; ++k) {
     const double x = r.eq + H * k / 100;
     r.k_in_test = std::max(r.k_in_test, std::abs(fin.slope(x)));
-    r.k_a_test = std::max(r.k_a_test, std::abs(ffast.slope(x)));
+    if (std::abs(ffast.slope(x)) > r.k_a_test) r.k_a_test = std::abs(ffast.slope(x)), r.k_a_test_at = x;
   }
   if (cell.ratio != 0) r.k_a_test /= std::abs(cell.ratio);
   return r;
@@ -162,7 +162,7 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
   const Figures b = read(DeviceCurve(xh, fih, &cin), DeviceCurve(xh, ffh, &cfast), cell_, step, half_range_);
   t.stall_force = a.stall, t.stall_shift = a.stall_at;
   t.equilibrium = a.eq, t.k_input = a.k_in;
-  t.k_input_test = a.k_in_test, t.k_a_test = a.k_a_test;
+  t.k_input_test = a.k_in_test, t.k_a_test = a.k_a_test, t.k_a_test_shift = a.k_a_test_at;
   if (t.k_a_test > 0) t.ratio_test = std::sqrt(t.k_input_test / t.k_a_test);
   auto rel = [](double p, double q) { return q != 0 ? std::abs(p / q - 1) : 0.0; };
   t.interpolation_change = std::max({rel(b.stall, a.stall), rel(b.k_in, a.k_in), rel(b.k_in_test, a.k_in_test),

@@ -101,4 +101,42 @@ std::string amplitude_csv(const gear::GearFigures& g) {
   return out;
 }
 
+LinePlot device_static_test_plot(const gear::GearDesign& d, const gear::GearFigures& g) {
+  const gear::DeviceStaticTest& t = g.device;
+  LinePlot p;
+  p.title = fmt::format("Static test on the full device: fast stage locked, input moved ({:.0f} C)", g.temperature_C);
+  p.x_label = "input shift [mm]";
+  p.y_label = "force [N]";
+  PlotSeries in{"input force, device", {}, {}}, fast{"fast-stage force, device", {}, {}};
+  for (size_t k = 0; k < t.shift.size(); ++k) {
+    in.x.push_back(t.shift[k] * 1e3), in.y.push_back(t.f_input[k]);
+    fast.x.push_back(t.shift[k] * 1e3), fast.y.push_back(t.f_fast[k]);
+  }
+  p.series = {in, fast};
+  if (!g.input_curve.force.empty() && !g.fast_force_vs_input.force.empty() && !t.shift.empty()) {
+    const gear::TrigInterpolant ci(g.input_curve, d.tooth_pitch()), cf(g.fast_force_vs_input, d.tooth_pitch());
+    PlotSeries a{"input force, cell x periods", {}, {}, true}, b{"fast-stage force, cell x periods", {}, {}, true};
+    const double x0 = t.shift.front(), x1 = t.shift.back();
+    for (int k = 0; k <= 200; ++k) {
+      const double x = x0 + (x1 - x0) * k / 200;
+      a.x.push_back(x * 1e3), a.y.push_back(ci.value(x));
+      b.x.push_back(x * 1e3), b.y.push_back(cf.value(x));
+    }
+    p.series.push_back(a);
+    p.series.push_back(b);
+  }
+  p.markers = {{(t.equilibrium - t.half_range) * 1e3, "-range"}, {(t.equilibrium + t.half_range) * 1e3, "+range"},
+               {t.stall_shift * 1e3, fmt::format("stall {:.0f} N", t.stall_force)}};
+  p.legend_bottom_left = true;
+  return p;
+}
+
+std::string device_static_test_csv(const gear::GearFigures& g) {
+  const gear::DeviceStaticTest& t = g.device;
+  std::string out = "input_shift_mm,input_force_N,fast_force_N\n";
+  for (size_t k = 0; k < t.shift.size(); ++k)
+    out += fmt::format("{:.6f},{:.9g},{:.9g}\n", t.shift[k] * 1e3, t.f_input[k], t.f_fast[k]);
+  return out;
+}
+
 }  // namespace zg::report

@@ -4,7 +4,8 @@
 //     the period and centred on zero;
 //   - stage_curve: one stage's curve in mm over [-period/2, period/2) with its equilibrium,
 //     and the stall shift (input) or the working stroke (fast stage) marked;
-//   - amplitude_plot: the tuning against the fast stage's amplitude.
+//   - amplitude_plot: the tuning against the fast stage's amplitude;
+//   - device_static_test_plot: the paper's Fig. 10 on the full device.
 #pragma once
 #include <string>
 
@@ -24,5 +25,10 @@ LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, Gear
 LinePlot amplitude_plot(const gear::GearDesign& d, const gear::GearFigures& g);
 // amplitude.csv: fast_amplitude_mm, k_a_effective_N_per_mm, natural_frequency_Hz.
 std::string amplitude_csv(const gear::GearFigures& g);
+// The static test on the full device (when solved): the input's and the locked fast stage's
+// forces against the input shift, the device's samples beside the cell's curves over the same
+// range; device_static_test.csv: input_shift_mm, input_force_N, fast_force_N (the samples).
+LinePlot device_static_test_plot(const gear::GearDesign& d, const gear::GearFigures& g);
+std::string device_static_test_csv(const gear::GearFigures& g);
 
 }  // namespace zg::report

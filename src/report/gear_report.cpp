@@ -76,14 +76,37 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           {"definition",
                            "least H.M_hat + Hcj(T) over magnets, positions solved and temperatures; H.M_hat is "
                            "the value all but 0.5 % of a magnet's volume stays above (element means)"}};
-  if (g.device_done)
+  if (g.device_done) {
+    const gear::DeviceStaticTest& t = g.device;
+    nlohmann::json curve = nlohmann::json::array();
+    for (size_t k = 0; k < t.shift.size(); ++k)
+      curve.push_back({{"input_shift_mm", t.shift[k] * 1e3}, {"input_force_N", t.f_input[k]}, {"fast_force_N", t.f_fast[k]}});
     j["device"] = {{"stall_force_N", g.device_stall_force},
                    {"stall_shift_mm", g.device_stall_shift * 1e3},
                    {"k_input_N_per_mm", g.device_k_input * 1e-3},
+                   {"input_equilibrium_mm", t.equilibrium * 1e3},
                    {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
+                   {"static_test",
+                    {{"half_range_mm", t.half_range * 1e3},
+                     {"k_input_test_N_per_mm", t.k_input_test * 1e-3},
+                     {"k_a_test_N_per_mm", t.k_a_test * 1e-3},
+                     {"k_a_test_at_input_shift_mm", t.k_a_test_shift * 1e3},
+                     {"gear_ratio_stiffness_test", t.ratio_test},
+                     {"definition",
+                      "the paper's Fig. 10 on the full device: fast stage locked, the input moved over +-half_range "
+                      "about its equilibrium; k_in,test = max |dF_in/dx|, k_a,test = max |dF_fast/dx_in| / n, "
+                      "ratio = sqrt(k_in,test / k_a,test)"},
+                     {"curve", curve}}},
+                   {"interpolation_check", t.interpolation_change},
+                   {"box_length_mm", t.box_length * 1e3},
+                   {"box_radius_mm", t.box_radius * 1e3},
+                   {"mirror_symmetric", t.mirror_symmetric},
+                   {"positions", t.positions},
                    {"unknowns", g.device_unknowns},
-                   {"solves", g.device_solves},
+                   {"newton_iterations", g.device_solves},
+                   {"symbolic_analyses", t.analyses},
                    {"time_s", g.device_time_s}};
+  }
   if (g.damping_done) {
     nlohmann::json parts = nlohmann::json::array();
     for (const auto& p : g.damping_shares)
@@ -175,12 +198,18 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("gear ratio, sqrt(k_in / k_a) effective / local / gearing",
       fmt::format("{:.3f} / {:.3f} / {:.3f}", g.ratio_stiffness_effective, g.ratio_stiffness, g.ratio_stiffness_gearing));
   row("stall force (input, fast locked)", fmt::format("{:.1f} N at {:.3f} mm", g.stall_force, g.stall_shift * 1e3));
-  if (g.device_done)
-    row("stall force, full device (re-meshed, open boundary)",
-        fmt::format("{:.1f} N at {:.3f} mm (cell {:+.2f} % off; k_in {:.1f} N/mm; {} unknowns, {:.1f} s)",
+  if (g.device_done) {
+    const gear::DeviceStaticTest& t = g.device;
+    row("stall force, full device (sliding in a periodic box)",
+        fmt::format("{:.1f} N at {:.3f} mm (cell {:+.2f} % off; k_in {:.1f} N/mm; {} positions, {} unknowns, {:.1f} s)",
                     g.device_stall_force, g.device_stall_shift * 1e3,
                     100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3,
-                    g.device_unknowns, g.device_time_s));
+                    t.positions, g.device_unknowns, g.device_time_s));
+    row("static test (Fig. 10) on the full device: k_in,test / k_a,test / sqrt ratio",
+        fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked; "
+                    "interpolation within {:.1e})",
+                    t.k_input_test * 1e-3, t.k_a_test * 1e-3, t.ratio_test, t.half_range * 1e3, t.interpolation_change));
+  }
   row("fast-stage stall force", fmt::format("{:.1f} N", g.fast_stall_force));
   row("input stiffness k_in", fmt::format("{:.1f} N/mm (equilibrium {:.3f} mm)", g.k_input * 1e-3, g.input_equilibrium * 1e3));
   row("fast-stage stiffness k_a, local", fmt::format("{:.2f} N/mm (equilibrium {:.2f} mm)", g.k_a * 1e-3, g.fast_equilibrium * 1e3));

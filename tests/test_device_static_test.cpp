@@ -1,0 +1,93 @@
+// Issue 10: the paper's static test on the full device (gear/device_static_test.hpp), checked
+// against what does not depend on its sampling or its interpolant, on the compact n = 4 gear:
+// - the periodic box stands in for open space: the input's force at the stall shift agrees
+//   with the open-boundary device's (re-meshed, asymptotic boundary condition);
+// - action and reaction: the three bodies' forces in the box sum to zero;
+// - no re-meshing noise: at 0.01 mm steps near the stall the curve's second difference stays
+//   below 0.05 % of the stall force (the issue's bound; the curvature itself is ~3e-5 there);
+// - the analysis's device figures agree with direct solves that bypass the interpolant: the
+//   stall force with a parabola through three box solves at its shift, k_a,test with a
+//   Richardson-extrapolated central difference at the shift where it is read, each within the
+//   interpolation check the analysis states (every other sample dropped: an upper bound).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "study/magnetostatic_study.hpp"
+#include "study/sliding_study.hpp"
+
+using namespace zg;
+
+namespace {
+gear::GearDesign n4() {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  return d;
+}
+study::StudyOptions options() {
+  study::StudyOptions o;
+  o.force_check = false;
+  o.newton = gear::gear_newton_options();
+  return o;
+}
+}  // namespace
+
+TEST(DeviceStaticTest, BoxStandsInForOpenSpaceAndForcesBalance) {
+  const gear::GearDesign d = n4();
+  const double shift = 0.27 * d.tooth_pitch();  // near the stall
+  study::MagnetostaticStudy open(gear::expand_gear(d, gear::Scope::Device, shift, 0), options());
+  open.run();
+  double f_open = 0;
+  for (const auto& b : open.result().bodies)
+    if (b.name == "input") f_open = b.fz;
+  const model::RegionsModel box = gear::expand_device_in_box(d);
+  study::SlidingStudy st(box, options(), "input");
+  st.setup();
+  const std::vector<double> f = st.solve_at(shift);
+  const double f_box = f[box.body_index("input")];
+  const double sum = f[box.body_index("input")] + f[box.body_index("fast")] + f[box.body_index("stator")];
+  std::printf("input force at %.3f mm: open %.3f N, box %.3f N (%.1e); sum of the box's forces %.2e N\n", shift * 1e3,
+              f_open, f_box, f_box / f_open - 1, sum);
+  EXPECT_NEAR(f_box, f_open, 2e-3 * std::abs(f_open));  // measured 3.9e-4 (prototype, draft: 8.6e-4)
+  EXPECT_LT(std::abs(sum), 2e-5 * std::abs(f_box));  // measured 5e-6 (prototype, draft: 4e-7)
+}
+
+TEST(DeviceStaticTest, FiguresMatchDirectSolvesWithoutRemeshingNoise) {
+  const gear::GearDesign d = n4();
+  gear::AnalysisOptions o;
+  o.device = true, o.damping = false, o.temperature_sweep = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  const gear::DeviceStaticTest& t = g.device;
+  ASSERT_TRUE(t.done);
+  std::printf("device: %d positions (mirrored: %d), stall %.2f N at %.3f mm, k_in %.2f, k_in,test %.2f, k_a,test %.3f N/mm "
+              "at %.3f mm, interpolation check %.1e\n",
+              t.positions, t.mirror_symmetric, t.stall_force, t.stall_shift * 1e3, t.k_input * 1e-3,
+              t.k_input_test * 1e-3, t.k_a_test * 1e-3, t.k_a_test_shift * 1e3, t.interpolation_change);
+  ASSERT_GT(t.interpolation_change, 0);
+  const model::RegionsModel box = gear::expand_device_in_box(d);
+  const int i_in = box.body_index("input"), i_fast = box.body_index("fast");
+  study::SlidingStudy st(box, options(), "input");
+  st.setup();
+  // Jitter at 0.01 mm steps, and the stall by a parabola through three solves.
+  const double s = t.stall_shift, dj = 1e-5;
+  const double f0 = st.solve_at(s - dj)[i_in], f1 = st.solve_at(s)[i_in], f2 = st.solve_at(s + dj)[i_in];
+  const double jitter = std::abs(f0 - 2 * f1 + f2);
+  const double dp = d.tooth_pitch() / 48;
+  const double fm = std::abs(st.solve_at(s - dp)[i_in]), fp = std::abs(st.solve_at(s + dp)[i_in]);
+  const double a = std::abs(f1), curv = fm - 2 * a + fp;
+  const double tpar = 0.5 * (fm - fp) / curv, stall = a + 0.25 * (fp - fm) * tpar;
+  // k_a,test: central differences at +-2h and +-h, Richardson-combined (error O(h^4)).
+  const double x = t.k_a_test_shift, h = 0.1e-3;
+  const double g1 = st.solve_at(x + h)[i_fast] - st.solve_at(x - h)[i_fast];
+  const double g2 = st.solve_at(x + 2 * h)[i_fast] - st.solve_at(x - 2 * h)[i_fast];
+  const double slope = (4 * g1 / (2 * h) - g2 / (4 * h)) / 3;
+  const double k_a_direct = std::abs(slope) / std::abs(g.ratio_kinematic);
+  std::printf("direct: second difference at 0.01 mm %.2e of stall; stall %.2f N (%.1e); k_a,test %.3f N/mm (%.1e)\n",
+              jitter / a, stall, t.stall_force / stall - 1, k_a_direct * 1e-3, t.k_a_test / k_a_direct - 1);
+  EXPECT_LT(jitter, 5e-4 * a);
+  EXPECT_NEAR(t.stall_force, stall, t.interpolation_change * stall);
+  EXPECT_NEAR(t.k_a_test, k_a_direct, t.interpolation_change * k_a_direct);
+}
