@@ -26,8 +26,9 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                 "input amplitude defining the working amplitude (mm; default: the design's operating_case, else 1 mm)")
       ->check(CLI::Range(1e-3, 100.0));
   c->add_option("--scope", a.scope,
-                 "cell: the periodic cell only; device: also the full finite device's stall force (re-meshed, "
-                 "open boundary) and how far the cell is from it (default: the design's scope)")
+                 "cell: the periodic cell only; device: also the paper's static test on the full finite device "
+                 "(fast stage locked, input over +-4.5 mm): its stall force, k_in, k_in,test, k_a,test and force "
+                 "ratio, and how far the cell is from it (default: the design's scope)")
       ->check(CLI::IsMember({"cell", "device"}));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
   c->add_flag("--amplitude-curve", a.amplitude_curve,

@@ -52,7 +52,7 @@ class DeviceCurve {
 };
 
 struct Figures {
-  double stall = 0, stall_at = 0, eq = 0, k_in = 0, k_in_test = 0, k_a_test = 0, k_a_test_at = 0;
+  double stall = 0, stall_at = 0, eq = 0, k_in = 0, k_in_test = 0, k_a_test = 0, k_a_test_at = 0, force_ratio = 0;
 };
 
 // The figures of one pair of curves. The equilibrium: F_in's zero nearest the cell's, by
@@ -88,6 +88,8 @@ Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCu
     const double t = curv < 0 ? std::clamp(0.5 * (fm - fp) / curv, -1.0, 1.0) : 0.0;
     r.stall_at = x + t * d;
     r.stall = f0 + 0.25 * (fp - fm) * t;
+    const double ff = std::abs(ffast.value(r.stall_at));
+    if (ff > 0) r.force_ratio = std::abs(fin.value(r.stall_at)) / ff;
   }
   for (int k = -100; k <= 100; ++k) {
     const double x = r.eq + H * k / 100;
@@ -160,7 +162,7 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
   std::vector<double> xh, fih, ffh;  // every other sample, the equilibrium's included
   for (size_t k = 0; k < x_.size(); k += 2) xh.push_back(x_[k]), fih.push_back(f_in_[k]), ffh.push_back(f_fast_[k]);
   const Figures b = read(DeviceCurve(xh, fih, &cin), DeviceCurve(xh, ffh, &cfast), cell_, step, half_range_);
-  t.stall_force = a.stall, t.stall_shift = a.stall_at;
+  t.stall_force = a.stall, t.stall_shift = a.stall_at, t.force_ratio = a.force_ratio;
   t.equilibrium = a.eq, t.k_input = a.k_in;
   t.k_input_test = a.k_in_test, t.k_a_test = a.k_a_test, t.k_a_test_shift = a.k_a_test_at;
   if (t.k_a_test > 0) t.ratio_test = std::sqrt(t.k_input_test / t.k_a_test);

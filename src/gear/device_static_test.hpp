@@ -28,6 +28,7 @@ struct DeviceStaticTest {
   double equilibrium = 0, k_input = 0;         // F_in = 0 near the cell's equilibrium; -dF_in/dx there
   double k_input_test = 0, k_a_test = 0, ratio_test = 0;  // max |dF_in/dx|, max |dF_fast/dx| / n, sqrt ratio
   double k_a_test_shift = 0;                   // m: where |dF_fast/dx| is largest
+  double force_ratio = 0;                      // |F_in / F_fast| at the stall shift (a bench holding both)
   // Largest relative change of stall, k_in, k_in,test and k_a,test when every other sample is
   // dropped: what the interpolation may still be off by (an upper bound).
   double interpolation_change = 0;

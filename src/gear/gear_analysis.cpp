@@ -24,6 +24,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSlopeWarning = 0.02;  // slope change above which a local stiffness is flagged
+constexpr double kCellFarFromDevice = 0.05;  // cell-to-device stall difference that earns a warning
+constexpr int kFewPeriods = 4;              // at most this many periods: the cell-scope note suggests the device
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -654,13 +656,24 @@ class GearAnalysis {
     if (g.k_a_gearing > 0 && g.k_input > 0) g.ratio_stiffness_gearing = std::sqrt(g.k_input / g.k_a_gearing);
     if (g.k_a > 0) g.natural_frequency = std::sqrt(g.k_a / g.masses.fast) / (2 * kPi);
     if (g.k_a_effective > 0) g.natural_frequency_effective = std::sqrt(g.k_a_effective / g.masses.fast) / (2 * kPi);
-    if (g.device_done)
+    if (g.device_done) {
+      const double off = (g.stall_force - g.device_stall_force) / g.device_stall_force;
       note(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off (end effects); "
-                       "device k_in {:.1f} N/mm; every other figure is the cell's",
-                       g.device_stall_force, g.stall_force,
-                       100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3));
-    else
+                       "device k_in {:.1f} N/mm, static test k_a,test {:.2f} N/mm and force ratio at stall {:.3f}; "
+                       "every other figure is the cell's",
+                       g.device_stall_force, g.stall_force, 100 * off, g.device_k_input * 1e-3,
+                       g.device.k_a_test * 1e-3, g.device.force_ratio));
+      if (std::abs(off) > kCellFarFromDevice)
+        note(fmt::format("WARNING: the periodic cell is {:+.1f} % from the device in stall force: its figures (k_a, "
+                         "f_n, the temperature slope) carry end effects of that order; use the device's where given",
+                         100 * off));
+    } else {
       note("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+      if (d_.periods <= kFewPeriods)
+        note(fmt::format("{} periods: the stacks' ends matter (the 3-period prototype's cell is 5 % above its device "
+                         "in stall force); --scope device solves the full device's static test",
+                         d_.periods));
+    }
     const bool describing_ok = g.describing_points == 0 || g.k_a_effective_change <= opt_.curve_tolerance;
     g.curves_converged = g.input_curve_error <= opt_.curve_tolerance && describing_ok;
     if (g.input_curve_error > opt_.curve_tolerance)

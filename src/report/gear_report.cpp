@@ -92,6 +92,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                      {"k_a_test_N_per_mm", t.k_a_test * 1e-3},
                      {"k_a_test_at_input_shift_mm", t.k_a_test_shift * 1e3},
                      {"gear_ratio_stiffness_test", t.ratio_test},
+                     {"gear_ratio_force_at_stall", t.force_ratio},
                      {"definition",
                       "the paper's Fig. 10 on the full device: fast stage locked, the input moved over +-half_range "
                       "about its equilibrium; k_in,test = max |dF_in/dx|, k_a,test = max |dF_fast/dx_in| / n, "
@@ -205,10 +206,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
                     g.device_stall_force, g.device_stall_shift * 1e3,
                     100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3,
                     t.positions, g.device_unknowns, g.device_time_s));
-    row("static test (Fig. 10) on the full device: k_in,test / k_a,test / sqrt ratio",
-        fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked; "
+    row("static test (Fig. 10) on the full device: k_in,test / k_a,test / sqrt ratio / force ratio at stall",
+        fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked; "
                     "interpolation within {:.1e})",
-                    t.k_input_test * 1e-3, t.k_a_test * 1e-3, t.ratio_test, t.half_range * 1e3, t.interpolation_change));
+                    t.k_input_test * 1e-3, t.k_a_test * 1e-3, t.ratio_test, t.force_ratio, t.half_range * 1e3,
+                    t.interpolation_change));
   }
   row("fast-stage stall force", fmt::format("{:.1f} N", g.fast_stall_force));
   row("input stiffness k_in", fmt::format("{:.1f} N/mm (equilibrium {:.3f} mm)", g.k_input * 1e-3, g.input_equilibrium * 1e3));
