@@ -1,0 +1,198 @@
+// The gear analysis's fast-stage steps: the fast curve and its figures, the stable point,
+// k_a local (stencil) and effective (describing function), the fast stall, k_a against
+// amplitude and the fast stage over temperature.
+#include "gear/gear_analysis_impl.hpp"
+
+namespace zg::gear::detail {
+
+double GearAnalysis::fast_force(FastSide& side, double x) {
+  if (odd_ && x < 0) return -fast_force(side, -x);
+  const auto it = side.memo.find(x);
+  if (it != side.memo.end()) return it->second;
+  return side.memo[x] = per_device_ * side.st->solve_at(x)[i_fast_];
+}
+
+// The first solve of a series of direct solves away from the last one starts from the
+// curve's two samples around it, interpolated linearly (the rest of a series follows as a
+// sweep: each start extrapolated from the two before).
+double GearAnalysis::fast_force_jump(FastSide& side, double x) {
+  if (odd_ && x < 0) return -fast_force_jump(side, -x);
+  const int n = static_cast<int>(fast_solutions_.size());
+  if (n > 1 && !side.memo.count(x)) {
+    const double u = (x - std::floor(x / lf_) * lf_) / lf_ * n;
+    const int k = std::min(static_cast<int>(u), n - 1);
+    const double w = u - k;
+    const Eigen::VectorXd& a = fast_solutions_[k];
+    const Eigen::VectorXd* b = k + 1 < n && fast_solutions_[k + 1].size() > 0 ? &fast_solutions_[k + 1] : nullptr;
+    if (a.size() > 0 && b && b->size() == a.size())
+      side.st->set_warm_start((1 - w) * a + w * *b);
+    else if (a.size() > 0 || b)
+      side.st->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
+  }
+  return fast_force(side, x);
+}
+
+CurveSampling GearAnalysis::fast_sampling() {
+  const int h_fast =
+      2 * std::max(std::lcm(d_.fast.poles, d_.teeth), std::lcm(d_.fast.poles, d_.stator.poles)) / d_.fast.poles;
+  int nf = opt_.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
+                              : samples_for(h_fast, 24);
+  nf += nf % 2;  // even: the interpolation error takes every other sample
+  nf *= opt_.sample_factor;
+  nf_ = nf;
+  h_fast_ = lf_ / nf;  // the curve's sample spacing
+  CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
+  cs.keep_solutions = true;
+  return cs;
+}
+
+// The curve's own figures: gearing harmonic, cogging, where the peak and the stable point lie.
+void GearAnalysis::fast_curve_figures(SampledCurve sc) {
+  g_.fast_curve = std::move(sc.curve);
+  g_.fast_curve_error = sc.error;
+  fast_solutions_ = std::move(sc.solutions);
+  ffast_ = std::make_unique<TrigInterpolant>(g_.fast_curve, lf_);
+  g_.gearing_force_fast = ffast_->harmonic_amplitude(1);
+  g_.k_a_gearing = 2 * kPi / lf_ * g_.gearing_force_fast;
+  g_.cogging_fast = ffast_->ripple_without(1);
+  g_.cogging_period_fast = dominant_period(*ffast_);
+  peak_abs(*ffast_, x_fast_peak_curve_);
+  x_fast_peak_ = x_fast_peak_curve_;
+  const auto eq_fast = stable_points(*ffast_);
+  if (eq_fast.empty()) {
+    note("the fast-stage curve has no stable equilibrium");
+    return;
+  }
+  fast_eq_guess_ = nearest(eq_fast, 0.0, lf_);
+  fast_eq_guess_.x = nearest_image(fast_eq_guess_.x, lf_);
+  fast_stable_ = true;
+}
+
+// The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
+void GearAnalysis::fast_equilibrium() {
+  say("fast-stage stiffness at the stable point");
+  const Equilibrium& e = fast_eq_guess_;
+  const double h = h_fast_;
+  if (odd_ && std::abs(e.x) < 0.5 * h) {
+    g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
+  } else {
+    const double f_e = fast_force_jump(fa_, e.x);
+    g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
+  }
+}
+
+// Study A: the local k_a by a five-point stencil at the stable point, then the fast stall
+// by a parabola through three solves around the curve's peak.
+void GearAnalysis::fast_local_stiffness_and_stall() {
+  const double h = h_fast_;
+  if (odd_ && g_.fast_equilibrium == 0) fast_force_jump(fa_, h / 8);  // where the stencil starts (its negative side is mirrored)
+  // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
+  // ((k delta)^4 / 30 < 1e-3 there), and its steps stay above the band's re-meshing jitter.
+  const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(fa_, x); }, g_.fast_equilibrium, h / 16);
+  g_.k_a = loc.k;
+  g_.k_a_uncertainty = loc.uncertainty;
+  say("fast-stage stall force");
+  const double d = h / 4, x = x_fast_peak_curve_;
+  const double fm = std::abs(fast_force_jump(fa_, x - d)), f0 = std::abs(fast_force(fa_, x)),
+               fp = std::abs(fast_force(fa_, x + d));
+  g_.fast_stall_force = parabola_peak(fm, f0, fp, x, d, x_fast_peak_);
+}
+
+// Study B: k_a effective, the describing function's quadrature over the working stroke.
+void GearAnalysis::fast_effective_stiffness() {
+  g_.working_amplitude = working_amplitude();
+  if (!(g_.working_amplitude > 0)) return;
+  say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
+  // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
+  const double phase = 2 * kPi * (nf_ / 2) / lf_ * g_.working_amplitude;
+  // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
+  // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
+  const int m0 = opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
+                                            : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+  double last = std::numeric_limits<double>::infinity();
+  const DescribingStiffness ds = describing_stiffness_by_solves(
+      [&](double x) {
+        // Each round starts a sweep at the stroke's far end: a jump.
+        const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
+        last = x;
+        return f;
+      },
+      g_.fast_equilibrium, g_.working_amplitude, m0, opt_.curve_tolerance, opt_.max_doublings);
+  g_.k_a_effective = ds.k;
+  g_.k_a_effective_change = ds.change;
+  g_.describing_points = ds.points;
+}
+
+// The fast stage's working amplitude and, once, a note saying where it comes from.
+double GearAnalysis::working_amplitude() {
+  const double n = std::abs(g_.ratio_kinematic);
+  if (opt_.input_amplitude > 0) {
+    note(fmt::format("working amplitude {:.2f} mm = n x {:.2f} mm of input amplitude (given to the analysis)",
+                     n * opt_.input_amplitude * 1e3, opt_.input_amplitude * 1e3));
+    return n * opt_.input_amplitude;
+  }
+  if (d_.operating_fast_amplitude > 0) {
+    note(fmt::format("working amplitude {:.2f} mm: the design's operating case ({})", d_.operating_fast_amplitude * 1e3,
+                     d_.operating_source));
+    return d_.operating_fast_amplitude;
+  }
+  if (d_.operating_input_amplitude > 0) {
+    note(fmt::format("working amplitude {:.2f} mm = n x {:.2f} mm of input: the design's operating case ({})",
+                     n * d_.operating_input_amplitude * 1e3, d_.operating_input_amplitude * 1e3, d_.operating_source));
+    return n * d_.operating_input_amplitude;
+  }
+  note(fmt::format("working amplitude {:.2f} mm = n x 1 mm of input: a default, the design states no operating_case",
+                   n));
+  return n * 1e-3;
+}
+
+// --- k_a effective against amplitude: a grid of direct solves from the stable point to the
+// slip amplitude (the fast stall's shift; on a mirror-symmetric cell one side only), its
+// describing functions for 0.1 mm up to there (log-spaced, the working amplitude and the
+// tests' amplitudes included), checked at the working amplitude against the quadrature.
+void GearAnalysis::amplitude_figures() {
+  const double h = h_fast_;
+  say("fast-stage stiffness against amplitude");
+  const double x0 = g_.fast_equilibrium;
+  const double slip = std::abs(nearest_image(x_fast_peak_ - x0, lf_));
+  const double step = h * opt_.amplitude_grid_fraction;
+  const int n = static_cast<int>(std::ceil(slip / step));
+  if (n < 4 || !(slip > 1e-4)) {
+    note(fmt::format("amplitude curve not computed: the slip amplitude ({:.3f} mm) spans fewer than 4 grid steps "
+                     "of {:.3f} mm",
+                     slip * 1e3, step * 1e3));
+    return;
+  }
+  std::vector<double> xs, fs;
+  for (int k = odd_ ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
+  for (size_t i = 0; i < xs.size(); ++i)
+    fs.push_back(i == 0 || std::abs(xs[i] - xs[i - 1]) > 2 * step ? fast_force_jump(fa_, xs[i]) : fast_force(fa_, xs[i]));
+  std::vector<double> X;
+  const double lo = 1e-4, hi = std::min(slip, n * step);
+  for (int k = 0; k <= 40; ++k) X.push_back(lo * std::pow(hi / lo, k / 40.0));
+  if (g_.working_amplitude > 0 && g_.working_amplitude <= hi) X.push_back(g_.working_amplitude);
+  std::sort(X.begin(), X.end());
+  g_.amplitude_curve = amplitude_curve(xs, fs, x0, X, odd_);
+  g_.amplitude_grid_step = step;
+  for (size_t i = 0; i < X.size(); ++i)
+    if (X[i] == g_.working_amplitude && g_.k_a_effective != 0)
+      g_.amplitude_curve_check = std::abs(g_.amplitude_curve.k_effective[i] / g_.k_a_effective - 1);
+}
+
+// The fast stage at the curve's force peak at each temperature: its magnets' working
+// points (study B, then back at the design's temperature).
+void GearAnalysis::fast_over_temperature(study::SlidingStudy& st, double x) {
+  const auto T = temperatures();
+  if (T.empty()) return;
+  demag_fast_b_.take(st, "fast", d_.temperature_C, lf_);
+  for (double T_C : T) {
+    st.set_materials(materials_at(T_C));
+    st.reset_magnet_margin();
+    st.solve_at(x);
+    demag_fast_b_.take(st, "fast", T_C, lf_);
+  }
+  st.set_materials(cell_.materials);
+  st.reset_magnet_margin();
+}
+
+}  // namespace zg::gear::detail

@@ -1,0 +1,177 @@
+// The gear analysis behind analyze_gear (gear/gear_analysis.hpp), private to its four
+// sources: gear_analysis.cpp (set-up, the order of the steps and the threads),
+// gear_analysis_input.cpp (input curve, stall, static test, temperatures, displacement
+// ratio), gear_analysis_fast.cpp (fast curve, k_a local and effective, fast stall, fast
+// stage over temperature) and gear_analysis_summary.cpp (damping, device, ratios, notes,
+// demagnetisation, counters).
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <tuple>
+#include <fmt/core.h>
+#include "gear/curve_sampling.hpp"
+#include "gear/device_static_test.hpp"
+#include "gear/gear_equilibrium.hpp"
+#include "gear/local_stiffness.hpp"
+#include "gear/mirror_symmetry.hpp"
+#include "study/eddy_damping.hpp"
+#include "study/magnetostatic_study.hpp"
+#include "study/sliding_study.hpp"
+#include "gear/gear_analysis.hpp"
+
+namespace zg::gear::detail {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kSlopeWarning = 0.02;  // slope change above which a local stiffness is flagged
+inline constexpr double kCellFarFromDevice = 0.05;  // cell-to-device stall difference that earns a warning
+inline constexpr int kFewPeriods = 4;              // at most this many periods: the cell-scope note suggests the device
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Initial sample counts per curve from the counts. Cogging between two toothed/poled parts
+// with a and b features per common length L has period L / lcm(a, b); three samples per
+// shortest predicted period. The sampling is then refined until its measured
+// interpolation error is small (sample_curve).
+inline int samples_for(int harmonic, int minimum) {
+  int n = std::max(minimum, 3 * harmonic + 2);
+  return (n + 3) / 4 * 4;
+}
+
+// The three-point parabola through F(x0 - d), F(x0), F(x0 + d): its vertex and value.
+inline double parabola_peak(double fm, double f0, double fp, double x0, double d, double& x_at) {
+  const double curv = fm - 2 * f0 + fp;
+  if (!(std::abs(curv) > 0)) {
+    x_at = x0;
+    return f0;
+  }
+  const double t = std::clamp(0.5 * (fm - fp) / curv, -1.0, 1.0);
+  x_at = x0 + t * d;
+  return f0 + 0.25 * (fp - fm) * t;
+}
+
+// The worst magnet working point seen by a study, kept with where it happened.
+// The stage's shift is given as its periodic image in [-period/2, period/2); the least margin
+// per temperature is kept as well.
+struct DemagRecord {
+  double margin = std::numeric_limits<double>::infinity();
+  std::string where;
+  std::map<double, double> by_T;  // C -> least margin (A/m)
+  void take(const study::SlidingStudy& s, const std::string& stage, double T_C, double period) {
+    const auto& w = s.worst_magnet_margin();
+    if (!std::isfinite(w.margin)) return;
+    const auto it = by_T.find(T_C);
+    if (it == by_T.end() || w.margin < it->second) by_T[T_C] = w.margin;
+    if (w.margin < margin) {
+      margin = w.margin;
+      const double x = period > 0 ? w.shift - period * std::floor(w.shift / period + 0.5) : w.shift;
+      where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage, x * 1e3,
+                          T_C, w.field * 1e-3);
+    }
+  }
+  void take(const DemagRecord& o) {
+    for (const auto& [T, m] : o.by_T) {
+      const auto it = by_T.find(T);
+      if (it == by_T.end() || m < it->second) by_T[T] = m;
+    }
+    if (o.margin < margin) margin = o.margin, where = o.where;
+  }
+};
+
+// One gear analysis: the cell model and its two sliding studies set up once, one named
+// step per figure. Each step uses one study; steps on different studies may run at once.
+class GearAnalysis {
+ public:
+  GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress);
+
+  GearFigures run();
+
+ private:
+  void say(const std::string& s);
+  void timed(const std::string& name, const std::function<void()>& step);
+  void in_parallel(const std::function<void()>& a, const std::function<void()>& b);
+
+  CurveSampling sampling(const char* what, int body, double period, int n, int max_doublings);
+
+  // Input stage (gear_analysis_input.cpp).
+  void sample_input_curve();
+  void static_test_figures();
+  double stall_near(double s0, double& s_at);
+  void find_stall();
+  void displacement_ratio();
+  std::vector<double> temperatures() const;
+  std::vector<model::Material> materials_at(double T_C) const;
+  void input_over_temperature();
+
+  // --- Fast stage (gear_analysis_fast.cpp), the input locked. Its curve over one pole-pair pitch is sampled from the
+  // counts and not refined: resolving the shortest cogging ripple over the whole pitch would
+  // take ~4 samples per ripple period (the prototype: 176-352 positions), while the curve
+  // only serves the gearing harmonic, cogging, the plots and the peak's neighbourhood. The
+  // figures that see the ripple come from direct solves: the peak by a parabola, the local
+  // k_a by a five-point stencil at the stable point, k_a effective by the describing
+  // function's quadrature on the working stroke, each with its measured convergence.
+  // A fast-stage study and the forces it has solved (the fast stage's force at x, solved once
+  // per position and study; on a mirror-symmetric cell the negative shifts are the positive
+  // ones' mirror images).
+  struct FastSide {
+    std::unique_ptr<study::SlidingStudy> st;
+    std::map<double, double> memo;
+  };
+  double fast_force(FastSide& side, double x);
+  double fast_force_jump(FastSide& side, double x);
+  CurveSampling fast_sampling();
+  void fast_curve_figures(SampledCurve sc);
+  void fast_equilibrium();
+  void fast_local_stiffness_and_stall();
+  void fast_effective_stiffness();
+  double working_amplitude();
+  void amplitude_figures();
+  void fast_over_temperature(study::SlidingStudy& st, double x);
+
+  // Damping, device, summaries (gear_analysis_summary.cpp).
+  void damping_at_equilibrium();
+  void summarise_damping();
+  void plan_device();
+  void device_part(int part);
+  void device_figures();
+  void derive_ratios();
+  void summarise_demagnetisation();
+  void collect_statistics();
+
+  void note(const std::string& s);
+  // x's periodic image in [-period/2, period/2).
+  static double nearest_image(double x, double period) { return x - period * std::floor(x / period + 0.5); }
+  static double dominant_period(const TrigInterpolant& f);
+
+  const GearDesign& d_;
+  const AnalysisOptions& opt_;
+  std::function<void(const std::string&)> progress_;
+  std::mutex progress_mutex_;
+  const model::RegionsModel cell_;
+  double per_device_ = 1, ls_ = 0, lf_ = 0;
+  double x_fast_peak_curve_ = 0, x_fast_peak_ = 0;  // the fast curve's peak; refined by the stall's parabola
+  double h_fast_ = 0;                               // the fast curve's sample spacing
+  int nf_ = 0;                                      // its samples
+  Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
+  int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
+  int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
+  int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_input_thread_ = 0;
+  bool fast_stable_ = false;
+  study::StudyOptions so_;
+  std::unique_ptr<study::SlidingStudy> in_;
+  FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
+  std::unique_ptr<TrigInterpolant> fin_, ffast_;
+  std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
+  bool odd_ = false;                              // mirror-symmetric cell: odd forces
+  DemagRecord demag_in_, demag_fast_, demag_fast_b_;
+  study::EddyDamping damping_;  // at the equilibrium, the cell's
+  std::unique_ptr<DeviceStaticTestSweep> device_;
+  GearFigures g_;
+};
+
+}  // namespace zg::gear::detail

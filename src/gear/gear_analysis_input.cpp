@@ -1,0 +1,150 @@
+// The gear analysis's input-stage steps: the input curve, the stall, the cell's static test,
+// the stall over temperature and the displacement ratio.
+#include "gear/gear_analysis_impl.hpp"
+
+namespace zg::gear::detail {
+
+// --- Input curve over one tooth pitch, the fast stage locked.
+void GearAnalysis::sample_input_curve() {
+  const int n0 = opt_.input_steps > 0 ? opt_.input_steps
+                                      : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
+  CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
+  cs.other_body = i_fast_;
+  SampledCurve sc = sample_curve(*in_, cs);
+  input_curve_positions_ = in_->positions();
+  g_.input_curve = std::move(sc.curve);
+  g_.fast_force_vs_input = std::move(sc.other);
+  g_.input_curve_error = sc.error, g_.input_slope_change = sc.slope_change;
+  fin_ = std::make_unique<TrigInterpolant>(g_.input_curve, ls_);
+  g_.gearing_force_input = fin_->harmonic_amplitude(1);
+  g_.cogging_input = fin_->ripple_without(1);
+  g_.cogging_period_input = dominant_period(*fin_);
+  const auto eq_in = stable_points(*fin_);
+  if (!eq_in.empty()) {
+    const Equilibrium e = nearest(eq_in, 0.0, ls_);
+    // The periodic image nearest nominal: the cell cannot tell x from x + pitch, the device
+    // (solved at this shift) can — its teeth move against the stack's ends.
+    g_.input_equilibrium = nearest_image(e.x, ls_);
+    g_.k_input = -e.slope;
+    static_test_figures();
+  } else {
+    note("the input curve has no stable equilibrium");
+  }
+  demag_in_.take(*in_, "input", d_.temperature_C, ls_);
+}
+
+// The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
+// quasi-statically over +-h about its equilibrium, both forces recorded; k_in,test = the
+// largest |dF_in/dx|, k_a,test = the largest |dF_fast/dx_in| / n over that range (from the
+// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them.
+void GearAnalysis::static_test_figures() {
+  const double h = opt_.static_test_half_range;
+  if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
+  const TrigInterpolant ff(g_.fast_force_vs_input, ls_);
+  double kin = 0, kfast = 0;
+  for (int k = -100; k <= 100; ++k) {
+    const double x = g_.input_equilibrium + h * k / 100;
+    kin = std::max(kin, std::abs(fin_->slope(x)));
+    kfast = std::max(kfast, std::abs(ff.slope(x)));
+  }
+  const double n = std::abs(g_.ratio_kinematic);
+  g_.static_test_half_range = h;
+  g_.k_input_test = kin;
+  if (n > 0) g_.k_a_test = kfast / n;
+  if (g_.k_a_test > 0) g_.ratio_stiffness_test = std::sqrt(g_.k_input_test / g_.k_a_test);
+}
+
+// Stall: a parabola through three solves a small step apart around the interpolant's
+// peak (its vertex error is O(step^4)), then one solve at the vertex.
+double GearAnalysis::stall_near(double s0, double& s_at) {
+  const double dstep = ls_ / 48;
+  const double fm = std::abs(in_->solve_at(s0 - dstep)[i_in_]), f0 = std::abs(in_->solve_at(s0)[i_in_]),
+               fp = std::abs(in_->solve_at(s0 + dstep)[i_in_]);
+  return per_device_ * parabola_peak(fm, f0, fp, s0, dstep, s_at);
+}
+
+void GearAnalysis::find_stall() {
+  const int before = in_->positions();
+  say("stall force search");
+  double s_peak = 0;
+  peak_abs(*fin_, s_peak);
+  s_peak = nearest_image(s_peak, ls_);  // the device is solved at this shift
+  stall_near(s_peak, g_.stall_shift);
+  const std::vector<double> f_stall = in_->solve_at(g_.stall_shift);
+  g_.stall_force = per_device_ * std::abs(f_stall[i_in_]);
+  // Force ratio at stall, as a bench holding both stages measures it: the input's force
+  // over the force the fast stage's lock carries, in the same configuration.
+  if (std::abs(f_stall[i_fast_]) > 0) g_.ratio_force = std::abs(f_stall[i_in_] / f_stall[i_fast_]);
+  demag_in_.take(*in_, "input", d_.temperature_C, ls_);
+  stall_positions_ = in_->positions() - before;
+}
+
+// --- Displacement ratio (the paper's Fig. 12): hold the input at -S and +S (the stroke),
+// find the fast stage's stable equilibrium near the kinematic prediction x*(0) + n s, and
+// take the slope. The stage is released at the prediction and settles along its force.
+void GearAnalysis::displacement_ratio() {
+  if (!fast_stable_) return;
+  const int before = in_->positions();
+  // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
+  const double a = opt_.displacement_span > 0 ? opt_.displacement_span : d_.stroke > 0 ? d_.stroke : 5e-3;
+  g_.displacement_span = a;
+  const double ftol = 1e-6 * std::max(1.0, g_.fast_stall_force) / per_device_;
+  const double xtol = 1e-5 * std::abs(g_.ratio_kinematic) * a;
+  say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
+  const FastEquilibria fe = fast_equilibria(
+      *in_, i_fast_, g_.ratio_kinematic, g_.fast_equilibrium, a, std::max(g_.k_a, g_.k_a_gearing) / per_device_,
+      g_.cogging_period_fast > 0 ? g_.cogging_period_fast / 4 : lf_ / 16, ftol, xtol, odd_);
+  if (fe.ok) {
+    g_.ratio_displacement = fe.ratio;
+    g_.fast_equilibrium_at_input = {fe.x_minus, fe.x_plus};
+  } else {
+    note("displacement ratio: the fast-stage equilibrium search did not converge");
+  }
+  displacement_positions_ = in_->positions() - before;
+}
+
+// --- Stall force over temperature: the magnets' Br(T), Hcj(T) on the same meshes (the
+// analyses stay valid), a parabola of solves around the stall shift at each temperature.
+std::vector<double> GearAnalysis::temperatures() const {
+  std::vector<double> T;
+  if (!opt_.temperature_sweep || opt_.temperature_points < 2) return T;
+  for (int k = 0; k < opt_.temperature_points; ++k)
+    T.push_back(d_.T_lo_C + (d_.T_hi_C - d_.T_lo_C) * k / (opt_.temperature_points - 1));
+  return T;
+}
+
+std::vector<model::Material> GearAnalysis::materials_at(double T_C) const {
+  GearDesign dt = d_;
+  dt.temperature_C = T_C;
+  return expand_gear(dt, Scope::Cell).materials;
+}
+
+void GearAnalysis::input_over_temperature() {
+  const auto T = temperatures();
+  if (T.empty()) {
+    note("stall force over temperature not computed (--no-temperature); demagnetisation margins at " +
+         fmt::format("{:.0f} C only", d_.temperature_C));
+    return;
+  }
+  for (double T_C : T) {
+    say(fmt::format("stall force at {:.0f} C", T_C));
+    in_->set_materials(materials_at(T_C));
+    in_->reset_magnet_margin();
+    double s_at = 0;
+    g_.temperatures_C.push_back(T_C);
+    g_.stall_vs_T.push_back(stall_near(g_.stall_shift, s_at));
+    demag_in_.take(*in_, "input", T_C, ls_);
+  }
+  in_->set_materials(cell_.materials);  // back at the design's temperature (displacement ratio)
+  in_->reset_magnet_margin();
+  const int n = static_cast<int>(T.size());
+  double mt = 0, mf = 0, stt = 0, stf = 0;
+  for (int k = 0; k < n; ++k) mt += g_.temperatures_C[k] / n, mf += g_.stall_vs_T[k] / n;
+  for (int k = 0; k < n; ++k) {
+    stt += (g_.temperatures_C[k] - mt) * (g_.temperatures_C[k] - mt);
+    stf += (g_.temperatures_C[k] - mt) * (g_.stall_vs_T[k] - mf);
+  }
+  g_.stall_slope_N_per_C = stt > 0 ? stf / stt : 0;
+}
+
+}  // namespace zg::gear::detail

@@ -1,0 +1,186 @@
+// The gear analysis's closing steps: eddy damping, the full device's static test, the ratios
+// and their warnings, demagnetisation and the counters.
+#include "gear/gear_analysis_impl.hpp"
+
+namespace zg::gear::detail {
+
+// --- Eddy-current damping at the equilibrium (input and fast stage at their stable
+// points), on the input study, which moves both: central differences a sixteenth of the
+// shorter sample spacing apart (second order; the step's error is below 1e-4 there).
+void GearAnalysis::damping_at_equilibrium() {
+  say("eddy-current damping at the equilibrium");
+  const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
+  const int before = in_->positions();
+  damping_ = study::eddy_damping(*in_, {{"input", g_.input_equilibrium}, {"fast", g_.fast_equilibrium}},
+                                 {"input", "fast"}, step);
+  damping_positions_ = in_->positions() - before;
+}
+
+void GearAnalysis::summarise_damping() {
+  if (damping_.C.rows() != 2) return;
+  g_.damping_done = true;
+  g_.damping_step = damping_.step;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) g_.damping_matrix[i][j] = per_device_ * damping_.C(i, j);
+  g_.c_a = g_.damping_matrix[1][1];
+  g_.damping_frequency = g_.natural_frequency_effective > 0 ? g_.natural_frequency_effective : g_.natural_frequency;
+  std::vector<std::string> thick;
+  for (const auto& c : damping_.conductors) {
+    GearFigures::DampingShare s;
+    s.region = c.region, s.body = c.body, s.material = c.material, s.conductivity = c.conductivity;
+    s.c_input = per_device_ * c.C(0, 0), s.c_fast = per_device_ * c.C(1, 1);
+    s.skin_depth = study::skin_depth(c.conductivity, c.mu_r, g_.damping_frequency);
+    s.thickness = c.thickness;
+    if (s.thickness <= s.skin_depth) g_.c_a_valid += s.c_fast;
+    else if (std::find(thick.begin(), thick.end(), c.material) == thick.end()) thick.push_back(c.material);
+    g_.damping_shares.push_back(s);
+  }
+  // Magnetically air (titanium, copper, aluminium): not in the field model (gear_expand),
+  // so their currents are not computed.
+  std::vector<std::string> unseen;
+  for (const GearMaterial* x : {&d_.tube, &d_.spacer, &d_.shaft, &d_.housing})
+    if (x->magnetically_air() && x->conductivity > 0 && !x->laminated &&
+        std::find(unseen.begin(), unseen.end(), x->name) == unseen.end())
+      unseen.push_back(x->name);
+  if (!unseen.empty()) {
+    std::string list;
+    for (const auto& t : unseen) list += (list.empty() ? "" : ", ") + t;
+    note("eddy damping: conducting parts that are magnetically air (" + list +
+         ": tube, spacers, shaft, housing) are not in the field model; their currents are not included");
+  }
+  const double m = g_.masses.fast, k = g_.k_a_effective > 0 ? g_.k_a_effective : g_.k_a;
+  if (k > 0 && m > 0) g_.zeta_a = g_.c_a / (2 * std::sqrt(k * m));
+  if (!thick.empty()) {
+    std::string list;
+    for (const auto& t : thick) list += (list.empty() ? "" : ", ") + t;
+    note(fmt::format("eddy damping: parts of {} are thicker than their skin depth at {:.1f} Hz (low-frequency "
+                     "estimate not valid there: their share is an upper bound); c_a from the parts where it "
+                     "holds: {:.2f} N s/m of {:.2f}",
+                     list, g_.damping_frequency, g_.c_a_valid, g_.c_a));
+  }
+}
+
+// --- The full device (gear/device_static_test.hpp): the paper's static test solved on the
+// finite stacks in a periodic box, the input sliding, the fast stage locked; its stall force
+// and k_in come from the same curves. Planned once the cell's input curve is known.
+void GearAnalysis::plan_device() {
+  if (g_.input_curve.force.empty() || g_.fast_force_vs_input.force.empty()) {
+    note("device: not solved (the cell's input curve is missing)");
+    return;
+  }
+  CellInputCurves c;
+  c.input = &g_.input_curve, c.fast = &g_.fast_force_vs_input, c.period = ls_;
+  c.equilibrium = g_.input_equilibrium, c.stall_shift = g_.stall_shift, c.ratio = g_.ratio_kinematic;
+  const double h = opt_.static_test_half_range > 0 ? opt_.static_test_half_range : 4.5e-3;
+  device_ = std::make_unique<DeviceStaticTestSweep>(d_, so_, c, h);
+}
+
+void GearAnalysis::device_part(int part) {
+  const auto td = Clock::now();
+  say(fmt::format("device: static test, {} of {} positions", part == 0 ? "first part" : "second part",
+                  device_->positions()));
+  device_->solve_part(part);
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  g_.device_time_s += seconds_since(td);
+}
+
+void GearAnalysis::device_figures() {
+  g_.device = device_->figures();
+  const DeviceStaticTest& t = g_.device;
+  g_.device_done = true;
+  g_.scope = "cell + device";
+  g_.device_stall_force = t.stall_force, g_.device_stall_shift = t.stall_shift;
+  g_.device_k_input = t.k_input;
+  g_.device_unknowns = t.unknowns, g_.device_solves = t.newton_iterations;
+}
+
+void GearAnalysis::derive_ratios() {
+  GearFigures& g = g_;
+  g.ratio_force_gearing = g.gearing_force_fast > 0 ? g.gearing_force_input / g.gearing_force_fast : 0;
+  g.ratio_force_peaks = g.fast_stall_force > 0 ? g.stall_force / g.fast_stall_force : 0;
+  if (g.k_a > 0 && g.k_input > 0) g.ratio_stiffness = std::sqrt(g.k_input / g.k_a);
+  if (g.k_a_effective > 0 && g.k_input > 0) g.ratio_stiffness_effective = std::sqrt(g.k_input / g.k_a_effective);
+  if (g.k_a_gearing > 0 && g.k_input > 0) g.ratio_stiffness_gearing = std::sqrt(g.k_input / g.k_a_gearing);
+  if (g.k_a > 0) g.natural_frequency = std::sqrt(g.k_a / g.masses.fast) / (2 * kPi);
+  if (g.k_a_effective > 0) g.natural_frequency_effective = std::sqrt(g.k_a_effective / g.masses.fast) / (2 * kPi);
+  if (g.device_done) {
+    const double off = (g.stall_force - g.device_stall_force) / g.device_stall_force;
+    note(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off (end effects); "
+                     "device k_in {:.1f} N/mm, static test k_a,test {:.2f} N/mm and force ratio at stall {:.3f}; "
+                     "every other figure is the cell's",
+                     g.device_stall_force, g.stall_force, 100 * off, g.device_k_input * 1e-3,
+                     g.device.k_a_test * 1e-3, g.device.force_ratio));
+    if (std::abs(off) > kCellFarFromDevice)
+      note(fmt::format("WARNING: the periodic cell is {:+.1f} % from the device in stall force: its figures (k_a, "
+                       "f_n, the temperature slope) carry end effects of that order; use the device's where given",
+                       100 * off));
+  } else {
+    note("cell scope: device forces are the periodic cell's times the common lengths in the device (no end effects)");
+    if (d_.periods <= kFewPeriods)
+      note(fmt::format("{} periods: the stacks' ends matter (the 3-period prototype's cell is 5 % above its device "
+                       "in stall force); --scope device solves the full device's static test",
+                       d_.periods));
+  }
+  const bool describing_ok = g.describing_points == 0 || g.k_a_effective_change <= opt_.curve_tolerance;
+  g.curves_converged = g.input_curve_error <= opt_.curve_tolerance && describing_ok;
+  if (g.input_curve_error > opt_.curve_tolerance)
+    note(fmt::format("WARNING: the input curve is not resolved within {:.1g} of its peak after {} doublings of its "
+                     "sampling ({:.1e}): the stall force and k_in are uncertain",
+                     opt_.curve_tolerance, opt_.max_doublings, g.input_curve_error));
+  if (!describing_ok)
+    note(fmt::format("WARNING: k_a effective moved by {:.1e} between {} and {} quadrature points (tolerance {:.1g}): "
+                     "it is uncertain by about that much",
+                     g.k_a_effective_change, g.describing_points / 2, g.describing_points, opt_.curve_tolerance));
+  if (g.fast_curve_error > opt_.curve_tolerance)
+    note(fmt::format("the fast curve's {} samples leave {:.1e} of its peak unresolved (cogging shorter than two "
+                     "sample spacings): its plot, its cogging figure and the raw-peak ratio carry that; k_a, k_a "
+                     "effective and the fast stall force come from direct solves",
+                     g.fast_curve.shift.size(), g.fast_curve_error));
+  if (g.input_slope_change > kSlopeWarning)
+    note(fmt::format("WARNING: the input curve's local slope changes by {:.0f} % of its largest value when the "
+                     "sampling is halved: short-period cogging makes k_in at the stable point uncertain",
+                     100 * g.input_slope_change));
+  if (g.k_a > 0 && g.k_a_uncertainty > kSlopeWarning * g.k_a)
+    note(fmt::format("WARNING: the local k_a's stencil and central difference differ by {:.1f} %: cogging ripple "
+                     "shorter than the stencil makes the local stiffness uncertain; k_a effective is the robust figure",
+                     100 * g.k_a_uncertainty / g.k_a));
+}
+
+void GearAnalysis::summarise_demagnetisation() {
+  DemagRecord demag = demag_in_;
+  demag.take(demag_fast_);
+  demag.take(demag_fast_b_);
+  if (std::isfinite(demag.margin)) {
+    g_.demag_min_margin = demag.margin;
+    g_.demag_ok = demag.margin >= 0;
+    g_.demag_worst = demag.where;
+    for (const auto& [T, m] : demag.by_T) g_.demag_margin_vs_T.push_back({T, m});
+    if (!g_.demag_ok) note("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
+  } else {
+    note("demagnetisation margins not computed: no magnet material gives Hcj");
+  }
+}
+
+void GearAnalysis::collect_statistics() {
+  g_.notes.push_back(fmt::format(
+      "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples, {} of them on "
+      "the input's thread), fast "
+      "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
+      input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
+      fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_input_thread_, g_.fast_stiffness_positions, amplitude_positions_,
+      displacement_positions_, damping_positions_,
+      in_->positions() + fa_.st->positions() + fb_.st->positions() - input_curve_positions_ - stall_positions_ -
+          fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ -
+          damping_positions_));
+  const std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
+  g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
+  for (const auto* st : all) {
+    g_.unknowns = std::max(g_.unknowns, st->unknowns());
+    g_.solves += st->solves();
+    g_.analyses += st->analyses();
+    g_.positions += st->positions();
+    g_.newton_iterations += st->newton_iterations();
+  }
+}
+
+}  // namespace zg::gear::detail
