@@ -6,17 +6,12 @@
 #include <cmath>
 
 #include "tva/optimum_tuning.hpp"
+#include "tva_fixtures.hpp"
 
 using namespace zg::tva;
 
 namespace {
-HostStructure engine(double zeta) {
-  HostStructure h;
-  h.m = 5000;
-  h.k = 4.8e7;
-  h.zeta = zeta;
-  return h;
-}
+HostStructure engine(double zeta) { return zg::test::engine_host(zeta); }
 
 void expect_two_equal_peaks(const NumericOptimum& o, double tolerance) {
   ASSERT_EQ(o.peaks.size(), 2u) << "an equal-peak optimum has exactly two maxima";

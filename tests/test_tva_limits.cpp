@@ -9,17 +9,12 @@
 #include "tva/coupled_response.hpp"
 #include "tva/optimum_tuning.hpp"
 #include "tva/ztva_alone.hpp"
+#include "tva_fixtures.hpp"
 
 using namespace zg::tva;
 
 namespace {
-HostStructure engine(double zeta) {
-  HostStructure h;
-  h.m = 5000;
-  h.k = 4.8e7;
-  h.zeta = zeta;
-  return h;
-}
+HostStructure engine(double zeta) { return zg::test::engine_host(zeta); }
 double rel(std::complex<double> a, std::complex<double> b) { return std::abs(a - b) / std::abs(b); }
 }  // namespace
 

@@ -8,18 +8,13 @@
 #include <complex>
 
 #include "tva/coupled_response.hpp"
+#include "tva_fixtures.hpp"
 
 using namespace zg::tva;
 using cd = std::complex<double>;
 
 namespace {
-HostStructure engine() {
-  HostStructure h;
-  h.m = 5000;
-  h.k = 4.8e7;
-  h.zeta = 0.01;
-  return h;
-}
+HostStructure engine() { return zg::test::engine_host(0.01); }
 }  // namespace
 
 TEST(TvaMomentum, ZtvaTransmittedForceIsTheSumOfGroundForces) {

@@ -6,17 +6,12 @@
 #include <cmath>
 
 #include "tva/sizing.hpp"
+#include "tva_fixtures.hpp"
 
 using namespace zg::tva;
 
 namespace {
-HostStructure engine() {
-  HostStructure h;
-  h.m = 5000;
-  h.k = 4.8e7;
-  h.zeta = 0.01;
-  return h;
-}
+HostStructure engine() { return zg::test::engine_host(0.01); }
 }  // namespace
 
 TEST(TvaSizing, GearRatioFixed) {
