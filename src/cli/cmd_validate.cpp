@@ -95,8 +95,14 @@ void add_validate_command(CLI::App& app) {
                      g.c_a, g.c_a_valid)},
         {"fast_mass_kg", g.masses.fast, "design", "fast stage's parts"},
         {"total_mass_kg", g.masses.total, "design", "all parts and the structural allowance"},
-        {"stall_force_slope_N_per_C", g.temperatures_C.size() >= 2 ? g.stall_slope_N_per_C : nan, "cell",
-         "least-squares slope of the stall force over the design's temperature range"}};
+        {"stall_force_slope_N_per_C",
+         g.temperatures_C.size() >= 2 ? g.stall_slope_N_per_C * (dev && g.stall_force > 0 ? g.device_stall_force / g.stall_force : 1.0)
+                                      : nan,
+         dev ? "device (the cell's relative slope)" : "cell",
+         dev ? fmt::format("least-squares slope of the cell's stall force over the design's temperature range ({:.2f} "
+                           "N/C), scaled to the device by its stall force (end effects barely depend on Br)",
+                           g.stall_slope_N_per_C)
+             : "least-squares slope of the stall force over the design's temperature range"}};
     nlohmann::json j;
     j["design"] = d.file;
     j["measured_file"] = mfile;
