@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "tva/ztva_parameters.hpp"
 
@@ -55,4 +56,42 @@ TEST(ExportCli, RefusesTwoDampingsAndBadExtensionWithoutOutput) {
   EXPECT_EQ(run("export " + design + " --out " + (dir / "a.txt").string() + " --zeta 0.1", (dir / "log2").string()), 2);
   EXPECT_FALSE(fs::exists(dir / "a.yaml"));
   EXPECT_FALSE(fs::exists(dir / "a.txt"));
+}
+
+// export --report: the figures read back from analyze's report.json give the same absorber
+// file as a new analysis (to the JSON's 17 digits), and a report of other options or of an
+// edited design is refused by its analysis_key, with no output.
+TEST(ExportCli, ReusesTheReportOfTheSameAnalysisOnly) {
+  const fs::path dir = fs::temp_directory_path() / ("zgear_export_report_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  const std::string opts = " --mesh coarse --input-steps 16 --fast-step 3 --no-temperature";
+  ASSERT_EQ(run("analyze " + design + " --out " + (dir / "an").string() + opts, dir / "log0"), 0) << slurp(dir / "log0");
+  const std::string report = (dir / "an" / "report.json").string();
+  ASSERT_EQ(run("export " + design + " --out " + (dir / "new.yaml").string() + opts, dir / "log1"), 0) << slurp(dir / "log1");
+  ASSERT_EQ(run("export " + design + " --out " + (dir / "reused.yaml").string() + opts + " --report " + report, dir / "log2"), 0)
+      << slurp(dir / "log2");
+  EXPECT_EQ(slurp(dir / "log2").find("input curve"), std::string::npos) << "--report must not analyse again";
+  const auto p = zg::tva::read_ztva_parameters((dir / "new.yaml").string());
+  const auto q = zg::tva::read_ztva_parameters((dir / "reused.yaml").string());
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
+  EXPECT_TRUE(same(p.n, q.n));
+  EXPECT_TRUE(same(p.k_a, q.k_a)) << p.k_a << " " << q.k_a;
+  EXPECT_TRUE(same(p.m_a, q.m_a));
+  EXPECT_TRUE(same(p.zeta, q.zeta)) << p.zeta << " " << q.zeta;
+  ASSERT_TRUE(p.stall_force && q.stall_force && p.k_in && q.k_in);
+  EXPECT_TRUE(same(*p.stall_force, *q.stall_force));
+  EXPECT_TRUE(same(*p.k_in, *q.k_in));
+  // Other options, or the same options on an edited copy of the design: refused.
+  EXPECT_EQ(run("export " + design + " --out " + (dir / "x.yaml").string() + " --mesh coarse --input-steps 16 --fast-step 2 "
+                "--no-temperature --report " + report, dir / "log3"), 2);
+  EXPECT_NE(slurp(dir / "log3").find("analysis_key"), std::string::npos) << slurp(dir / "log3");
+  const fs::path copy = dir / "edited.yaml";
+  fs::copy_file(design, copy);
+  { std::ofstream(copy, std::ios::app) << "\n# edited\n"; }
+  EXPECT_EQ(run("export " + copy.string() + " --out " + (dir / "y.yaml").string() + opts + " --report " + report, dir / "log4"), 2);
+  EXPECT_FALSE(fs::exists(dir / "x.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "y.yaml"));
+  fs::remove_all(dir);
 }

@@ -101,7 +101,8 @@ void add_analyze_command(CLI::App& app) {
     report::ensure_directory(a->out);
     write_curve(a->out + "/input_curve.csv", g.input_curve, "F_input_N");
     write_curve(a->out + "/fast_curve.csv", g.fast_curve, "F_fast_N");
-    const auto j = report::gear_figures_json(d, g);
+    auto j = report::gear_figures_json(d, g);
+    j["analysis_key"] = analysis_key(a->design, a->analysis);
     const std::string md = report::gear_figures_markdown(d, g);
     report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << md; });
     report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });

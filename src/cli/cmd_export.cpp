@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include <fmt/core.h>
 
@@ -11,15 +14,44 @@
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "common/input_error.hpp"
+#include "gear/design_overrides.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
+#include "report/gear_report.hpp"
 #include "tva/ztva_parameters.hpp"
 
 namespace zg::cli {
+namespace {
+
+// The figures of an earlier analysis of the same design and options (its report.json).
+gear::GearFigures figures_of_report(const std::string& file, const std::string& design, const GearAnalysisArgs& args,
+                                    gear::GearDesign& d) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "", "cannot be read");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, "", std::string("not JSON: ") + e.what());
+  }
+  const std::string key = analysis_key(design, args);
+  if (!j.contains("analysis_key") || !j["analysis_key"].is_string())
+    throw InputError(file, "analysis_key", "missing: not a report.json of this zgear's analyze (re-run it)");
+  if (j["analysis_key"].get<std::string>() != key)
+    throw InputError(file, "analysis_key",
+                     fmt::format("{} was written for another design file or other options than {} with these options "
+                                 "(key {}): re-run `zgear analyze` with them, or drop --report",
+                                 j["analysis_key"].get<std::string>(), design, key));
+  d = gear::load_gear_design_with(design, args.overrides);
+  if (!args.mesh.empty()) d.mesh_quality = args.mesh;
+  return report::figures_for_export(j, file);
+}
+
+}  // namespace
 
 void add_export_command(CLI::App& app) {
   struct Args {
-    std::string design, out, stiffness = "effective";
+    std::string design, out, stiffness = "effective", report;
     double zeta = std::nan(""), c_a = std::nan(""), friction = 0;
     GearAnalysisArgs analysis;
   };
@@ -32,7 +64,9 @@ void add_export_command(CLI::App& app) {
       "masses, envelope, and the damping: by default the computed eddy-current c_a (the fast\n"
       "stage moving, the input held; parts within their skin depth and not laminated), or --zeta /\n"
       "--c-a to override it (e.g. with bushing friction's share); input friction with --friction-N.\n"
-      "Writes YAML or JSON by the --out extension; the file is the --absorber input of `zgear tva`.");
+      "Writes YAML or JSON by the --out extension; the file is the --absorber input of `zgear tva`.\n"
+      "With --report DIR/report.json (from `zgear analyze` of the same design and options) the figures\n"
+      "are read from it instead of analysing again.");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output file (.yaml or .json)")->required();
   c->add_option("--zeta", a->zeta, "fast-stage damping ratio (damper to the stator; default: computed)")
@@ -40,6 +74,9 @@ void add_export_command(CLI::App& app) {
   c->add_option("--c-a", a->c_a, "fast-stage damping coefficient (N s/m; default: computed)")->check(CLI::PositiveNumber);
   c->add_option("--friction-N", a->friction, "Coulomb friction force of the input bearings (N)")->check(CLI::Range(0.0, 1e6));
   c->add_option("--stiffness", a->stiffness, "effective | local")->check(CLI::IsMember({"effective", "local"}));
+  c->add_option("--report", a->report,
+                "report.json of an earlier `zgear analyze` of this design with the same options (its analysis_key "
+                "is checked): no new analysis");
   add_gear_analysis_options(c, a->analysis);
   c->callback([a] {
     const std::string ext = a->out.size() > 5 ? a->out.substr(a->out.find_last_of('.') + 1) : "";
@@ -49,7 +86,8 @@ void add_export_command(CLI::App& app) {
     if (!std::isnan(a->zeta) && !std::isnan(a->c_a))
       throw InputError(a->design, "--zeta/--c-a", "give at most one of --zeta and --c-a (default: the computed eddy damping)");
     gear::GearDesign d;
-    const gear::GearFigures g = run_gear_analysis(a->design, a->analysis, "export", d);
+    const gear::GearFigures g = a->report.empty() ? run_gear_analysis(a->design, a->analysis, "export", d)
+                                                  : figures_of_report(a->report, a->design, a->analysis, d);
     const double k = a->stiffness == "effective" ? g.k_a_effective : g.k_a;
     if (!(k > 0)) throw std::runtime_error(a->design + ": the gear has no positive fast-stage stiffness to export");
     tva::ZtvaParameters p;

@@ -155,7 +155,11 @@ void add_validate_command(CLI::App& app) {
     j["all_within_tolerance"] = all_ok;
     j["notes"] = g.notes;
     report::ensure_directory(a->out);
-    report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { os << report::gear_figures_json(d, g).dump(2) << "\n"; });
+    report::write_atomically(a->out + "/report.json", [&](std::ostream& os) { 
+      auto rj = report::gear_figures_json(d, g);
+      rj["analysis_key"] = analysis_key(a->design, a->analysis);
+      os << rj.dump(2) << "\n";
+    });
     report::write_atomically(a->out + "/report.md", [&](std::ostream& os) { os << report::gear_figures_markdown(d, g); });
     report::write_atomically(a->out + "/validation.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
     std::cout << "wrote " << a->out << "/validation.json, report.json, report.md\n";

@@ -27,6 +27,13 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);
 // The analysis options these arguments give for design d.
 gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::GearDesign& d);
 
+// What an analysis's figures depend on, as a key: a 64-bit FNV-1a hash (hex) of the design
+// file's bytes and of these options (mesh, sampling, amplitude, temperature, scope, --check,
+// --set in order; not the threads, which do not change the figures). Files the design names
+// (a B-H table) are not in it. analyze and validate write it to report.json; export --report
+// accepts a report only with the same key.
+std::string analysis_key(const std::string& design_path, const GearAnalysisArgs& a);
+
 // Loads the design (with the mesh override) and analyses it; `command` names the progress line.
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
                                     const std::string& command, gear::GearDesign& design);

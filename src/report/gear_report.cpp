@@ -4,6 +4,8 @@
 
 #include <fmt/core.h>
 
+#include "common/input_error.hpp"
+
 namespace zg::report {
 
 nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigures& g) {
@@ -296,6 +298,54 @@ std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::Ge
   s += c.converged() ? "\nConverged: every figure within the tolerance.\n"
                      : "\nNOT converged: the figures marked NO move by more than the tolerance under refinement.\n";
   return s;
+}
+
+gear::GearFigures figures_for_export(const nlohmann::json& j, const std::string& file) {
+  // A number at a '/'-separated path of the report; `optional`: absent or null gives NaN.
+  auto number = [&](const std::string& path, bool optional = false) {
+    const nlohmann::json* v = &j;
+    size_t at = 0;
+    while (at <= path.size()) {
+      const size_t next = std::min(path.find('/', at), path.size());
+      const std::string key = path.substr(at, next - at);
+      if (!v->is_object() || !v->contains(key)) {
+        v = nullptr;
+        break;
+      }
+      v = &(*v)[key];
+      at = next + 1;
+    }
+    if (v && v->is_number()) return v->get<double>();
+    if (optional && (!v || v->is_null())) return std::nan("");
+    throw InputError(file, path, v ? "expected a number" : "missing (not a report.json of zgear analyze?)");
+  };
+  gear::GearFigures g;
+  g.ratio_kinematic = number("gear_ratio/kinematic");
+  g.k_a = number("k_a_N_per_mm") * 1e3;
+  g.k_a_effective = number("k_a_effective_N_per_mm") * 1e3;
+  g.working_amplitude = number("working_amplitude_mm") * 1e-3;
+  g.masses.fast = number("mass_kg/fast");
+  g.masses.total = number("mass_kg/total");
+  g.k_input = number("k_input_N_per_mm") * 1e3;
+  g.stall_force = number("stall_force_N");
+  g.temperature_C = number("temperature_C");
+  const double slope = number("stall_force_slope_N_per_C", true);
+  if (std::isfinite(slope)) g.stall_slope_N_per_C = slope, g.temperatures_C = {g.temperature_C, g.temperature_C};
+  g.scope = j.contains("model") && j["model"].contains("scope") && j["model"]["scope"].is_string()
+                ? j["model"]["scope"].get<std::string>()
+                : "cell";
+  if (j.contains("device") && j["device"].is_object()) {
+    g.device_done = true;
+    g.device_stall_force = number("device/stall_force_N");
+    g.device_k_input = number("device/k_input_N_per_mm") * 1e3;
+  }
+  if (j.contains("damping") && j["damping"].is_object()) {
+    g.damping_done = true;
+    g.c_a = number("damping/c_a_N_s_per_m");
+    g.c_a_valid = number("damping/c_a_valid_parts_N_s_per_m");
+    g.damping_frequency = number("damping/skin_depth_frequency_Hz");
+  }
+  return g;
 }
 
 }  // namespace zg::report
