@@ -47,6 +47,12 @@ int main(int argc, char** argv) {
                   t.box_length * 1e3, t.box_radius * 1e3, t.positions, double(t.newton_iterations) / t.positions,
                   t.analyses, t.stall_force, t.stall_shift * 1e3, t.k_input * 1e-3, t.k_input_test * 1e-3,
                   t.k_a_test * 1e-3, t.ratio_test, t.interpolation_change);
+      if (g.device_fast.done)
+        std::printf("    device fast stage: k_a effective %.3f N/mm at %.2f mm (cell %.3f; end effects %+.3f, quadrature "
+                    "check %.1e; %d positions), f_n %.3f Hz\n",
+                    g.device_fast.k_effective * 1e-3, g.device_fast.amplitude * 1e3, g.k_a_effective * 1e-3,
+                    g.device_fast.difference * 1e-3, g.device_fast.change, g.device_fast.positions,
+                    g.device_natural_frequency_effective);
     }
     std::fflush(stdout);
   }

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "gear/gear_analysis.hpp"
+#include "gear/local_stiffness.hpp"
 #include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 
@@ -90,4 +91,29 @@ TEST(DeviceStaticTest, FiguresMatchDirectSolvesWithoutRemeshingNoise) {
   EXPECT_LT(jitter, 5e-4 * a);
   EXPECT_NEAR(t.stall_force, stall, t.interpolation_change * stall);
   EXPECT_NEAR(t.k_a_test, k_a_direct, t.interpolation_change * k_a_direct);
+}
+
+// The device's k_a effective (the cell's plus the describing function of the device-minus-cell
+// difference at 16 points) against the describing function of the device's own forces at 32
+// points (direct box solves, the fast stage moving), within the two quadratures' stated checks
+// and the cell's.
+TEST(DeviceStaticTest, FastStageEffectiveStiffnessMatchesTheDevicesOwnQuadrature) {
+  const gear::GearDesign d = n4();
+  gear::AnalysisOptions o;
+  o.device = true, o.damping = false, o.temperature_sweep = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  ASSERT_TRUE(g.device_fast.done);
+  const model::RegionsModel box = gear::expand_device_in_box(d);
+  study::SlidingStudy st(box, options(), "fast");
+  st.setup();
+  const int i_fast = box.body_index("fast");
+  const gear::DescribingStiffness direct = gear::describing_stiffness_by_solves(
+      [&](double x) { return st.solve_at(x)[i_fast]; }, g.fast_equilibrium, g.device_fast.amplitude, 32, 0.0, 0);
+  const double tol = g.device_fast.change + direct.change + g.k_a_effective_change * g.k_a_effective / direct.k;
+  std::printf("device k_a effective at %.2f mm: %.3f N/mm (cell %.3f, end effects %+.3f; check %.1e), direct 32-point "
+              "quadrature %.3f N/mm (check %.1e): %.1e apart, allowed %.1e\n",
+              g.device_fast.amplitude * 1e3, g.device_fast.k_effective * 1e-3, g.k_a_effective * 1e-3,
+              g.device_fast.difference * 1e-3, g.device_fast.change, direct.k * 1e-3, direct.change,
+              g.device_fast.k_effective / direct.k - 1, tol);
+  EXPECT_NEAR(g.device_fast.k_effective, direct.k, tol * direct.k);
 }

@@ -84,10 +84,19 @@ void add_validate_command(CLI::App& app) {
                            g.static_test_half_range * 1e3)},
         {"gear_ratio_stiffness", dev ? g.device.ratio_test : g.ratio_stiffness_test > 0 ? g.ratio_stiffness_test : nan,
          dev ? "device" : "cell", "sqrt(k_in,test / k_a,test), eq. 24"},
-        {"natural_frequency_Hz", g.natural_frequency_effective > 0 ? g.natural_frequency_effective : nan, "cell",
-         fmt::format("sqrt(k_a,eff / m_a) with k_a effective at {:.2f} mm fast-stage amplitude (the test: a "
+        {"natural_frequency_Hz",
+         g.device_natural_frequency_effective > 0 ? g.device_natural_frequency_effective
+         : g.natural_frequency_effective > 0      ? g.natural_frequency_effective
+                                                  : nan,
+         g.device_natural_frequency_effective > 0 ? "device" : "cell",
+         fmt::format("sqrt(k_a,eff / m_a) with k_a effective at {:.2f} mm fast-stage amplitude{} (the test: a "
                      "resonance sweep at 0.7 mm input, whose fast-side amplitude is not modelled here)",
-                     g.working_amplitude * 1e3)},
+                     g.working_amplitude * 1e3,
+                     g.device_natural_frequency_effective > 0
+                         ? fmt::format(" on the full device (the cell's: {:.2f} Hz; the device's stack ends add "
+                                       "{:+.1f} N/mm)",
+                                       g.natural_frequency_effective, g.device_fast.difference * 1e-3)
+                         : std::string())},
         {"damping_ratio", g.damping_done && g.zeta_a > 0 ? g.zeta_a : nan, "cell x periods",
          fmt::format("eddy currents only: c_a / (2 sqrt(k_a,eff m_a)), c_a {:.2f} N s/m from every conducting part in "
                      "the field model ({:.2f} N s/m from those thinner than their skin depth; titanium parts and "

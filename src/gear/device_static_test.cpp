@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/Splines>
 
+#include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
 
 namespace zg::gear {
@@ -171,6 +172,55 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
                                      rel(b.k_a_test, a.k_a_test)});
   t.done = true;
   return t;
+}
+
+namespace {
+constexpr int kDescribingPoints = 16;  // the difference's quadrature (checked against half)
+constexpr double kPiDevice = 3.14159265358979323846;
+}  // namespace
+
+DeviceFastStiffnessSweep::DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq,
+                                                   double X)
+    : box_(expand_device_in_box(d)), so_(so), x_eq_(x_eq), X_(X) {
+  if (!(X > 0)) throw std::invalid_argument("device fast-stage stiffness: a positive amplitude is required");
+  odd_ = x_eq == 0 && find_mirror_plane(box_).has_value();
+  // The nodes as describing_stiffness_by_solves forms them, ascending.
+  const int M = kDescribingPoints;
+  for (int j = odd_ ? 1 : -M / 4; j <= M / 4; ++j)
+    if (j != 0) x_.push_back(X * std::sin(2 * kPiDevice * j / M));
+  f_.assign(x_.size(), 0.0);
+}
+
+void DeviceFastStiffnessSweep::solve_part(int part) {
+  study::SlidingStudy st(box_, so_, "fast");
+  st.setup();
+  const int i_fast = box_.body_index("fast");
+  const int n = static_cast<int>(x_.size()), half = (n + 1) / 2;
+  // Part 0 the lower half ascending, part 1 the upper half descending from the far end.
+  if (part == 0)
+    for (int k = 0; k < half; ++k) f_[k] = st.solve_at(x_eq_ + x_[k])[i_fast];
+  else
+    for (int k = n - 1; k >= half; --k) f_[k] = st.solve_at(x_eq_ + x_[k])[i_fast];
+}
+
+DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::function<double(double)>& cell_force) const {
+  DeviceFastStiffness r;
+  r.amplitude = X_;
+  r.positions = static_cast<int>(x_.size());
+  // The difference at a node (odd: the negative nodes mirror the positive ones).
+  auto diff = [&](double x) {
+    const double s = odd_ && x < 0 ? -1.0 : 1.0, xs = s * x;
+    for (size_t k = 0; k < x_.size(); ++k)
+      if (std::abs(x_[k] - xs) <= 1e-12 * X_) return s * (f_[k] - cell_force(x_eq_ + x_[k]));
+    throw std::logic_error("device fast-stage stiffness: a quadrature node was not solved");
+  };
+  const DescribingStiffness ds =
+      describing_stiffness_by_solves([&](double x) { return diff(x); }, 0.0, X_, kDescribingPoints / 2, 0.0, 1);
+  r.difference = ds.k;
+  r.k_effective = k_cell + ds.k;
+  r.change = r.k_effective != 0 ? std::abs(ds.change * ds.k / r.k_effective) : 0.0;
+  r.done = true;
+  return r;
 }
 
 }  // namespace zg::gear

@@ -69,4 +69,34 @@ class DeviceStaticTestSweep {
   int unknowns_[2] = {0, 0}, newton_[2] = {0, 0}, analyses_[2] = {0, 0};
 };
 
+// The fast stage's effective (describing-function) stiffness on the full device at amplitude
+// X about x_eq, the input held: the cell's k_a effective (its quadrature of direct solves)
+// plus the describing function of the device-minus-cell difference at 16 quadrature points
+// (the end effects vary slowly along the stroke; the cell's ripple cancels in the difference),
+// checked against 8. With odd forces (a mirror-symmetric device, x_eq = 0) only the positive
+// nodes are solved: 4 positions, in two parts as the static test's.
+struct DeviceFastStiffness {
+  double k_effective = 0, amplitude = 0;  // N/m, m
+  double difference = 0;                  // N/m: its share from the end effects (device minus cell)
+  double change = 0;                      // |k(16) - k(8)| / k(16): the quadrature check
+  int positions = 0;
+  bool done = false;
+};
+
+class DeviceFastStiffnessSweep {
+ public:
+  DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq, double X);
+  const std::vector<double>& shifts() const { return x_; }  // the fast-stage shifts solved
+  void solve_part(int part);                                 // 0 or 1
+  // From the cell's k_a effective at the same amplitude and the cell's force at x_eq + x.
+  DeviceFastStiffness figures(double k_cell, const std::function<double(double)>& cell_force) const;
+
+ private:
+  model::RegionsModel box_;
+  study::StudyOptions so_;
+  double x_eq_ = 0, X_ = 0;
+  bool odd_ = false;
+  std::vector<double> x_, f_;  // shifts solved and the device's fast-stage force there
+};
+
 }  // namespace zg::gear

@@ -63,6 +63,9 @@ GearFigures GearAnalysis::run() {
   fast_curve_figures(fast.finish());
   if (fast_stable_) {
     timed("fast equilibrium", [&] { fast_equilibrium(); });
+    g_.working_amplitude = working_amplitude();
+    if (device_ && g_.working_amplitude > 0)
+      device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(d_, so_, g_.fast_equilibrium, g_.working_amplitude);
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;
     in_parallel(
@@ -71,6 +74,7 @@ GearFigures GearAnalysis::run() {
           b1 = fb_.st->positions();
           timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
           if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
+          if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
         },
         [&] {
           timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
@@ -78,6 +82,7 @@ GearFigures GearAnalysis::run() {
           timed("displacement ratio", [&] { displacement_ratio(); });
           if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
+          if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });
     g_.fast_stiffness_positions += b1 - b0;
     if (opt_.amplitude_curve) {

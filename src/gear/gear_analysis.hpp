@@ -96,6 +96,10 @@ struct GearFigures {
   // paper's static test on it (gear/device_static_test.hpp), and from its curves the device's
   // stall force and k_in (copied below; device_solves: its Newton steps).
   DeviceStaticTest device;
+  // The fast stage's k_a effective on the device at the working amplitude (the cell's plus the
+  // device-minus-cell difference's describing function) and its f_n; 0: not computed.
+  DeviceFastStiffness device_fast;
+  double device_natural_frequency_effective = 0;
   bool device_done = false;
   double device_stall_force = 0, device_stall_shift = 0, device_time_s = 0;
   double device_k_input = 0;  // N/m

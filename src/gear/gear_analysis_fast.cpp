@@ -100,7 +100,6 @@ void GearAnalysis::fast_local_stiffness_and_stall() {
 
 // Study B: k_a effective, the describing function's quadrature over the working stroke.
 void GearAnalysis::fast_effective_stiffness() {
-  g_.working_amplitude = working_amplitude();
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
   // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.

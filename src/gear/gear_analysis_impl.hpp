@@ -138,6 +138,7 @@ class GearAnalysis {
   void summarise_damping();
   void plan_device();
   void device_part(int part);
+  void device_fast_part(int part);
   void device_figures();
   void derive_ratios();
   void summarise_demagnetisation();
@@ -171,6 +172,7 @@ class GearAnalysis {
   DemagRecord demag_in_, demag_fast_, demag_fast_b_;
   study::EddyDamping damping_;  // at the equilibrium, the cell's
   std::unique_ptr<DeviceStaticTestSweep> device_;
+  std::unique_ptr<DeviceFastStiffnessSweep> device_fast_;  // k_a effective on the device
   GearFigures g_;
 };
 

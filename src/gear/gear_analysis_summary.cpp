@@ -84,6 +84,15 @@ void GearAnalysis::device_part(int part) {
   g_.device_time_s += seconds_since(td);
 }
 
+void GearAnalysis::device_fast_part(int part) {
+  const auto td = Clock::now();
+  say(fmt::format("device: fast-stage stiffness, {} of {} positions", part == 0 ? "first part" : "second part",
+                  device_fast_->shifts().size()));
+  device_fast_->solve_part(part);
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  g_.device_time_s += seconds_since(td);
+}
+
 void GearAnalysis::device_figures() {
   g_.device = device_->figures();
   const DeviceStaticTest& t = g_.device;
@@ -92,6 +101,11 @@ void GearAnalysis::device_figures() {
   g_.device_stall_force = t.stall_force, g_.device_stall_shift = t.stall_shift;
   g_.device_k_input = t.k_input;
   g_.device_unknowns = t.unknowns, g_.device_solves = t.newton_iterations;
+  if (device_fast_ && g_.k_a_effective > 0) {
+    g_.device_fast = device_fast_->figures(g_.k_a_effective, [&](double x) { return fast_force(fb_, x); });
+    if (g_.device_fast.k_effective > 0 && g_.masses.fast > 0)
+      g_.device_natural_frequency_effective = std::sqrt(g_.device_fast.k_effective / g_.masses.fast) / (2 * kPi);
+  }
 }
 
 void GearAnalysis::derive_ratios() {
@@ -107,9 +121,17 @@ void GearAnalysis::derive_ratios() {
     const double off = (g.stall_force - g.device_stall_force) / g.device_stall_force;
     note(fmt::format("device stall force {:.1f} N vs cell-based {:.1f} N: the cell is {:+.2f} % off (end effects); "
                      "device k_in {:.1f} N/mm, static test k_a,test {:.2f} N/mm and force ratio at stall {:.3f}; "
-                     "every other figure is the cell's",
+                     "with the device's k_a effective and f_n when solved, every other figure is the cell's",
                      g.device_stall_force, g.stall_force, 100 * off, g.device_k_input * 1e-3,
                      g.device.k_a_test * 1e-3, g.device.force_ratio));
+    if (g.device_fast.done && g.k_a_effective > 0 &&
+        std::abs(g.device_fast.difference) > kCellFarFromDevice * g.k_a_effective)
+      note(fmt::format("WARNING: on the full device the fast stage's k_a effective at {:.2f} mm is {:.2f} N/mm, "
+                       "{:+.0f} % from the cell's {:.2f} (the stacks' ends: a force the cell does not have); f_n "
+                       "{:.2f} Hz on the device, {:.2f} Hz on the cell",
+                       g.device_fast.amplitude * 1e3, g.device_fast.k_effective * 1e-3,
+                       100 * g.device_fast.difference / g.k_a_effective, g.k_a_effective * 1e-3,
+                       g.device_natural_frequency_effective, g.natural_frequency_effective));
     if (std::abs(off) > kCellFarFromDevice)
       note(fmt::format("WARNING: the periodic cell is {:+.1f} % from the device in stall force: its figures (k_a, "
                        "f_n, the temperature slope) carry end effects of that order; use the device's where given",

@@ -101,6 +101,20 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                       "ratio = sqrt(k_in,test / k_a,test)"},
                      {"curve", curve}}},
                    {"interpolation_check", t.interpolation_change},
+                   {"fast_stage",
+                    g.device_fast.done
+                        ? nlohmann::json{{"k_a_effective_N_per_mm", g.device_fast.k_effective * 1e-3},
+                                         {"amplitude_mm", g.device_fast.amplitude * 1e3},
+                                         {"cell_k_a_effective_N_per_mm", g.k_a_effective * 1e-3},
+                                         {"end_effect_N_per_mm", g.device_fast.difference * 1e-3},
+                                         {"quadrature_check", g.device_fast.change},
+                                         {"positions", g.device_fast.positions},
+                                         {"natural_frequency_effective_Hz", g.device_natural_frequency_effective},
+                                         {"definition",
+                                          "describing-function stiffness of the fast stage moving on the full device, "
+                                          "input held: the cell's k_a effective plus the describing function of the "
+                                          "device-minus-cell force at 16 quadrature points (check: 8)"}}
+                        : nlohmann::json(nullptr)},
                    {"box_length_mm", t.box_length * 1e3},
                    {"box_radius_mm", t.box_radius * 1e3},
                    {"mirror_symmetric", t.mirror_symmetric},
@@ -208,6 +222,12 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
                     g.device_stall_force, g.device_stall_shift * 1e3,
                     100 * (g.stall_force - g.device_stall_force) / g.device_stall_force, g.device_k_input * 1e-3,
                     t.positions, g.device_unknowns, g.device_time_s));
+    if (g.device_fast.done)
+      row("fast-stage stiffness k_a, effective, on the full device / f_n",
+          fmt::format("{:.2f} N/mm at {:.2f} mm amplitude (cell {:.2f}: end effects {:+.2f} N/mm; quadrature within "
+                      "{:.1e}) / {:.2f} Hz",
+                      g.device_fast.k_effective * 1e-3, g.device_fast.amplitude * 1e3, g.k_a_effective * 1e-3,
+                      g.device_fast.difference * 1e-3, g.device_fast.change, g.device_natural_frequency_effective));
     row("static test (Fig. 10) on the full device: k_in,test / k_a,test / sqrt ratio / force ratio at stall",
         fmt::format("{:.1f} N/mm / {:.2f} N/mm / {:.3f} / {:.3f} (max slopes over +-{:.1f} mm of input, fast locked; "
                     "interpolation within {:.1e})",
