@@ -161,6 +161,31 @@ void add_validate_command(CLI::App& app) {
                "predicted ones test it)";
     j["summary"] = summary;
     std::cout << summary << "\n";
+    // What the measured temperature slope implies: to first order the stall force's slope
+    // scales with the magnets' alpha_Br (F ~ Br^2 in the linear regime, both stacks alike).
+    const double alpha = d.stator.magnet.alpha_Br;
+    const YAML::Node ms = meas["stall_force_slope_N_per_C"];
+    for (const auto& c : computed)
+      if (std::string(c.key) == "stall_force_slope_N_per_C" && std::isfinite(c.value) && c.value != 0 && alpha != 0 &&
+          ms && ms["value"]) {
+        const double implied = alpha * ms["value"].as<double>() / c.value;
+        std::string nearest;
+        double best = 1e9, best_alpha = 0;
+        for (const auto& name : model::magnet_grade_names()) {
+          const double ag = model::magnet_grade(name).alpha_Br_per_C;
+          if (std::abs(ag - implied) < best) best = std::abs(ag - implied), nearest = name, best_alpha = ag;
+        }
+        const std::string text = fmt::format(
+            "the measured stall-force slope {:.2f} N/C implies alpha_Br ~ {:.3f} %/C in both stacks (the slope scales "
+            "with alpha_Br to first order; the design's magnets have {:.3f} %/C); nearest shipped grade: {} ({:.3f} %/C)",
+            ms["value"].as<double>(), 100 * implied, 100 * alpha, nearest, 100 * best_alpha);
+        j["temperature_slope_implies"] = {{"alpha_Br_pct_per_C", 100 * implied},
+                                          {"design_alpha_Br_pct_per_C", 100 * alpha},
+                                          {"nearest_shipped_grade", nearest},
+                                          {"nearest_grade_alpha_Br_pct_per_C", 100 * best_alpha},
+                                          {"text", text}};
+        std::cout << text << "\n";
+      }
     j["all_within_tolerance"] = all_ok;
     j["notes"] = g.notes;
     report::ensure_directory(a->out);
