@@ -34,9 +34,15 @@ ConvergenceCheck compare_figures(const GearFigures& a, const GearFigures& b, dou
   add("natural frequency, local", "Hz", 1, a.natural_frequency, b.natural_frequency);
   add("natural frequency, effective", "Hz", 1, a.natural_frequency_effective, b.natural_frequency_effective);
   add("displacement ratio", "", 1, a.ratio_displacement, b.ratio_displacement);
+  add("static test k_a,test (cell)", "N/mm", 1e-3, a.k_a_test, b.k_a_test);
   if (a.device_done && b.device_done) {
     add("stall force (device)", "N", 1, a.device_stall_force, b.device_stall_force);
     add("input stiffness k_in (device)", "N/mm", 1e-3, a.device_k_input, b.device_k_input);
+    add("static test k_in,test (device)", "N/mm", 1e-3, a.device.k_input_test, b.device.k_input_test);
+    add("static test k_a,test (device)", "N/mm", 1e-3, a.device.k_a_test, b.device.k_a_test);
+    add("fast-stage stiffness k_a, effective (device)", "N/mm", 1e-3, a.device_fast.k_effective, b.device_fast.k_effective);
+    add("natural frequency, effective (device)", "Hz", 1, a.device_natural_frequency_effective,
+        b.device_natural_frequency_effective);
   }
   return c;
 }
