@@ -21,7 +21,7 @@ using zg::testing::slurp;
 }  // namespace
 
 TEST(ExportCli, GearToAbsorberFileReadByTva) {
-  const fs::path dir = fs::temp_directory_path() / "zgear_export_test";
+  const fs::path dir = fs::temp_directory_path() / ("zgear_export_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const fs::path out = dir / "n4.yaml";
@@ -47,7 +47,7 @@ TEST(ExportCli, GearToAbsorberFileReadByTva) {
 
 // Both dampings at once are refused (without either, export takes the computed eddy c_a).
 TEST(ExportCli, RefusesTwoDampingsAndBadExtensionWithoutOutput) {
-  const fs::path dir = fs::temp_directory_path() / "zgear_export_bad";
+  const fs::path dir = fs::temp_directory_path() / ("zgear_export_bad_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";

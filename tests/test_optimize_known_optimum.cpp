@@ -5,6 +5,7 @@
 // directly (not through the spec's YAML key paths), with a parabola through the best three
 // points. Also: the Latin-hypercube starts are reproducible and space-filling.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ TEST(OptimizeKnownOptimum, LatinHypercubeIsReproducibleAndStratified) {
 }
 
 TEST(OptimizeKnownOptimum, StallForceOverToothFraction) {
-  const fs::path dir = fs::temp_directory_path() / "zgear_opt_known";
+  const fs::path dir = fs::temp_directory_path() / ("zgear_opt_known_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string base = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const int steps = 8;  // input positions per tooth pitch in both the scan and the search

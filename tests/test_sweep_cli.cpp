@@ -1,6 +1,7 @@
 // `zgear sweep`: a periodic model with air gaps around the moving body slides through the
 // band; an open model is re-meshed per position, and sweep.json says which and why.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -31,7 +32,7 @@ int csv_rows(const fs::path& p) {
 }  // namespace
 
 TEST(SweepCli, SlidingBandAndRemeshFallbackAreReported) {
-  const fs::path dir = fs::temp_directory_path() / "zgear_sweep_cli";
+  const fs::path dir = fs::temp_directory_path() / ("zgear_sweep_cli_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string src = ZGEAR_SOURCE_DIR;
   ASSERT_EQ(run("sweep " + src + "/designs/examples/sliding-teeth-cell.yaml --move teeth --from 0 --to 1 --steps 4 --mesh-size 1 --out " +
@@ -63,7 +64,7 @@ TEST(SweepCli, SlidingBandAndRemeshFallbackAreReported) {
 // the discretisation error (the mesh is not mirror-symmetric; measured 2e-4 of the input
 // force 2 mm on), asserted below 1e-3 of it; and the input force grows once the input moves.
 TEST(SweepCli, GearDesignIsSweptThroughItsCell) {
-  const fs::path dir = fs::temp_directory_path() / "zgear_sweep_gear";
+  const fs::path dir = fs::temp_directory_path() / ("zgear_sweep_gear_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string src = ZGEAR_SOURCE_DIR;
   ASSERT_EQ(run("sweep " + src + "/designs/gear-n4-compact.yaml --move input --from 0 --to 2 --steps 2 --out " +
