@@ -21,19 +21,9 @@ int main() {
   using namespace zg;
   const double mm = 1e-3, sigma_cu = 58e6;
 
-  // The model: magnets (body "magnets", NdFeB conductivity) and the sleeve (body "sleeve").
-  model::RegionsModel m;
-  model::Material pm = zg::testing::magnet_material("pm", 1.3, 1.0);
-  pm.conductivity = 0.67e6;
-  model::Material cu = zg::testing::linear_material("cu", 1.0);
-  cu.conductivity = sigma_cu;
-  m.materials = {pm, cu};
-  m.regions.push_back(zg::testing::magnet("pm0", "magnets", "pm", 10 * mm, 20 * mm, 0.5 * mm, 9.5 * mm, 90));
-  m.regions.push_back(zg::testing::magnet("pm1", "magnets", "pm", 10 * mm, 20 * mm, 10.5 * mm, 19.5 * mm, -90));
-  m.regions.push_back(zg::testing::rect("sleeve", "sleeve", "cu", 21 * mm, 22 * mm, 0, 20 * mm));
-  m.boundary.type = model::Boundary::Type::Periodic;
-  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
-  m = zg::testing::finish(m, 0, 0.5 * mm, 0.5 * mm / 8);
+  // The model: two opposite NdFeB rings (body "magnets") under a 1 mm copper sleeve (body
+  // "sleeve"), periodic over 20 mm (tests/fem_fixtures.hpp).
+  const model::RegionsModel m = zg::testing::magnets_under_copper_sleeve(0.5 * mm);
 
   // The sleeve moves; the magnets are held. Central differences 0.05 mm either side.
   study::StudyOptions o;

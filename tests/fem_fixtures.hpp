@@ -80,6 +80,26 @@ inline model::RegionsModel saturated_washer(double size = 1e-3) {
 }
 
 // Largest element-centroid |B| (T) over the elements of the given label.
+// Two axially magnetised NdFeB rings (r 10-20 mm, 9 mm long, opposite, NdFeB's 0.67 MS/m)
+// under a 1 mm copper sleeve (58 MS/m, r 21-22 mm), periodic over 20 mm, A = 0 at 40 mm:
+// the eddy-damping cell of tests/test_eddy_damping.cpp and examples/ex2_eddy_damping.cpp.
+// Bodies "magnets" and `sleeve` (the sleeve's region and body name); mesh size h.
+inline model::RegionsModel magnets_under_copper_sleeve(double h, const std::string& sleeve = "sleeve") {
+  const double mm = 1e-3;
+  model::RegionsModel m;
+  model::Material pm = magnet_material("pm", 1.3, 1.0);
+  pm.conductivity = 0.67e6;
+  model::Material cu = linear_material("cu", 1.0);
+  cu.conductivity = 58e6;
+  m.materials = {pm, cu};
+  m.regions.push_back(magnet("pm0", "magnets", "pm", 10 * mm, 20 * mm, 0.5 * mm, 9.5 * mm, 90));
+  m.regions.push_back(magnet("pm1", "magnets", "pm", 10 * mm, 20 * mm, 10.5 * mm, 19.5 * mm, -90));
+  m.regions.push_back(rect(sleeve, sleeve, "cu", 21 * mm, 22 * mm, 0, 20 * mm));
+  m.boundary.type = model::Boundary::Type::Periodic;
+  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
+  return finish(m, 0, h, h / 8);
+}
+
 inline double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {
   const auto A = sys.field_values(x);
   double bmax = 0;

@@ -22,22 +22,9 @@ using namespace zg;
 
 namespace {
 constexpr double mm = 1e-3;
-constexpr double kSigmaCu = 58e6, kSigmaMagnet = 0.67e6;
+constexpr double kSigmaCu = 58e6;  // the sleeve's copper (tests/fem_fixtures.hpp)
 
-model::RegionsModel cell(double h) {
-  model::RegionsModel m;
-  model::Material pm = zg::testing::magnet_material("pm", 1.3, 1.0);
-  pm.conductivity = kSigmaMagnet;
-  model::Material cu = zg::testing::linear_material("cu", 1.0);
-  cu.conductivity = kSigmaCu;
-  m.materials = {pm, cu};
-  m.regions.push_back(zg::testing::magnet("pm0", "magnets", "pm", 10 * mm, 20 * mm, 0.5 * mm, 9.5 * mm, 90));
-  m.regions.push_back(zg::testing::magnet("pm1", "magnets", "pm", 10 * mm, 20 * mm, 10.5 * mm, 19.5 * mm, -90));
-  m.regions.push_back(zg::testing::rect("tube", "tube", "cu", 21 * mm, 22 * mm, 0, 20 * mm));
-  m.boundary.type = model::Boundary::Type::Periodic;
-  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
-  return zg::testing::finish(m, 0, h, h / 8);
-}
+model::RegionsModel cell(double h) { return zg::testing::magnets_under_copper_sleeve(h, "tube"); }
 
 study::StudyOptions options() {
   study::StudyOptions o;
