@@ -144,6 +144,7 @@ void DeviceStaticTestSweep::solve_part(int part) {
     if (odd_) f_in_[2 * split_ - k] = -f[i_in], f_fast_[2 * split_ - k] = -f[i_fast];
   }
   unknowns_[part] = st.unknowns(), newton_[part] = st.newton_iterations(), analyses_[part] = st.analyses();
+  margin_[part] = st.worst_magnet_margin();
 }
 
 DeviceStaticTest DeviceStaticTestSweep::figures() const {
@@ -155,6 +156,7 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
   t.unknowns = std::max(unknowns_[0], unknowns_[1]);
   t.positions = positions();
   t.mirror_symmetric = odd_;
+  t.worst_margin = margin_[0].margin <= margin_[1].margin ? margin_[0] : margin_[1];
   t.newton_iterations = newton_[0] + newton_[1];
   t.analyses = analyses_[0] + analyses_[1];
   const double step = cell_.period / kStepsPerPitch;
@@ -201,6 +203,7 @@ void DeviceFastStiffnessSweep::solve_part(int part) {
     for (int k = 0; k < half; ++k) f_[k] = st.solve_at(x_eq_ + x_[k])[i_fast];
   else
     for (int k = n - 1; k >= half; --k) f_[k] = st.solve_at(x_eq_ + x_[k])[i_fast];
+  margin_[part] = st.worst_magnet_margin();
 }
 
 DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::function<double(double)>& cell_force) const {
@@ -217,6 +220,7 @@ DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::
   const DescribingStiffness ds =
       describing_stiffness_by_solves([&](double x) { return diff(x); }, 0.0, X_, kDescribingPoints / 2, 0.0, 1);
   r.difference = ds.k;
+  r.worst_margin = margin_[0].margin <= margin_[1].margin ? margin_[0] : margin_[1];
   r.k_effective = k_cell + ds.k;
   r.change = r.k_effective != 0 ? std::abs(ds.change * ds.k / r.k_effective) : 0.0;
   r.done = true;

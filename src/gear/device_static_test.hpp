@@ -35,6 +35,7 @@ struct DeviceStaticTest {
   double box_length = 0, box_radius = 0;       // m: the periodic box the device is solved in
   int unknowns = 0, positions = 0, newton_iterations = 0, analyses = 0;
   bool mirror_symmetric = false;  // only the positive shifts were solved (F(-x) = -F(x))
+  study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets (end magnets included)
   bool done = false;
 };
 
@@ -65,6 +66,7 @@ class DeviceStaticTestSweep {
   double half_range_ = 0;
   std::vector<double> x_, f_in_, f_fast_;  // by shift
   int split_ = 0;                           // x_[split_] is the equilibrium
+  study::SlidingStudy::MagnetMargin margin_[2];  // each part's worst magnet working point
   bool odd_ = false;                        // mirror-symmetric at zero shifts: F(-x) = -F(x)
   int unknowns_[2] = {0, 0}, newton_[2] = {0, 0}, analyses_[2] = {0, 0};
 };
@@ -80,6 +82,7 @@ struct DeviceFastStiffness {
   double difference = 0;                  // N/m: its share from the end effects (device minus cell)
   double change = 0;                      // |k(16) - k(8)| / k(16): the quadrature check
   int positions = 0;
+  study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets over these solves
   bool done = false;
 };
 
@@ -97,6 +100,7 @@ class DeviceFastStiffnessSweep {
   double x_eq_ = 0, X_ = 0;
   bool odd_ = false;
   std::vector<double> x_, f_;  // shifts solved and the device's fast-stage force there
+  study::SlidingStudy::MagnetMargin margin_[2];
 };
 
 }  // namespace zg::gear

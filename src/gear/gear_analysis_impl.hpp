@@ -63,7 +63,9 @@ struct DemagRecord {
   std::string where;
   std::map<double, double> by_T;  // C -> least margin (A/m)
   void take(const study::SlidingStudy& s, const std::string& stage, double T_C, double period) {
-    const auto& w = s.worst_magnet_margin();
+    take(s.worst_magnet_margin(), stage, T_C, period);
+  }
+  void take(const study::SlidingStudy::MagnetMargin& w, const std::string& stage, double T_C, double period) {
     if (!std::isfinite(w.margin)) return;
     const auto it = by_T.find(T_C);
     if (it == by_T.end() || w.margin < it->second) by_T[T_C] = w.margin;

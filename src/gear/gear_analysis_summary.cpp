@@ -172,6 +172,9 @@ void GearAnalysis::summarise_demagnetisation() {
   DemagRecord demag = demag_in_;
   demag.take(demag_fast_);
   demag.take(demag_fast_b_);
+  // The full device's solves (its end magnets included), at the design's temperature.
+  if (g_.device.done) demag.take(g_.device.worst_margin, "input (device)", d_.temperature_C, 0);
+  if (g_.device_fast.done) demag.take(g_.device_fast.worst_margin, "fast (device)", d_.temperature_C, 0);
   if (std::isfinite(demag.margin)) {
     g_.demag_min_margin = demag.margin;
     g_.demag_ok = demag.margin >= 0;

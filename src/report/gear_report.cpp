@@ -118,6 +118,10 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"box_length_mm", t.box_length * 1e3},
                    {"box_radius_mm", t.box_radius * 1e3},
                    {"mirror_symmetric", t.mirror_symmetric},
+                   {"demagnetisation_min_margin_kA_per_m",
+                    std::isfinite(t.worst_margin.margin) ? nlohmann::json(t.worst_margin.margin * 1e-3)
+                                                         : nlohmann::json(nullptr)},
+                   {"demagnetisation_worst_region", t.worst_margin.region},
                    {"positions", t.positions},
                    {"unknowns", g.device_unknowns},
                    {"newton_iterations", g.device_solves},
