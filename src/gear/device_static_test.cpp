@@ -108,9 +108,10 @@ DeviceStaticTestSweep::DeviceStaticTestSweep(const GearDesign& d, const study::S
     : box_(expand_device_in_box(d)), so_(so), cell_(cell), half_range_(half_range) {
   if (!cell.input || !cell.fast || !(cell.period > 0) || !(half_range > 0))
     throw std::invalid_argument("device static test: needs the cell's input curves and a positive range");
-  // Samples every tooth pitch / 12 (1.17 mm on the prototype), over the range and one step
-  // past the stall shift, an even number of steps either side (every other sample then covers
-  // the same range: the interpolation check).
+  // Samples every tooth pitch / 24 (0.58 mm on the prototype; at / 12 the n = 4 gear's
+  // k_a,test was 0.8 % off direct solves), over the range and one step past the stall shift,
+  // an even number of steps either side (every other sample then covers the same range: the
+  // interpolation check).
   const double step = cell.period / kStepsPerPitch;
   const double reach = std::max(half_range, std::abs(cell.stall_shift - cell.equilibrium) + step);
   split_ = static_cast<int>(std::ceil(reach / step - 1e-9));

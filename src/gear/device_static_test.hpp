@@ -5,7 +5,7 @@
 // through bands in the two air gaps, so that neighbouring positions share their meshes and
 // the curve carries no re-meshing noise.
 //
-// The curves are sampled every tooth pitch / 12 over the range (and over the stall shift,
+// The curves are sampled every tooth pitch / 24 over the range (and over the stall shift,
 // when it lies beyond), and read through an interpolant shaped by the periodic cell: the
 // device's force is the cell's trigonometric interpolant plus a cubic spline of the device
 // minus the cell at the samples (the end effects vary slowly; the ripple the samples could
