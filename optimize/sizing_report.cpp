@@ -24,7 +24,7 @@ nlohmann::json constraints_json(const Evaluation& e) {
                  {"min", finite_or_null(c.lo * c.to_unit)},
                  {"max", finite_or_null(c.hi * c.to_unit)},
                  {"met", c.known && c.violation() == 0},
-                 {"active", c.known && c.violation() == 0 && c.slack() < kActive},
+                 {"binds_within_2_percent", c.known && c.violation() == 0 && c.slack() < kActive},
                  {"violation_rel", c.violation()}});
   }
   return a;
@@ -59,7 +59,7 @@ nlohmann::json evaluation_json(const SizingSpec& s, const Evaluation& e) {
 }
 
 std::string constraint_table(const Evaluation& e) {
-  std::string s = "| constraint | achieved | required | met | active |\n|---|---|---|---|---|\n";
+  std::string s = "| constraint | achieved | required | met | binds (within 2 % of its bound) |\n|---|---|---|---|---|\n";
   for (const Constraint& c : e.constraints) {
     std::string req;
     if (std::isfinite(c.lo) && std::isfinite(c.hi)) req = fmt::format("{:.4g} .. {:.4g}", c.lo * c.to_unit, c.hi * c.to_unit);
@@ -72,6 +72,16 @@ std::string constraint_table(const Evaluation& e) {
                      met ? "yes" : fmt::format("**no** (by {:.3g} rel.)", c.violation()), met && c.slack() < kActive ? "yes" : "");
   }
   return s;
+}
+
+// Which constraints hold a feasible design where it is: those met within 2 % of their bound.
+std::string binding_summary(const Evaluation& e) {
+  std::string names;
+  for (const Constraint& c : e.constraints)
+    if (c.known && c.violation() == 0 && c.slack() < kActive) names += (names.empty() ? "" : ", ") + c.name;
+  if (names.empty()) return "No constraint binds: the objective itself (or the search's budget) stopped it there.\n";
+  return "Held by: " + names + " — relaxing one of these (or freeing a dimension that moves it) is what would improve "
+         "the objective; the other constraints have room.\n";
 }
 
 std::string parameter_list(const SizingSpec& s, const Evaluation& e) {
@@ -117,14 +127,17 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
 std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
   std::string m = fmt::format("# Gear sizing: {}\n\nBase design: {}  \nObjective: {}  \n", s.file, s.base_file, objective_name(s.objective));
   m += fmt::format("Count combinations ({}): {}  \n", s.combinations_note, s.combinations.size());
-  m += fmt::format("Evaluations: {} ({} cache hits, {} NLopt calls, {} starts) in {:.1f} s; stop: {}  \n", r.history.size(),
-                   r.cache_hits, r.nlopt_calls, r.starts_run, r.time_s, r.stop_reason);
+  m += fmt::format("Designs analysed: {} in {:.1f} s, from {} start(s) of the search (NLopt asked {} times, for the "
+                   "objective and the constraints separately; {} were answered from designs already analysed); the "
+                   "search stopped: {}.  \n",
+                   r.history.size(), r.time_s, r.starts_run, r.nlopt_calls, r.cache_hits, r.stop_reason);
   m += fmt::format("Stall force checked at {:.0f} C (the hottest temperature honoured).\n\n", s.T_hot_C);
   if (r.best) {
     const Evaluation& b = r.history[*r.best];
     m += fmt::format("## Result: feasible\n\nFirst feasible after {:.1f} s; best found after {:.1f} s.\n\n", r.time_to_feasible_s,
                      r.time_to_best_s);
     m += parameter_list(s, b) + "\n### Search evaluation (" + s.search.mesh + " mesh, periodic cell)\n\n" + constraint_table(b);
+    m += "\n" + binding_summary(b);
     m += fmt::format("\nObjective: {:.4g} {}. Total mass {:.3f} kg vs the 9.3 kg prototype: {:+.3f} kg ({:+.1f} %).\n",
                      b.objective_value, b.objective_unit, b.m_total, b.m_total - kPrototypeTotalMass,
                      100 * (b.m_total / kPrototypeTotalMass - 1));
@@ -157,11 +170,11 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
 }
 
 void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::string& path) {
-  // Units (or _1 for pure numbers) in every column name.
+  // A unit or what a pure number counts in every column name.
   report::write_atomically(path, [&](std::ostream& o) {
-    o << "evaluation_1,time_s,teeth_1,stator_poles_1,fast_poles_1,periods_1";
-    for (const auto& p : s.parameters) o << "," << p.key << (p.pitch_fraction || p.integer ? "_1" : "");
-    o << ",feasible_1,max_violation_1,objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
+    o << "evaluation_index,time_s,teeth_count,stator_poles_count,fast_poles_count,periods_count";
+    for (const auto& p : s.parameters) o << "," << p.key << (p.integer ? "_count" : "");
+    o << ",feasible_0_or_1,max_violation_relative,objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
       << ",best_feasible_objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
       << ",stall_force_hot_N,natural_frequency_Hz,fast_mass_kg,total_mass_kg,outer_diameter_mm,length_mm,failure_text\n";
     double best = NAN;
