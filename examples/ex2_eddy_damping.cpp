@@ -36,17 +36,7 @@ int main() {
   // (the visitor sees each solved position's system and solution).
   double closed = 0;
   st.set_visitor([&](const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int strip_elements) {
-    const std::vector<double> A = sys.field_values(x);
-    for (int e = 0; e < strip_elements; ++e) {
-      if (sys.labels()[e] != 2) continue;  // the sleeve: region 2
-      const auto& c = sys.space().corners[e];
-      const double det = std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
-      for (const auto& q : solver::triangle_rule()) {
-        double Br, Bz, r, z;
-        sys.flux_density(e, A, q.xi, q.eta, Br, Bz, r, z);
-        closed += sigma_cu * Br * Br * 2 * 3.14159265358979323846 * r * det * q.weight;
-      }
-    }
+    closed = zg::testing::sigma_br2_integral(sys, x, 2, sigma_cu, strip_elements);  // the sleeve: region 2
   });
   st.solve_at(0.0);
 

@@ -5,6 +5,7 @@
 
 #include "model/material_library.hpp"
 #include "model/regions_model.hpp"
+#include "solver/reference_element.hpp"
 #include "solver/vtu_writer.hpp"
 #include "study/magnetostatic_study.hpp"
 
@@ -98,6 +99,27 @@ inline model::RegionsModel magnets_under_copper_sleeve(double h, const std::stri
   m.boundary.type = model::Boundary::Type::Periodic;
   m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
   return finish(m, 0, h, h / 8);
+}
+
+// sigma * integral of B_r^2 2 pi r dr dz over the elements labelled `label` among the first
+// `elements` (all: -1), from the solution x: the low-frequency damping of a conductor moving
+// axially through a field that does not move with it (the eddy-damping closed form).
+inline double sigma_br2_integral(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label,
+                                 double sigma, int elements = -1) {
+  const std::vector<double> A = sys.field_values(x);
+  const int n = elements >= 0 ? elements : static_cast<int>(sys.space().elements.size());
+  double total = 0;
+  for (int e = 0; e < n; ++e) {
+    if (sys.labels()[e] != label) continue;
+    const auto& c = sys.space().corners[e];
+    const double det = std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
+    for (const auto& q : solver::triangle_rule()) {
+      double Br, Bz, r, z;
+      sys.flux_density(e, A, q.xi, q.eta, Br, Bz, r, z);
+      total += sigma * Br * Br * 2 * M_PI * r * det * q.weight;
+    }
+  }
+  return total;
 }
 
 inline double max_b_in_label(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int label) {

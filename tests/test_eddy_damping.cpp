@@ -51,21 +51,8 @@ double share(const study::EddyDamping& d, const std::string& region) {
 double tube_closed_form(double mesh, double at) {
   study::MagnetostaticStudy s(study::shifted_model(cell(mesh), "magnets", at), options());
   s.run();
-  const auto& sys = s.system();
-  const std::vector<double> A = sys.field_values(s.solution());
   const int tube = 2;  // region index = element label
-  double total = 0;
-  for (int e = 0; e < static_cast<int>(sys.space().elements.size()); ++e) {
-    if (sys.labels()[e] != tube) continue;
-    const auto& c = sys.space().corners[e];
-    const double det = std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
-    for (const auto& q : solver::triangle_rule()) {
-      double Br, Bz, r, z;
-      sys.flux_density(e, A, q.xi, q.eta, Br, Bz, r, z);
-      total += kSigmaCu * Br * Br * 2 * 3.14159265358979323846 * r * det * q.weight;
-    }
-  }
-  return total;
+  return zg::testing::sigma_br2_integral(s.system(), s.solution(), tube, kSigmaCu);
 }
 }  // namespace
 
