@@ -12,6 +12,9 @@ namespace zg::gear {
 namespace {
 
 constexpr int kStepsPerPitch = 24;
+// The same value as describing_stiffness_by_solves's, so that the nodes placed here are the
+// ones it asks for, bit for bit.
+constexpr double kPi = 3.14159265358979323846;
 
 // An interpolating cubic spline through (x_k, y_k), x ascending and uniform (Eigen's
 // B-spline interpolation; clamped to the samples' range).
@@ -179,7 +182,6 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
 
 namespace {
 constexpr int kDescribingPoints = 16;  // the difference's quadrature (checked against half)
-constexpr double kPiDevice = 3.14159265358979323846;
 }  // namespace
 
 DeviceFastStiffnessSweep::DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq,
@@ -190,7 +192,7 @@ DeviceFastStiffnessSweep::DeviceFastStiffnessSweep(const GearDesign& d, const st
   // The nodes as describing_stiffness_by_solves forms them, ascending.
   const int M = kDescribingPoints;
   for (int j = odd_ ? 1 : -M / 4; j <= M / 4; ++j)
-    if (j != 0) x_.push_back(X * std::sin(2 * kPiDevice * j / M));
+    if (j != 0) x_.push_back(X * std::sin(2 * kPi * j / M));
   f_.assign(x_.size(), 0.0);
 }
 

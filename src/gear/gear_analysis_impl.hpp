@@ -20,7 +20,6 @@
 #include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
 #include "study/eddy_damping.hpp"
-#include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
 #include "gear/gear_analysis.hpp"
 
