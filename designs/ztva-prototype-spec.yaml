@@ -45,15 +45,17 @@ search:
   algorithm: cobyla
   starts: 1                    # the base design's point; more starts multiply the cost
   seed: 7
-  max_evaluations: 8            # ~10 s each on this 2-core machine (coarse mesh, measured)
+  max_evaluations: 8            # ~3.4 s each on this 2-core machine (coarse mesh, measured)
   max_time_s: 3000
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
-  # confirmed on draft; k_a effective comes from its own quadrature, so the fast curve can be
-  # coarse too (3 mm: its gearing harmonic and cogging).
+  # confirmed on draft. The stall force comes from direct solves around the input curve's peak
+  # and k_a effective from its own quadrature, so both curves can be coarse: 8 input steps and
+  # 8 fast samples (12.25 mm; the stable point is then the gearing harmonic's) give the same
+  # stall force and f_n as 16 steps and 3 mm to 1e-5 (measured at two corners of the box).
   mesh: coarse
-  input_steps: 16
-  fast_step_mm: 3.0
+  input_steps: 8
+  fast_step_mm: 12.25
   confirm: true
   confirm_mesh: draft
   confirm_scope: device         # the stall force of the full device (end effects included)

@@ -127,7 +127,8 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       // k_a effective from 32 quadrature points (16 solves; on the prototype 4.8e-4 from 64).
       if (mode == EvalMode::Search)
         o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0,
-        o.describing_points = 32, o.damping = false;  // no constraint reads the damping
+        o.describing_points = 32, o.damping = false,  // no constraint reads the damping
+        o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective;  // nor these (local f_n excepted)
       else o.device = s.search.confirm_scope == "device";
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.

@@ -26,7 +26,7 @@ TEST(ExportCli, GearToAbsorberFileReadByTva) {
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const fs::path out = dir / "n4.yaml";
   ASSERT_EQ(run("export " + design + " --out " + out.string() +
-                    " --zeta 0.1 --input-steps 16 --fast-step 3 --no-temperature",
+                    " --zeta 0.1 --input-steps 16 --fast-step 1.2 --no-temperature",
                 dir.string() + ".log"),
             0)
       << slurp(dir.string() + ".log");
@@ -66,7 +66,7 @@ TEST(ExportCli, ReusesTheReportOfTheSameAnalysisOnly) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
-  const std::string opts = " --mesh coarse --input-steps 16 --fast-step 3 --no-temperature";
+  const std::string opts = " --mesh coarse --input-steps 16 --fast-step 1.2 --no-temperature";
   ASSERT_EQ(run("analyze " + design + " --out " + (dir / "an").string() + opts, dir / "log0"), 0) << slurp(dir / "log0");
   const std::string report = (dir / "an" / "report.json").string();
   ASSERT_EQ(run("export " + design + " --out " + (dir / "new.yaml").string() + opts, dir / "log1"), 0) << slurp(dir / "log1");

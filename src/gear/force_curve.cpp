@@ -64,6 +64,14 @@ double TrigInterpolant::ripple_without(int keep) const {
   return 0.5 * (hi - lo);
 }
 
+double TrigInterpolant::fundamental_stable_point() const {
+  // a cos t + b sin t = R cos(t - phi): a zero with a negative slope at t = phi + pi / 2.
+  if (a_.size() < 2) return x0_;
+  const double w = 2 * kPi / period_, t = std::atan2(b_[1], a_[1]) + 0.5 * kPi;
+  const double x = t / w;
+  return x0_ + x - period_ * std::floor(x / period_);
+}
+
 std::vector<Equilibrium> stable_points(const TrigInterpolant& f) {
   // Scan a grid fine against the highest harmonic for sign changes + -> -, then bisect.
   const int m = 8 * (f.max_harmonic() + 1) + 32;

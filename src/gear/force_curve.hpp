@@ -27,6 +27,9 @@ class TrigInterpolant {
   double period() const { return period_; }
   // Peak-to-peak / 2 of the curve with the mean and harmonic `keep` removed (on a fine grid).
   double ripple_without(int keep) const;
+  // Where the first harmonic alone, c_1 cos(w x + phi_1), falls through zero (its stable
+  // point), and its slope there, -w |c_1|: the gearing's own rest position, whatever the ripple.
+  double fundamental_stable_point() const;
 
  private:
   double x0_, period_, mean_ = 0;

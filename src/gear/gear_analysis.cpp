@@ -68,6 +68,9 @@ GearFigures GearAnalysis::run() {
       device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(d_, so_, g_.fast_equilibrium, g_.working_amplitude);
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;
+    // A lean analysis leaves the second thread nothing but a share of k_a effective's solves.
+    const bool lean = !opt_.fast_local_stiffness && !opt_.displacement_ratio && !opt_.damping && !device_;
+    if (lean) timed("fast effective stiffness, both studies", [&] { presolve_describing_points_on_both_studies(); });
     in_parallel(
         [&] {
           timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
@@ -77,9 +80,9 @@ GearFigures GearAnalysis::run() {
           if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
         },
         [&] {
-          timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
+          if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
           g_.fast_stiffness_positions = fa_.st->positions() - a0;
-          timed("displacement ratio", [&] { displacement_ratio(); });
+          if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
           if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
           if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });

@@ -114,7 +114,7 @@ struct AnalysisOptions {
   // predicted (teeth vs stator poles for the input, fast poles vs teeth and stator for the
   // fast stage), so that the trigonometric interpolant resolves the cogging harmonics.
   int input_steps = 0;           // over one tooth pitch
-  double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch
+  double fast_step = 0;          // m, step of the fast-stage curve over its pole-pair pitch (>= 8 samples)
   // m: the working amplitude is the fast-stage amplitude n times this; 0: the design's
   // operating case (its input or fast-stage amplitude), else 1 mm of input (said in a note).
   double input_amplitude = 0;
@@ -141,6 +141,12 @@ struct AnalysisOptions {
   bool amplitude_curve = false;
   // The eddy-current damping matrix at the equilibrium (5 input-study solves).
   bool damping = true;
+  // The local k_a (a stencil at the stable point) and the fast stall (a parabola at the
+  // curve's peak): 8 fast-stage solves. Off, k_a, f_n local, the stiffness ratio and the force
+  // ratio of the peaks stay 0 (sizing on the effective k_a reads none of them).
+  bool fast_local_stiffness = true;
+  // The displacement ratio x*(s) over the static test's span (~6 input-study solves).
+  bool displacement_ratio = true;
   double amplitude_grid_fraction = 0.125;
   // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
   // numbers multiplied by `sample_factor`.

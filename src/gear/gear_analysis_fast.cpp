@@ -35,10 +35,11 @@ double GearAnalysis::fast_force_jump(FastSide& side, double x) {
 CurveSampling GearAnalysis::fast_sampling() {
   const int h_fast =
       2 * std::max(std::lcm(d_.fast.poles, d_.teeth), std::lcm(d_.fast.poles, d_.stator.poles)) / d_.fast.poles;
-  int nf = opt_.fast_step > 0 ? std::max(16, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
+  int nf = opt_.fast_step > 0 ? std::max(8, static_cast<int>(std::ceil(lf_ / opt_.fast_step)))
                               : samples_for(h_fast, 24);
   nf += nf % 2;  // even: the interpolation error takes every other sample
   nf *= opt_.sample_factor;
+  fast_resolves_ripple_ = nf >= samples_for(h_fast, 0);
   nf_ = nf;
   h_fast_ = lf_ / nf;  // the curve's sample spacing
   CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
@@ -58,12 +59,27 @@ void GearAnalysis::fast_curve_figures(SampledCurve sc) {
   g_.cogging_period_fast = dominant_period(*ffast_);
   peak_abs(*ffast_, x_fast_peak_curve_);
   x_fast_peak_ = x_fast_peak_curve_;
+  // The stage rests near the gearing harmonic's stable point; where the ripple makes several
+  // stable points, the one nearest to it. A curve too coarse to resolve the ripple (a lean
+  // step given to the analysis) would place spurious ones: the harmonic's point is then used
+  // (on a mirror-symmetric cell it lies on the mirror plane or half a period away, F = 0 there).
+  const double x_ref = ffast_->fundamental_stable_point();
+  if (!fast_resolves_ripple_) {
+    double x = nearest_image(x_ref, lf_);
+    if (odd_) x = std::abs(x) < 0.25 * lf_ ? 0.0 : 0.5 * lf_;
+    fast_eq_guess_ = {x, -g_.k_a_gearing};
+    note(fmt::format("the fast curve's {} samples do not resolve its ripple: the stable point is the gearing "
+                     "harmonic's, x = {:.3f} mm",
+                     nf_, x * 1e3));
+    fast_stable_ = g_.k_a_gearing > 0;
+    return;
+  }
   const auto eq_fast = stable_points(*ffast_);
   if (eq_fast.empty()) {
     note("the fast-stage curve has no stable equilibrium");
     return;
   }
-  fast_eq_guess_ = nearest(eq_fast, 0.0, lf_);
+  fast_eq_guess_ = nearest(eq_fast, x_ref, lf_);
   fast_eq_guess_.x = nearest_image(fast_eq_guess_.x, lf_);
   fast_stable_ = true;
 }
@@ -73,8 +89,11 @@ void GearAnalysis::fast_equilibrium() {
   say("fast-stage stiffness at the stable point");
   const Equilibrium& e = fast_eq_guess_;
   const double h = h_fast_;
-  if (odd_ && std::abs(e.x) < 0.5 * h) {
+  const double a = std::abs(nearest_image(e.x, lf_));
+  if (odd_ && a < 0.5 * h) {
     g_.fast_equilibrium = 0;  // on the mirror plane: F = 0 exactly
+  } else if (odd_ && std::abs(a - 0.5 * lf_) < 0.5 * h) {
+    g_.fast_equilibrium = 0.5 * lf_;  // odd about half a period too: F(lf/2) = -F(-lf/2) = -F(lf/2)
   } else {
     const double f_e = fast_force_jump(fa_, e.x);
     g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
@@ -91,6 +110,11 @@ void GearAnalysis::fast_local_stiffness_and_stall() {
   const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(fa_, x); }, g_.fast_equilibrium, h / 16);
   g_.k_a = loc.k;
   g_.k_a_uncertainty = loc.uncertainty;
+  if (!fast_resolves_ripple_ && !(loc.k > 0))
+    note(fmt::format("WARNING: the local k_a at the gearing harmonic's stable point is {:.2f} N/mm: the cogging makes "
+                     "it unstable, and the fast stage rests elsewhere; a fast curve that resolves the ripple (the "
+                     "default step) finds where",
+                     loc.k * 1e-3));
   say("fast-stage stall force");
   const double d = h / 4, x = x_fast_peak_curve_;
   const double fm = std::abs(fast_force_jump(fa_, x - d)), f0 = std::abs(fast_force(fa_, x)),
@@ -102,15 +126,13 @@ void GearAnalysis::fast_local_stiffness_and_stall() {
 void GearAnalysis::fast_effective_stiffness() {
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
-  // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
-  const double phase = 2 * kPi * (nf_ / 2) / lf_ * g_.working_amplitude;
-  // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
-  // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
-  const int m0 = opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
-                                            : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+  const int m0 = describing_points_first_round();
   double last = std::numeric_limits<double>::infinity();
   const DescribingStiffness ds = describing_stiffness_by_solves(
       [&](double x) {
+        // A force study A has already solved (presolve_describing_points_on_both_studies).
+        const double xs = odd_ && x < 0 ? -x : x;
+        if (const auto it = fa_.memo.find(xs); it != fa_.memo.end()) return x < 0 && odd_ ? -it->second : it->second;
         // Each round starts a sweep at the stroke's far end: a jump.
         const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
         last = x;
@@ -120,6 +142,42 @@ void GearAnalysis::fast_effective_stiffness() {
   g_.k_a_effective = ds.k;
   g_.k_a_effective_change = ds.change;
   g_.describing_points = ds.points;
+}
+
+int GearAnalysis::describing_points_first_round() const {
+  // Start where the curve's resolved harmonics (up to nf / 2) are integrated exactly.
+  const double phase = 2 * kPi * (nf_ / 2) / lf_ * g_.working_amplitude;
+  // At least 64: one ascending sweep at ~X/10 steps whose 32-point subset already tells
+  // whether it has converged (two rounds of 16 would cost more, each a coarser sweep).
+  return opt_.describing_points > 0 ? 4 * ((opt_.describing_points + 3) / 4)
+                                    : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
+}
+
+// When nothing else is left for the second thread (a lean analysis: no local k_a, no
+// displacement ratio, no damping, no device), the quadrature's first round is split: study A
+// solves the points nearer the equilibrium, study B the outer ones, each as an ascending sweep;
+// fast_effective_stiffness then reads A's forces from its memo. The same study solves the
+// same points whatever the threads, so the figure does not depend on them.
+void GearAnalysis::presolve_describing_points_on_both_studies() {
+  if (!(g_.working_amplitude > 0)) return;
+  const int M = describing_points_first_round();
+  std::vector<double> xs;
+  for (int j = -M / 4; j <= M / 4; ++j) {
+    if (j == 0) continue;
+    const double x = g_.fast_equilibrium + g_.working_amplitude * std::sin(2 * kPi * j / M);
+    if (!(odd_ && x < 0)) xs.push_back(x);  // negative ones are mirror images on a symmetric cell
+  }
+  std::sort(xs.begin(), xs.end(), [&](double a, double b) {
+    return std::abs(a - g_.fast_equilibrium) < std::abs(b - g_.fast_equilibrium);
+  });
+  const size_t half = xs.size() / 2;
+  in_parallel(
+      [&] {
+        for (size_t i = 0; i < half; ++i) i == 0 ? fast_force_jump(fa_, xs[i]) : fast_force(fa_, xs[i]);
+      },
+      [&] {
+        for (size_t i = half; i < xs.size(); ++i) i == half ? fast_force_jump(fb_, xs[i]) : fast_force(fb_, xs[i]);
+      });
 }
 
 // The fast stage's working amplitude and, once, a note saying where it comes from.

@@ -130,6 +130,8 @@ class GearAnalysis {
   void fast_equilibrium();
   void fast_local_stiffness_and_stall();
   void fast_effective_stiffness();
+  int describing_points_first_round() const;
+  void presolve_describing_points_on_both_studies();
   double working_amplitude();
   void amplitude_figures();
   void fast_over_temperature(study::SlidingStudy& st, double x);
@@ -164,6 +166,7 @@ class GearAnalysis {
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
   int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_input_thread_ = 0;
   bool fast_stable_ = false;
+  bool fast_resolves_ripple_ = true;  // the fast curve has >= 3 samples per shortest cogging period
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
