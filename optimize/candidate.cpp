@@ -91,7 +91,40 @@ YAML::Node candidate_document(const SizingSpec& s, const CountCombination& c, co
   // The tooth length last: it depends on the (possibly free) common length and on the counts.
   const double L_mm = number(doc, "common_length_mm");
   if (!tooth_given) set_number(doc, "input.tooth.length_mm", fraction * L_mm / c.teeth, false);
+  if (s.derive_lengths) derive_lengths(s, doc);
   return doc;
+}
+
+void derive_lengths(const SizingSpec& s, YAML::Node& doc) {
+  static const char* kShaft = "fast.shaft.length_mm";
+  static const char* kTube = "input.tube.length_mm";
+  static const char* kHousing = "stator.housing.length_mm";
+  auto derived = [&](const char* key) {
+    if (!child(s.base, key)) return false;
+    for (const FreeParameter& p : s.parameters) {
+      if (p.key == key) return false;
+      for (const std::string& a : p.also)
+        if (a == key) return false;
+    }
+    return true;
+  };
+  const bool shaft = derived(kShaft), tube = derived(kTube), housing = derived(kHousing);
+  if (!shaft && !tube && !housing) return;
+  // The candidate's stacks: parsed with the derived lengths out of the way (long enough for
+  // any stack and travel), then written back at the base's margins.
+  YAML::Node probe = YAML::Clone(doc);
+  for (const char* k : {kShaft, kTube, kHousing})  // mm: the shaft's travel fits the housing
+    if (derived(k)) set_number(probe, k, k == kShaft ? 1e4 : 5e4, false);
+  const gear::GearDesign c = gear::load_gear_design(probe, "candidate of " + s.file);
+  const gear::GearDesign& b = s.base_design;
+  const auto travel = [](const gear::GearDesign& d, double shaft_len) {
+    return std::max(d.stator_stack_length(), std::max(shaft_len, d.fast_stack_length()) + 2 * std::abs(gear::kinematic_ratio(d)) * d.stroke);
+  };
+  const double shaft_len = shaft ? c.fast_stack_length() + (b.shaft_length - b.fast_stack_length()) : c.shaft_length;
+  if (shaft) set_number(doc, kShaft, shaft_len * 1e3, false);
+  if (tube) set_number(doc, kTube, (c.teeth_stack_length() + b.tube_length - b.teeth_stack_length()) * 1e3, false);
+  if (housing)
+    set_number(doc, kHousing, (travel(c, shaft_len) + b.housing_length - travel(b, b.shaft_length)) * 1e3, false);
 }
 
 gear::GearDesign parse_candidate(const SizingSpec& s, const YAML::Node& doc) {

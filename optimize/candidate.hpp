@@ -27,6 +27,10 @@ std::vector<double> normalised(const SizingSpec& s, const std::vector<double>& v
 // tooth fraction of the pitch when the counts change.
 YAML::Node candidate_document(const SizingSpec& s, const CountCombination& c, const std::vector<double>& values);
 
+// The shaft, tube and housing lengths that follow the candidate's stacks (SizingSpec::
+// derive_lengths): each keeps the base design's margin over what it must hold.
+void derive_lengths(const SizingSpec& s, YAML::Node& doc);
+
 // Parses a candidate; InputError when the geometry is invalid.
 gear::GearDesign parse_candidate(const SizingSpec& s, const YAML::Node& doc);
 

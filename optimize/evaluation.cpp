@@ -155,6 +155,13 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       }
       e.k_a = s.f_n_effective ? g.k_a_effective : g.k_a;
       e.f_n = s.f_n_effective ? g.natural_frequency_effective : g.natural_frequency;
+      if (s.f_n_device && g.device_done) {
+        if (!(g.device_fast.k_effective > 0))
+          throw std::runtime_error("the device's k_a effective was not computed (no stable fast-stage point)");
+        e.notes.push_back(fmt::format("f_n from the full device's k_a effective ({:.2f} Hz; cell {:.2f} Hz)",
+                                      g.device_natural_frequency_effective, e.f_n));
+        e.k_a = g.device_fast.k_effective, e.f_n = g.device_natural_frequency_effective;
+      }
     } else {
       // Only the stall force matters: evaluate it at T_hot directly (Br(T) in the magnets).
       gear::GearDesign dh = d;
@@ -168,21 +175,34 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
     e.ok = false;
     e.reason = ex.what();
   }
+  if (e.ok) {
+    e.m_a = e.figures.masses.fast, e.m_total = e.figures.masses.total, e.magnet_volume = magnet_volume(e.design);
+    e.od = 2 * e.design.envelope_radius(), e.length = device_length(e.design);
+  }
+  assess(s, Calibration{}, e);
+  e.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
+  e.calibration = cal;
+  e.constraints.clear();
+  e.max_violation = 0;
+  const CountCombination& cc = s.combinations[e.combo];
   const gear::GearDesign& d = e.design;
   const gear::GearFigures& g = e.figures;
-  if (e.ok) {
-    e.m_a = g.masses.fast, e.m_total = g.masses.total, e.magnet_volume = magnet_volume(d);
-    e.od = 2 * d.envelope_radius(), e.length = device_length(d);
-  }
+  const double f_n = e.f_n * cal.f_n, stall_hot = e.stall_hot * cal.stall;
   // The constraints, in a fixed order (NLopt needs a constant count).
   auto& C = e.constraints;
   const double n = cc.ratio();
   if (s.ratio) C.push_back(range("gear ratio (kinematic)", "-", 1, n, *s.ratio - *s.ratio_tol, *s.ratio + *s.ratio_tol, *s.ratio));
   if (s.f_n)
-    C.push_back(range(s.f_n_effective ? "natural frequency (effective k_a)" : "natural frequency (local k_a)", "Hz", 1, e.f_n,
+    C.push_back(range(s.f_n_effective ? (s.f_n_device ? "natural frequency (device, effective k_a)" : "natural frequency (effective k_a)")
+                                      : "natural frequency (local k_a)",
+                      "Hz", 1, f_n,
                       *s.f_n - *s.f_n_tol, *s.f_n + *s.f_n_tol, *s.f_n));
   if (s.stall_min)
-    C.push_back(range(fmt::format("stall force at {:.0f} C", s.T_hot_C), "N", 1, e.stall_hot, *s.stall_min, kInf, *s.stall_min));
+    C.push_back(range(fmt::format("stall force at {:.0f} C", s.T_hot_C), "N", 1, stall_hot, *s.stall_min, kInf, *s.stall_min));
   if (s.m_a) C.push_back(range("fast-stage mass m_a", "kg", 1, e.m_a, *s.m_a - *s.m_a_tol, *s.m_a + *s.m_a_tol, *s.m_a));
   if (s.m_eff)
     C.push_back(range("effective mass n^2 m_a", "kg", 1, n * n * e.m_a, *s.m_eff - *s.m_eff_tol, *s.m_eff + *s.m_eff_tol, *s.m_eff));
@@ -217,7 +237,7 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       e.objective_unit = "kg", e.objective_value = e.m_total, e.objective = e.m_total / mb.total;
       break;
     case Objective::MaxStallForce:
-      e.objective_unit = "N", e.objective_value = e.stall_hot, e.objective = -e.stall_hot / s.stall_min.value_or(1000.0);
+      e.objective_unit = "N", e.objective_value = stall_hot, e.objective = -stall_hot / s.stall_min.value_or(1000.0);
       break;
     case Objective::MinMagnetVolume:
       e.objective_unit = "cm3", e.objective_value = e.magnet_volume * 1e6,
@@ -225,8 +245,6 @@ Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<
       break;
   }
   if (!e.ok) e.objective = 10;  // worse than any real design: NLopt moves away from it
-  e.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return e;
 }
 
 }  // namespace zg::opt

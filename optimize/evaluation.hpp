@@ -25,6 +25,16 @@ struct Constraint {
   double slack() const;      // distance to the nearest bound, normalised (negative when violated)
 };
 
+// Factors that carry the search's figures (periodic cell, search mesh) to the confirming
+// analysis's (the full device when the spec asks, the confirmation mesh): measured at a
+// confirmed design, applied to the search's later evaluations, re-checked by the next
+// confirmation. 1: none measured yet.
+struct Calibration {
+  double stall = 1, f_n = 1;
+  std::string basis;  // what they were measured on
+  bool none() const { return stall == 1 && f_n == 1; }
+};
+
 struct Evaluation {
   int combo = 0;
   std::vector<double> x, values;  // normalised and in the keys' units
@@ -34,6 +44,7 @@ struct Evaluation {
   double objective_value = 0;     // in objective_unit
   std::string objective_unit;
   std::vector<Constraint> constraints;
+  Calibration calibration;        // applied to stall_hot and f_n in the constraints
   bool feasible = false;
   double max_violation = 0;
   double time_s = 0;
@@ -54,6 +65,10 @@ bool needs_fast_stage(const SizingSpec& s);
 
 Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
                               const std::function<void(const std::string&)>& progress = {});
+
+// The constraints, feasibility and objective of an evaluation, its stall force and f_n times
+// `cal` (evaluate_candidate assesses with none; the search re-assesses under a calibration).
+void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e);
 
 // Number of constraints evaluate_candidate reports for this spec (fixed for a run).
 int constraint_count(const SizingSpec& s);

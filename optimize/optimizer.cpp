@@ -18,6 +18,13 @@ using Clock = std::chrono::steady_clock;
 // Stops one start (its share of the budget is used) or the whole run (global budget).
 struct StartDone {};
 
+// NLopt sees every bound 1e-5 (normalised) tighter than the spec's and may end within 1e-6
+// of it: a converged point then passes the strict check (violation exactly 0) that decides
+// feasibility. With NLopt's former 1e-4 alone, COBYLA ended on the stall bound 1.2e-5 short
+// of it (the known-optimum test) and the best feasible point was an earlier one 4 % inside.
+constexpr double kAimInside = 1e-5;
+constexpr double kConstraintTolerance = 1e-6;
+
 struct Context {
   const SizingSpec& spec;
   const Progress& progress;
@@ -27,6 +34,16 @@ struct Context {
   std::map<std::vector<long long>, size_t> cache;  // rounded point -> history index
   int combo = 0, start_evals = 0, start_cap = 0;
   bool global_stop = false;
+  Calibration calibration;          // applied to every evaluation's constraints
+  StartRecord* start = nullptr;     // the NLopt run asking
+
+  bool better(size_t a, const std::optional<size_t>& b) const {
+    const Evaluation& e = run.history[a];
+    return e.feasible && (!b || e.objective < run.history[*b].objective);
+  }
+  void note_answer(size_t i) {
+    if (start && better(i, start->best)) start->best = i;
+  }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -54,6 +71,7 @@ struct Context {
     const auto k = key(x);
     if (auto it = cache.find(k); it != cache.end()) {
       ++run.cache_hits;
+      note_answer(it->second);
       return run.history[it->second];
     }
     const int done = static_cast<int>(run.history.size());
@@ -65,8 +83,12 @@ struct Context {
       global_stop = true, run.stop_reason = "wall-time budget used";
       throw StartDone{};
     }
-    if (start_evals >= start_cap) throw StartDone{};
+    if (start_evals >= start_cap) {
+      if (start) start->stop = "its share of the evaluation budget used";
+      throw StartDone{};
+    }
     ++start_evals;
+    if (start) ++start->evaluations;
     const CountCombination& c = spec.combinations[combo];
     auto say = [&](const std::string& what) {
       if (progress)
@@ -75,16 +97,18 @@ struct Context {
     };
     say("start");
     Evaluation e = evaluate_candidate(spec, combo, x, EvalMode::Search, say);
+    if (!calibration.none()) assess(spec, calibration, e);
     run.history.push_back(std::move(e));
     run.history_time.push_back(elapsed());
     const size_t i = run.history.size() - 1;
     cache[k] = i;
     const Evaluation& h = run.history[i];
-    if (h.feasible && (!run.best || h.objective < run.history[*run.best].objective)) {
+    if (better(i, run.best)) {
       run.best = i;
       run.time_to_best_s = elapsed();
       if (run.time_to_feasible_s < 0) run.time_to_feasible_s = elapsed();
     }
+    note_answer(i);
     if (after) after(run);
     return h;
   }
@@ -112,7 +136,7 @@ void constraints_cb(unsigned m, double* result, unsigned n, const double* x, dou
       const double bound = j % 2 == 0 ? c.lo : c.hi;
       if (!c.known) result[j] = 1;
       else if (!std::isfinite(bound)) result[j] = -1;
-      else result[j] = j % 2 == 0 ? (c.lo - c.value) / c.scale : (c.value - c.hi) / c.scale;
+      else result[j] = (j % 2 == 0 ? (c.lo - c.value) / c.scale : (c.value - c.hi) / c.scale) + kAimInside;
     }
   } catch (const StartDone&) {
     throw nlopt::forced_stop();
@@ -148,9 +172,78 @@ std::vector<std::vector<double>> latin_hypercube(int points, int dim, unsigned s
   return p;
 }
 
+namespace {
+
+// One NLopt run from x0 for combination `combo` with at most `cap` new evaluations.
+void run_start(Context& ctx, int round, int start, int combo, std::vector<double> x0, int cap) {
+  const SizingSpec& spec = ctx.spec;
+  SizingRun& run = ctx.run;
+  const int dim = static_cast<int>(spec.parameters.size());
+  run.starts.push_back({round, start, combo, x0, 0, std::nullopt, ""});
+  ctx.start = &run.starts.back();
+  ctx.combo = combo, ctx.start_evals = 0, ctx.start_cap = cap;
+  const nlopt::algorithm alg = spec.search.algorithm == "cobyla" ? nlopt::LN_COBYLA : nlopt::AUGLAG;
+  nlopt::opt o(alg, dim);
+  if (alg == nlopt::AUGLAG) {
+    nlopt::opt local(nlopt::LN_BOBYQA, dim);
+    local.set_xtol_rel(spec.search.xtol_rel);
+    local.set_ftol_rel(spec.search.ftol_rel);
+    o.set_local_optimizer(local);
+  }
+  o.set_lower_bounds(std::vector<double>(dim, 0.0));
+  o.set_upper_bounds(std::vector<double>(dim, 1.0));
+  o.set_min_objective(objective_cb, &ctx);
+  const unsigned m = 2 * static_cast<unsigned>(constraint_count(spec));
+  o.add_inequality_mconstraint(constraints_cb, &ctx, std::vector<double>(m, kConstraintTolerance));
+  o.set_xtol_rel(spec.search.xtol_rel);
+  o.set_ftol_rel(spec.search.ftol_rel);
+  o.set_initial_step(std::vector<double>(dim, spec.search.initial_step));
+  double f = 0;
+  ++run.starts_run;
+  try {
+    const nlopt::result r = o.optimize(x0, f);
+    ctx.start->stop = r == nlopt::XTOL_REACHED   ? "converged (xtol_rel)"
+                      : r == nlopt::FTOL_REACHED ? "converged (ftol_rel)"
+                                                 : "NLopt finished (result " + std::to_string(static_cast<int>(r)) + ")";
+  } catch (const nlopt::forced_stop&) {
+    if (ctx.start->stop.empty()) ctx.start->stop = run.stop_reason.empty() ? "stopped" : run.stop_reason;
+  } catch (const std::exception& ex) {
+    ctx.start->stop = std::string("NLopt stopped: ") + ex.what();
+    run.notes.push_back(fmt::format("start {} of counts {}/{}: NLopt stopped: {}", start + 1, spec.combinations[combo].teeth,
+                                    spec.combinations[combo].stator_poles, ex.what()));
+  }
+  ctx.start = nullptr;
+}
+
+// Re-assesses every evaluation under a new calibration and picks the best again.
+void recalibrate(Context& ctx, const Calibration& cal) {
+  ctx.calibration = cal;
+  SizingRun& run = ctx.run;
+  run.best.reset();
+  for (size_t i = 0; i < run.history.size(); ++i) {
+    if (run.history[i].ok) assess(ctx.spec, cal, run.history[i]);
+    if (ctx.better(i, run.best)) run.best = i;
+  }
+}
+
+void confirm(Context& ctx) {
+  SizingRun& run = ctx.run;
+  const Evaluation& b = run.history[*run.best];
+  if (ctx.progress) ctx.progress(fmt::format("confirming the winner (full analysis, {} of at most {})",
+                                             run.confirmations.size() + 1, ctx.spec.search.confirm_rounds));
+  Evaluation c = evaluate_candidate(ctx.spec, b.combo, b.x, EvalMode::Confirm, [&](const std::string& s) {
+    if (ctx.progress) ctx.progress("confirm: " + s);
+  });
+  run.confirmations.push_back(c);
+  run.confirmed = std::move(c);
+}
+
+}  // namespace
+
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after) {
   SizingRun run;
-  Context ctx{spec, progress, after, run, Clock::now(), {}};
+  Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, nullptr};
+  run.starts.reserve(1024);  // StartRecord pointers stay valid
   const int dim = static_cast<int>(spec.parameters.size());
   if (spec.combinations.empty()) {
     run.stop_reason = "no count combination";
@@ -160,40 +253,70 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   std::vector<std::vector<double>> starts{{}};  // [0]: the base point, per combination
   for (auto& p : latin_hypercube(std::max(0, spec.search.starts - 1), dim, spec.search.seed)) starts.push_back(p);
   const int total_starts = static_cast<int>(starts.size() * spec.combinations.size());
-  int started = 0;
-  for (size_t si = 0; si < starts.size() && !ctx.global_stop; ++si) {
-    for (size_t c = 0; c < spec.combinations.size() && !ctx.global_stop; ++c, ++started) {
-      // Every remaining start gets an equal share of what is left of the budget (at least the
-      // dim + 2 points COBYLA needs to build its first linear model).
-      const int left = spec.search.max_evaluations - static_cast<int>(run.history.size());
-      ctx.combo = static_cast<int>(c), ctx.start_evals = 0;
-      ctx.start_cap = std::max(dim + 2, left / std::max(1, total_starts - started));
-      const nlopt::algorithm alg = spec.search.algorithm == "cobyla" ? nlopt::LN_COBYLA : nlopt::AUGLAG;
-      nlopt::opt o(alg, dim);
-      if (alg == nlopt::AUGLAG) {
-        nlopt::opt local(nlopt::LN_BOBYQA, dim);
-        local.set_xtol_rel(spec.search.xtol_rel);
-        local.set_ftol_rel(spec.search.ftol_rel);
-        o.set_local_optimizer(local);
-      }
-      o.set_lower_bounds(std::vector<double>(dim, 0.0));
-      o.set_upper_bounds(std::vector<double>(dim, 1.0));
-      o.set_min_objective(objective_cb, &ctx);
-      const unsigned m = 2 * static_cast<unsigned>(constraint_count(spec));
-      o.add_inequality_mconstraint(constraints_cb, &ctx, std::vector<double>(m, 1e-4));
-      o.set_xtol_rel(spec.search.xtol_rel);
-      o.set_ftol_rel(spec.search.ftol_rel);
-      o.set_initial_step(std::vector<double>(dim, spec.search.initial_step));
-      std::vector<double> x = si == 0 ? base_point(spec, spec.combinations[c]) : starts[si];
-      double f = 0;
-      ++run.starts_run;
-      try {
-        o.optimize(x, f);
-      } catch (const nlopt::forced_stop&) {
-      } catch (const std::exception& ex) {
-        run.notes.push_back(fmt::format("start {} of counts {}/{}: NLopt stopped: {}", si + 1, spec.combinations[c].teeth,
-                                        spec.combinations[c].stator_poles, ex.what()));
-      }
+  // Round 0: every start gets an equal share of the budget, fixed before the first (at least
+  // the dim + 2 points COBYLA needs to build its first linear model), so that what a start
+  // does does not depend on how much the starts before it used.
+  const int share = std::max(dim + 2, spec.search.max_evaluations / std::max(1, total_starts));
+  // The confirmation computes the stall force (and f_n when the spec says) on the full device,
+  // the search on the periodic cell: the base design, analysed both ways before the search,
+  // calibrates the search's figures (the stacks' ends move the prototype's stall force by ~5 %,
+  // so an uncalibrated search would aim at the wrong force). Re-checked by every confirmation.
+  if (spec.search.confirm && spec.search.calibrate_at_base && (spec.search.confirm_scope == "device" || spec.f_n_device)) {
+    const std::vector<double> xb = base_point(spec, spec.combinations[0]);
+    ctx.combo = 0, ctx.start_cap = 1, ctx.start_evals = 0;
+    const Evaluation& w = ctx.eval(xb);
+    if (progress) progress("calibrating the search at the base design (full analysis)");
+    Evaluation cf = evaluate_candidate(spec, 0, xb, EvalMode::Confirm, [&](const std::string& m) {
+      if (progress) progress("calibration: " + m);
+    });
+    if (cf.ok && w.ok) {
+      Calibration cal;
+      if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
+      if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
+      cal.basis = fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
+                              spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh);
+      run.calibrations.push_back(cal);
+      run.base_analysis = std::move(cf);
+      recalibrate(ctx, cal);
+    } else {
+      run.notes.push_back("the base design's calibration failed (" + (cf.ok ? w.reason : cf.reason) + "): the search is uncalibrated");
+    }
+  }
+  for (size_t si = 0; si < starts.size() && !ctx.global_stop; ++si)
+    for (size_t c = 0; c < spec.combinations.size() && !ctx.global_stop; ++c)
+      run_start(ctx, 0, static_cast<int>(si), static_cast<int>(c),
+                si == 0 ? base_point(spec, spec.combinations[c]) : starts[si], share);
+  // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
+  // (stall force and f_n, the two the confirmation computes differently) and the search goes
+  // on from it with what is left of the budget.
+  for (int round = 1; run.best && spec.search.confirm; ++round) {
+    confirm(ctx);
+    const Evaluation& cf = *run.confirmed;
+    if (cf.feasible || !cf.ok || round >= spec.search.confirm_rounds) break;
+    const int left = spec.search.max_evaluations - static_cast<int>(run.history.size());
+    if (left <= 0 || ctx.elapsed() >= spec.search.max_time_s) {
+      run.notes.push_back("the winner failed its confirmation and no budget is left to search on with a calibration");
+      break;
+    }
+    const Evaluation& w = run.history[*run.best];
+    Calibration cal = ctx.calibration;
+    if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
+    if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
+    cal.basis = fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design",
+                            run.confirmations.size(), cf.figures.scope, spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh);
+    run.calibrations.push_back(cal);
+    const std::vector<double> x0 = w.x;
+    const int combo = w.combo;
+    recalibrate(ctx, cal);
+    ctx.global_stop = false;
+    run_start(ctx, round, 0, combo, x0, left);
+    if (!run.best) break;
+    bool seen = false;
+    for (const Evaluation& c : run.confirmations) seen = seen || (c.x == run.history[*run.best].x && c.combo == run.history[*run.best].combo);
+    if (seen) {
+      run.notes.push_back("the calibrated search returned a design already confirmed infeasible: what fails is not "
+                          "covered by the calibration (stall force and f_n)");
+      break;
     }
   }
   if (run.stop_reason.empty()) run.stop_reason = "every start converged (tolerances) or used its share of the budget";
@@ -202,18 +325,13 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     const auto& b = run.history[run.least_violating];
     if ((a.ok && !b.ok) || (a.ok == b.ok && a.max_violation < b.max_violation)) run.least_violating = i;
   }
-  if (run.best && spec.search.confirm) {
-    if (progress) progress("confirming the winner (full analysis)");
-    const Evaluation& b = run.history[*run.best];
-    run.confirmed = evaluate_candidate(spec, b.combo, b.x, EvalMode::Confirm, [&](const std::string& s) {
-      if (progress) progress("confirm: " + s);
-    });
-    if (run.confirmed->ok && spec.search.confirm_scope == "device" && !run.confirmed->figures.device_done)
-      run.notes.push_back("confirmation asked for the device scope but analyze_gear gave the cell's figures only");
-    if (run.confirmed->ok && run.confirmed->figures.device_done)
-      run.notes.push_back("confirmation: the stall force is the full device's (open boundary, real stack ends); every "
-                          "other figure is the periodic cell's (analyze_gear computes only the stall force on the device)");
-  }
+  if (run.confirmed && run.confirmed->ok && spec.search.confirm_scope == "device" && !run.confirmed->figures.device_done)
+    run.notes.push_back("confirmation asked for the device scope but analyze_gear gave the cell's figures only");
+  if (run.confirmed && run.confirmed->ok && run.confirmed->figures.device_done)
+    run.notes.push_back(std::string("confirmation: the stall force is the full device's (the paper's static test, the "
+                                    "input sliding in a periodic box); ") +
+                        (spec.f_n_device ? "f_n is the device's (k_a effective with the stacks' ends)"
+                                         : "f_n is the periodic cell's (targets.natural_frequency_Hz.scope: cell)"));
   run.time_s = ctx.elapsed();
   return run;
 }

@@ -13,12 +13,29 @@
 
 namespace zg::opt {
 
+// One NLopt run: from a start point, for one count combination, in one round of the search.
+struct StartRecord {
+  int round = 0;                     // 0: uncalibrated; k: after the k-th failed confirmation
+  int start = 0;                     // 0: the base design's point (round 0) or the last winner
+  int combo = 0;
+  std::vector<double> x0;            // normalised
+  int evaluations = 0;               // new analyses it ran (answers from the cache not counted)
+  std::optional<size_t> best;        // its best feasible evaluation (history index)
+  std::string stop;                  // why it stopped
+};
+
 struct SizingRun {
   std::vector<Evaluation> history;   // every distinct evaluation, in order
   std::vector<double> history_time;  // s since the start, at the end of each evaluation
   std::optional<size_t> best;        // index of the best feasible evaluation
   size_t least_violating = 0;        // index of the evaluation with the smallest max violation
-  std::optional<Evaluation> confirmed;
+  std::optional<Evaluation> confirmed;       // the last confirmation
+  std::vector<Evaluation> confirmations;     // every confirmation, in order
+  std::vector<Calibration> calibrations;     // at the base design (when asked), then after each failed confirmation
+  std::optional<Evaluation> base_analysis;   // the base design's full analysis (the first calibration)
+  std::vector<StartRecord> starts;
+  // The verdict: a feasible search winner that (when the spec confirms) passed its confirmation.
+  bool feasible() const { return best.has_value() && (!confirmed || confirmed->feasible); }
   int cache_hits = 0, nlopt_calls = 0, starts_run = 0;
   double time_s = 0, time_to_feasible_s = -1, time_to_best_s = -1;
   std::string stop_reason;

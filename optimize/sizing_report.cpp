@@ -1,11 +1,13 @@
 #include "sizing_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/core.h>
 
 #include "report/atomic_file.hpp"
 #include "report/line_plot.hpp"
+#include "candidate.hpp"
 
 namespace zg::opt {
 namespace {
@@ -92,6 +94,43 @@ std::string parameter_list(const SizingSpec& s, const Evaluation& e) {
   return t;
 }
 
+// The starts side by side: where each began, what it spent, what it found.
+std::string starts_table(const SizingSpec& s, const SizingRun& r) {
+  std::string t = "| round | start | counts | from | analyses | best feasible | stop |\n|---|---|---|---|---|---|---|\n";
+  for (const StartRecord& st : r.starts) {
+    const CountCombination& c = s.combinations[st.combo];
+    std::string from;
+    const auto v = parameter_values(s, st.x0);
+    for (size_t i = 0; i < v.size(); ++i) from += fmt::format("{}{:.4g}", i ? ", " : "", v[i]);
+    const std::string best =
+        st.best ? fmt::format("{:.4g} {}", r.history[*st.best].objective_value, r.history[*st.best].objective_unit) : "none";
+    t += fmt::format("| {} | {} | {}/{}/{} | {} | {} | {} | {} |\n", st.round, st.round == 0 && st.start == 0 ? "base" :
+                     st.round == 0 ? std::to_string(st.start + 1) : "winner", c.teeth, c.stator_poles, c.fast_poles, from,
+                     st.evaluations, best, st.stop);
+  }
+  // Convergence across starts: the best two starts' objectives (round 0, distinct starts).
+  std::vector<double> bests;
+  for (const StartRecord& st : r.starts)
+    if (st.round == 0 && st.best) bests.push_back(r.history[*st.best].objective_value);
+  std::sort(bests.begin(), bests.end());
+  if (s.objective == Objective::MaxStallForce) std::reverse(bests.begin(), bests.end());
+  if (bests.size() >= 2)
+    t += fmt::format("\nThe best two starts differ by {:.2f} % in the objective ({:.4g} and {:.4g}).\n",
+                     100 * std::abs(bests[1] / bests[0] - 1), bests[0], bests[1]);
+  else
+    t += fmt::format("\n{} start(s) found a feasible design: no convergence evidence across starts.\n", bests.size());
+  return t;
+}
+
+std::string calibration_lines(const SizingRun& r) {
+  std::string t;
+  for (size_t i = 0; i < r.calibrations.size(); ++i) {
+    const Calibration& c = r.calibrations[i];
+    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}, measured on {}\n", i + 1, c.stall, c.f_n, c.basis);
+  }
+  return t;
+}
+
 }  // namespace
 
 nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
@@ -99,7 +138,7 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
   j["spec"] = s.file;
   j["base_design"] = s.base_file;
   j["objective"] = objective_name(s.objective);
-  j["status"] = r.best ? "feasible" : "infeasible";
+  j["status"] = r.feasible() ? "feasible" : r.best ? "infeasible: the winner failed its confirmation" : "infeasible";
   // The search's verdict is on the lean analysis; the confirmation repeats it with the full one.
   j["confirmed"] = r.confirmed ? nlohmann::json(r.confirmed->feasible) : nlohmann::json(nullptr);
   j["count_combinations"] = nlohmann::json::array();
@@ -120,6 +159,20 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
   j["notes"] = r.notes;
   if (r.best) j["best"] = evaluation_json(s, r.history[*r.best]);
   if (r.confirmed) j["confirmation"] = evaluation_json(s, *r.confirmed);
+  j["confirmations"] = nlohmann::json::array();
+  for (const Evaluation& c : r.confirmations) j["confirmations"].push_back(evaluation_json(s, c));
+  j["calibrations"] = nlohmann::json::array();
+  for (const Calibration& c : r.calibrations)
+    j["calibrations"].push_back({{"stall_force_factor", c.stall}, {"natural_frequency_factor", c.f_n}, {"basis", c.basis}});
+  j["starts_detail"] = nlohmann::json::array();
+  for (const StartRecord& st : r.starts) {
+    nlohmann::json x0;
+    const auto v = parameter_values(s, st.x0);
+    for (size_t i = 0; i < v.size(); ++i) x0[s.parameters[i].key] = v[i];
+    j["starts_detail"].push_back({{"round", st.round}, {"start_index", st.start}, {"combination_index", st.combo},
+                                  {"from", x0}, {"analyses_count", st.evaluations}, {"stop", st.stop},
+                                  {"best_feasible", st.best ? nlohmann::json(r.history[*st.best].objective_value) : nlohmann::json(nullptr)}});
+  }
   if (!r.best && !r.history.empty()) j["least_violating"] = evaluation_json(s, r.history[r.least_violating]);
   return j;
 }
@@ -134,9 +187,13 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
   m += fmt::format("Stall force checked at {:.0f} C (the hottest temperature honoured).\n\n", s.T_hot_C);
   if (r.best) {
     const Evaluation& b = r.history[*r.best];
-    m += fmt::format("## Result: feasible\n\nFirst feasible after {:.1f} s; best found after {:.1f} s.\n\n", r.time_to_feasible_s,
+    m += r.feasible() ? "## Result: feasible\n\n"
+                      : "## Result: infeasible — the search's winner failed its confirmation (no best.yaml)\n\n";
+    m += fmt::format("First feasible (search) after {:.1f} s; best found after {:.1f} s.\n\n", r.time_to_feasible_s,
                      r.time_to_best_s);
-    m += parameter_list(s, b) + "\n### Search evaluation (" + s.search.mesh + " mesh, periodic cell)\n\n" + constraint_table(b);
+    m += parameter_list(s, b) + "\n### Search evaluation (" + s.search.mesh + " mesh, periodic cell" +
+         (b.calibration.none() ? std::string("") : fmt::format("; stall force x {:.4f}, f_n x {:.4f} by calibration", b.calibration.stall, b.calibration.f_n)) +
+         ")\n\n" + constraint_table(b);
     m += "\n" + binding_summary(b);
     m += fmt::format("\nObjective: {:.4g} {}. Total mass {:.3f} kg vs the 9.3 kg prototype: {:+.3f} kg ({:+.1f} %).\n",
                      b.objective_value, b.objective_unit, b.m_total, b.m_total - kPrototypeTotalMass,
@@ -146,6 +203,10 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
       m += "\n### Confirmation (full analysis, " + (c.ok ? c.figures.scope : std::string("?")) + " scope)\n\n";
       if (c.ok) m += constraint_table(c) + fmt::format("\nConfirmed: {}.\n", c.feasible ? "every constraint met" : "**not every constraint met**");
       else m += "The confirming analysis failed: " + c.reason + "\n";
+      if (r.confirmations.size() > 1 || !r.calibrations.empty())
+        m += fmt::format("\n{} confirmation(s). The search's figures were calibrated to the full analysis (the last "
+                         "calibration holds for the winner):\n\n", r.confirmations.size()) +
+             calibration_lines(r);
     } else {
       m += "\nNo confirming analysis (search.confirm: false).\n";
     }
@@ -164,6 +225,7 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
       m += ".\n";
     }
   }
+  if (!r.starts.empty()) m += "\n## Starts\n\n" + starts_table(s, r);
   if (!r.notes.empty()) m += "\nNotes:\n";
   for (const auto& n : r.notes) m += "- " + n + "\n";
   return m;
@@ -197,7 +259,7 @@ void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::strin
 
 void write_sizing_outputs(const SizingSpec& s, const SizingRun& r, const std::string& dir) {
   report::ensure_directory(dir);
-  if (r.best) {
+  if (r.feasible()) {
     const Evaluation& b = r.history[*r.best];
     YAML::Emitter em;
     em << b.document;

@@ -163,10 +163,15 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
     return n;
   };
   value_tol("ratio", s.ratio, s.ratio_tol, {});
-  if (const YAML::Node f = value_tol("natural_frequency_Hz", s.f_n, s.f_n_tol, {"stiffness"})) {
+  if (const YAML::Node f = value_tol("natural_frequency_Hz", s.f_n, s.f_n_tol, {"stiffness", "scope"})) {
     const std::string k = f["stiffness"] ? y.text(f["stiffness"], "targets.natural_frequency_Hz.stiffness") : "effective";
     if (k != "effective" && k != "local") y.fail("targets.natural_frequency_Hz.stiffness", "expected effective or local");
     s.f_n_effective = k == "effective";
+    const std::string sc = f["scope"] ? y.text(f["scope"], "targets.natural_frequency_Hz.scope") : "cell";
+    if (sc != "cell" && sc != "device") y.fail("targets.natural_frequency_Hz.scope", "expected cell or device");
+    s.f_n_device = sc == "device";
+    if (s.f_n_device && !s.f_n_effective)
+      y.fail("targets.natural_frequency_Hz.scope", "device: only with stiffness: effective (the device's local k_a is not computed)");
   }
   value_tol("fast_mass_kg", s.m_a, s.m_a_tol, {});
   value_tol("effective_mass_kg", s.m_eff, s.m_eff_tol, {});
@@ -211,7 +216,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   y.require_map(n, "search");
   y.allow_keys(n, "search", {"algorithm", "starts", "seed", "max_evaluations", "max_time_s", "xtol_rel", "ftol_rel",
                              "initial_step", "mesh", "input_steps", "fast_step_mm", "input_amplitude_mm", "confirm",
-                             "confirm_mesh", "confirm_scope"});
+                             "confirm_mesh", "confirm_scope", "confirm_rounds", "calibrate_at_base"});
   auto num = [&](const char* k, double lo, double hi, double def) {
     if (!n[k]) return def;
     const double v = y.number(n[k], std::string("search.") + k);
@@ -239,9 +244,11 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   s.fast_step = 1e-3 * num("fast_step_mm", 0, 50, s.fast_step * 1e3);
   if (s.input_steps > 0 && s.input_steps < 8) y.fail("search.input_steps", "at least 8 (or 0: analyze_gear's choice)");
   s.input_amplitude = 1e-3 * num("input_amplitude_mm", 1e-3, 100, s.input_amplitude * 1e3);
-  if (n["confirm"]) s.confirm = n["confirm"].as<bool>(true);
+  if (n["confirm"]) s.confirm = y.boolean(n["confirm"], "search.confirm");
+  if (n["calibrate_at_base"]) s.calibrate_at_base = y.boolean(n["calibrate_at_base"], "search.calibrate_at_base");
   preset("confirm_mesh", s.confirm_mesh, gear::mesh_presets());
   preset("confirm_scope", s.confirm_scope, {"cell", "device"});
+  s.confirm_rounds = static_cast<int>(num("confirm_rounds", 1, 10, s.confirm_rounds));
 }
 
 }  // namespace
@@ -249,7 +256,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
 SizingSpec load_sizing_spec(const std::string& path) {
   model::YamlAccess y(path);
   const YAML::Node root = y.load();
-  y.allow_keys(root, "", {"model", "description", "base", "parameters", "counts", "targets", "objective", "search"});
+  y.allow_keys(root, "", {"model", "description", "base", "parameters", "counts", "targets", "objective", "lengths", "search"});
   if (y.text(root["model"], "model") != "gear_spec") y.fail("model", "expected 'gear_spec'");
   SizingSpec s;
   s.file = path;
@@ -277,7 +284,14 @@ SizingSpec load_sizing_spec(const std::string& path) {
     else if (o == "min_magnet_volume") s.objective = Objective::MinMagnetVolume;
     else y.fail("objective", "expected min_total_mass, max_stall_force or min_magnet_volume (got '" + o + "')");
   }
+  if (root["lengths"]) {
+    const std::string l = y.text(root["lengths"], "lengths");
+    if (l != "derived" && l != "fixed") y.fail("lengths", "expected derived or fixed (got '" + l + "')");
+    s.derive_lengths = l == "derived";
+  }
   read_search(y, root["search"], s.search);
+  if (s.f_n_device && (!s.search.confirm || s.search.confirm_scope != "device"))
+    y.fail("targets.natural_frequency_Hz.scope", "device needs search.confirm: true and search.confirm_scope: device");
   return s;
 }
 

@@ -49,6 +49,12 @@ struct SearchSettings {
   bool confirm = true;               // a full analysis of the winner
   std::string confirm_mesh;          // empty: the base design's own preset
   std::string confirm_scope = "device";
+  // Confirmations at most: after a failed one, the search's figures are calibrated to it and
+  // the search resumes from its winner with what is left of the budget.
+  int confirm_rounds = 3;
+  // With a device-scope confirmation: analyse the base design both ways first and search on
+  // the cell's figures times the measured ratios.
+  bool calibrate_at_base = true;
 };
 
 struct SizingSpec {
@@ -64,6 +70,7 @@ struct SizingSpec {
   std::optional<double> ratio, ratio_tol;                     // kinematic n, from the counts
   std::optional<double> f_n, f_n_tol;                         // Hz
   bool f_n_effective = true;                                  // effective (describing) k_a, else local
+  bool f_n_device = false;   // the confirmation checks the full device's f_n (effective k_a with the stacks' ends)
   std::optional<double> stall_min;                            // N, at T_hot
   double T_hot_C = 0;                                         // hottest temperature honoured
   std::optional<double> m_a, m_a_tol;                         // kg (fast-stage mass)
@@ -74,6 +81,12 @@ struct SizingSpec {
   std::optional<double> demag_min_margin;                     // A/m
   std::optional<double> cogging_tol;                          // |k_eff / k_gearing - 1|
   Objective objective = Objective::MinTotalMass;
+  // lengths: derived (default) — the shaft, the tube and the housing of a candidate keep the
+  // base design's length beyond what they must hold (the shaft: the fast stack; the tube: the
+  // teeth stack; the housing: the stator stack and the fast stage's travel, shaft + 2 n stroke),
+  // so that they follow the stacks; fixed — they keep the base's lengths. A length that is a
+  // free parameter is never derived.
+  bool derive_lengths = true;
   SearchSettings search;
 };
 

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/core.h>
+
 #include "evaluation.hpp"
 #include "optimizer.hpp"
 
@@ -76,5 +78,52 @@ TEST(OptimizeKnownOptimum, StallForceOverToothFraction) {
   EXPECT_GE(F_opt, F[k] * (1 - 1e-3));
   EXPECT_LE(F_opt, F_peak * (1 + 3e-3));
   EXPECT_NEAR(f_opt, f_peak, 0.03);
+  fs::remove_all(dir);
+}
+
+// Issue 11: a constrained optimum in three parameters, known by construction. Minimise the
+// total mass of the compact n = 4 gear over the tooth fraction, the shaft length and the
+// housing length, with a stall force of at least F_min. The two lengths only add titanium:
+// their optimum is their lower bounds. A steel tooth is denser than the titanium spacer it
+// replaces, so the mass grows with the tooth fraction, while the stall force rises with it up
+// to its peak (~0.6, the test above): the optimum fraction is the smallest one that still
+// gives F_min. F_min is taken as the engine's own stall force at f* = 0.45, solved on the
+// design directly (not through the spec), so the optimum is (0.45, 200 mm, 260 mm) with the
+// stall constraint active.
+TEST(OptimizeKnownOptimum, MinimumMassOnTheStallConstraintInThreeParameters) {
+  const fs::path dir = fs::temp_directory_path() / ("zgear_opt_known3_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string base = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  const int steps = 8;
+  const double f_star = 0.45;
+  gear::GearDesign d = gear::load_gear_design(base);
+  d.mesh_quality = "coarse";
+  d.temperature_C = d.T_hi_C;
+  d.tooth_length = f_star * d.tooth_pitch();
+  const double F_min = opt::stall_force_only(d, steps);
+  {
+    std::ofstream s(dir / "spec.yaml");
+    s << "model: gear_spec\nbase: " << base << "\n"
+      << "parameters:\n  input.tooth.pitch_fraction: [0.3, 0.6]\n  fast.shaft.length_mm: [200, 230]\n"
+      << "  stator.housing.length_mm: [260, 300]\n"
+      << "targets: {min_clearance_mm: 0.5, stall_force_N: {min: " << fmt::format("{:.6f}", F_min) << "}}\n"
+      << "objective: min_total_mass\n"
+      << "search: {starts: 1, max_evaluations: 60, xtol_rel: 0.0005, ftol_rel: 1e-9, initial_step: 0.2, input_steps: " << steps
+      << ", mesh: coarse, confirm: false}\n";
+  }
+  const opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
+  ASSERT_FALSE(opt::needs_fast_stage(spec));
+  const opt::SizingRun run = opt::run_sizing(spec);
+  ASSERT_TRUE(run.best.has_value()) << run.stop_reason;
+  const opt::Evaluation& best = run.history[*run.best];
+  std::cout << "optimum fraction " << best.values[0] << " (f* " << f_star << "), shaft " << best.values[1] << " mm, housing "
+            << best.values[2] << " mm, stall " << best.stall_hot << " N (F_min " << F_min << ") after " << run.history.size()
+            << " evaluations, " << run.time_s << " s; " << run.starts[0].stop << "\n";
+  // Measured: 0.450001, 200.000, 260.000 after 27 evaluations. Tolerances: a few times the
+  // search's xtol_rel (5e-4 of the normalised point, 7.5e-5 in the fraction).
+  EXPECT_NEAR(best.values[0], f_star, 5e-4);
+  EXPECT_NEAR(best.values[1], 200.0, 0.1);
+  EXPECT_NEAR(best.values[2], 260.0, 0.1);
+  EXPECT_GE(best.stall_hot, F_min * (1 - 1e-4));  // NLopt's constraint tolerance
   fs::remove_all(dir);
 }

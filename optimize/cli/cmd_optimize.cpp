@@ -40,9 +40,11 @@ void add_optimize_command(CLI::App& app) {
     progress.finish();
     opt::write_sizing_outputs(spec, run, a->out);
     std::cout << opt::sizing_report_markdown(spec, run);
-    std::cout << "wrote " << a->out << "/report.json, report.md, history.csv, history.png" << (run.best ? ", best.yaml" : "")
+    std::cout << "wrote " << a->out << "/report.json, report.md, history.csv, history.png" << (run.feasible() ? ", best.yaml" : "")
               << "\n";
-    if (!run.best) throw std::runtime_error("no feasible design: the unmet constraints are in " + a->out + "/report.md");
+    if (!run.feasible())
+      throw std::runtime_error(run.best ? "the search's winner failed its confirmation: the unmet constraints are in " + a->out + "/report.md"
+                                        : "no feasible design: the unmet constraints are in " + a->out + "/report.md");
   });
 }
 
