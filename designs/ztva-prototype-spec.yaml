@@ -18,6 +18,9 @@ parameters:
   # Fast concentrators (6.27 mm in the base, tuned there to cancel the lambda_s / 2 = L / 14
   # cogging of the fast stage): the cancelling length moves with L.
   fast.concentrator.length_mm: [4.5, 8]
+  # Fast magnets' bore (9.4 mm in the base) with the shaft inside it: thinner magnets, a lighter
+  # fast stage (m_a is a target), a weaker gearing.
+  fast.r_inner_mm: {bounds: [8, 14], also: [fast.shaft.r_outer_mm]}
 counts:
   # n = N_s / (N_s - p0) = 7 within 0.05 needs N_s a multiple of 7 and p0 = 6 N_s / 7: in these
   # ranges only 7/12 (14/24, a 7 mm tooth pitch at this L, is left out to keep the run short).
@@ -41,12 +44,16 @@ targets:
   min_clearance_mm: 1
   demagnetisation_margin_kA_per_m: {min: 0}   # at 15 C here
 objective: min_total_mass
+# The shaft, the tube and the housing follow the stacks (each keeps the base's length beyond
+# what it holds: the housing the fast stage's travel), so a shorter gear is a lighter one; the
+# structural allowance stays the base's fixed 0.917 kg.
+lengths: derived
 search:
   algorithm: cobyla
-  starts: 1                    # the base design's point; more starts multiply the cost
+  starts: 4                    # the base design's point and 3 Latin-hypercube points
   seed: 7
-  max_evaluations: 8            # ~3.4 s each on this 2-core machine (coarse mesh, measured)
-  max_time_s: 3000
+  max_evaluations: 200          # ~3.4 s each on this 2-core machine (coarse mesh, measured)
+  max_time_s: 900
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
   # confirmed on draft. The stall force comes from direct solves around the input curve's peak

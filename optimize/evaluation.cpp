@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <fmt/core.h>
 
@@ -106,15 +107,34 @@ double stall_force_only(const gear::GearDesign& d, int steps) {
 
 Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
                               const std::function<void(const std::string&)>& progress) {
+  std::optional<YAML::Node> doc;
+  try {
+    doc = candidate_document(s, s.combinations[combo], parameter_values(s, x));
+  } catch (const std::exception& ex) {
+    Evaluation e;
+    e.combo = combo, e.x = x, e.values = parameter_values(s, x);
+    e.reason = ex.what();
+    assess(s, Calibration{}, e);
+    return e;
+  }
+  Evaluation e = evaluate_document(s, combo, *doc, mode, progress);
+  e.x = x, e.values = parameter_values(s, x);
+  return e;
+}
+
+Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& doc, EvalMode mode,
+                             const std::function<void(const std::string&)>& progress, const Remanence& br) {
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation e;
-  e.combo = combo, e.x = x, e.values = parameter_values(s, x);
-  const CountCombination& cc = s.combinations[combo];
+  e.combo = combo;
   const bool fast = needs_fast_stage(s) || mode == EvalMode::Confirm;
   const double hot_tol = 0.5;  // C: a sweep point this close to T_hot counts as T_hot
   try {
-    e.document = candidate_document(s, cc, e.values);
+    e.document = doc;
     e.design = parse_candidate(s, e.document);
+    // A scaled grade is a material of its own (the stacks may share the grade's name).
+    for (auto [stack, f] : {std::pair{&e.design.stator, br.stator}, std::pair{&e.design.fast, br.fast}})
+      if (f != 1) stack->magnet.Br *= f, stack->magnet.name += fmt::format(" ({} Br x {:.6f})", stack == &e.design.stator ? "stator" : "fast", f);
     gear::GearDesign d = e.design;
     d.mesh_quality = mode == EvalMode::Search ? s.search.mesh
                      : s.search.confirm_mesh.empty() ? e.design.mesh_quality : s.search.confirm_mesh;

@@ -66,6 +66,14 @@ bool needs_fast_stage(const SizingSpec& s);
 Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
                               const std::function<void(const std::string&)>& progress = {});
 
+// Factors on the magnets' remanence (a tolerance study's Br spread; 1: the grade's own).
+struct Remanence {
+  double stator = 1, fast = 1;
+};
+// The same for a whole design document (x and values stay empty).
+Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& doc, EvalMode mode,
+                             const std::function<void(const std::string&)>& progress = {}, const Remanence& br = {});
+
 // The constraints, feasibility and objective of an evaluation, its stall force and f_n times
 // `cal` (evaluate_candidate assesses with none; the search re-assesses under a calibration).
 void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e);

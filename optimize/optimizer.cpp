@@ -23,6 +23,7 @@ struct StartDone {};
 // feasibility. With NLopt's former 1e-4 alone, COBYLA ended on the stall bound 1.2e-5 short
 // of it (the known-optimum test) and the best feasible point was an earlier one 4 % inside.
 constexpr double kAimInside = 1e-5;
+constexpr double kConfirmReserve = 0.15;  // of the evaluation budget, for the rounds after a failed confirmation
 constexpr double kConstraintTolerance = 1e-6;
 
 struct Context {
@@ -62,8 +63,9 @@ struct Context {
   std::string best_line() const {
     if (!run.best) return "no feasible design yet";
     const Evaluation& b = run.history[*run.best];
-    return fmt::format("best feasible {:.4g} {} (stall {:.0f} N, f_n {:.2f} Hz, m_a {:.3f} kg)", b.objective_value,
-                       b.objective_unit, b.stall_hot, b.f_n, b.m_a);
+    return fmt::format("best feasible {:.4g} {} (stall {:.0f} N, f_n {:.2f} Hz{}, m_a {:.3f} kg)", b.objective_value,
+                       b.objective_unit, b.stall_hot * b.calibration.stall, b.f_n * b.calibration.f_n,
+                       b.calibration.none() ? "" : ", calibrated", b.m_a);
   }
 
   const Evaluation& eval(const std::vector<double>& x) {
@@ -240,7 +242,8 @@ void confirm(Context& ctx) {
 
 }  // namespace
 
-SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after) {
+SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after,
+                     const RunFrom& from) {
   SizingRun run;
   Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, nullptr};
   run.starts.reserve(1024);  // StartRecord pointers stay valid
@@ -256,12 +259,21 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   // Round 0: every start gets an equal share of the budget, fixed before the first (at least
   // the dim + 2 points COBYLA needs to build its first linear model), so that what a start
   // does does not depend on how much the starts before it used.
-  const int share = std::max(dim + 2, spec.search.max_evaluations / std::max(1, total_starts));
+  // A share of the budget is kept for the searches after failed confirmations (measured on
+  // the prototype: the base's calibration was 0.11 % off at the winner, whose confirmation
+  // failed with nothing left to search on).
+  const bool rounds = spec.search.confirm && spec.search.confirm_rounds > 1 && !from.calibration;
+  const int pool = static_cast<int>(spec.search.max_evaluations * (rounds ? 1 - kConfirmReserve : 1.0));
+  const int share = std::max(dim + 2, pool / std::max(1, total_starts));
   // The confirmation computes the stall force (and f_n when the spec says) on the full device,
   // the search on the periodic cell: the base design, analysed both ways before the search,
   // calibrates the search's figures (the stacks' ends move the prototype's stall force by ~5 %,
   // so an uncalibrated search would aim at the wrong force). Re-checked by every confirmation.
-  if (spec.search.confirm && spec.search.calibrate_at_base && (spec.search.confirm_scope == "device" || spec.f_n_device)) {
+  if (from.calibration) {
+    run.calibrations.push_back(*from.calibration);
+    recalibrate(ctx, *from.calibration);
+  } else if (spec.search.confirm && spec.search.calibrate_at_base &&
+             (spec.search.confirm_scope == "device" || spec.f_n_device)) {
     const std::vector<double> xb = base_point(spec, spec.combinations[0]);
     ctx.combo = 0, ctx.start_cap = 1, ctx.start_evals = 0;
     const Evaluation& w = ctx.eval(xb);
@@ -285,11 +297,13 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   for (size_t si = 0; si < starts.size() && !ctx.global_stop; ++si)
     for (size_t c = 0; c < spec.combinations.size() && !ctx.global_stop; ++c)
       run_start(ctx, 0, static_cast<int>(si), static_cast<int>(c),
-                si == 0 ? base_point(spec, spec.combinations[c]) : starts[si], share);
+                si == 0 ? (from.x0 && from.combo == static_cast<int>(c) ? *from.x0 : base_point(spec, spec.combinations[c]))
+                        : starts[si],
+                share);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
   // (stall force and f_n, the two the confirmation computes differently) and the search goes
   // on from it with what is left of the budget.
-  for (int round = 1; run.best && spec.search.confirm; ++round) {
+  for (int round = 1; run.best && spec.search.confirm && round <= spec.search.confirm_rounds; ++round) {
     confirm(ctx);
     const Evaluation& cf = *run.confirmed;
     if (cf.feasible || !cf.ok || round >= spec.search.confirm_rounds) break;

@@ -49,7 +49,15 @@ std::vector<std::vector<double>> latin_hypercube(int points, int dim, unsigned s
 using Progress = std::function<void(const std::string&)>;
 // `after_evaluation` (optional) sees the run after every new evaluation (e.g. to keep a
 // history file current, so that an interrupted run leaves its evaluations behind).
+// Where a run may begin instead (the Pareto front's levels): a start point for the first start
+// of combination `combo`, and a calibration measured before (no base calibration then).
+struct RunFrom {
+  std::optional<std::vector<double>> x0;
+  int combo = 0;
+  std::optional<Calibration> calibration;
+};
+
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress = {},
-                     const std::function<void(const SizingRun&)>& after_evaluation = {});
+                     const std::function<void(const SizingRun&)>& after_evaluation = {}, const RunFrom& from = {});
 
 }  // namespace zg::opt

@@ -48,7 +48,10 @@ nlohmann::json evaluation_json(const SizingSpec& s, const Evaluation& e) {
                    {"notes", e.notes}};
   if (!e.ok) j["failure"] = e.reason;
   if (e.ok) {
+    j["calibration"] = {{"stall_force_factor", e.calibration.stall}, {"natural_frequency_factor", e.calibration.f_n}};
     j["figures"] = {{"stall_force_hot_N", e.stall_hot},         {"natural_frequency_Hz", e.f_n},
+                    {"stall_force_hot_calibrated_N", e.stall_hot * e.calibration.stall},
+                    {"natural_frequency_calibrated_Hz", e.f_n * e.calibration.f_n},
                     {"k_a_N_per_mm", e.k_a * 1e-3},             {"fast_mass_kg", e.m_a},
                     {"total_mass_kg", e.m_total},               {"magnet_volume_cm3", e.magnet_volume * 1e6},
                     {"outer_diameter_mm", e.od * 1e3},          {"length_mm", e.length * 1e3},
@@ -238,7 +241,8 @@ void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::strin
     for (const auto& p : s.parameters) o << "," << p.key << (p.integer ? "_count" : "");
     o << ",feasible_0_or_1,max_violation_relative,objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
       << ",best_feasible_objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
-      << ",stall_force_hot_N,natural_frequency_Hz,fast_mass_kg,total_mass_kg,outer_diameter_mm,length_mm,failure_text\n";
+      << ",stall_force_hot_N,natural_frequency_Hz,stall_force_hot_calibrated_N,natural_frequency_calibrated_Hz"
+         ",fast_mass_kg,total_mass_kg,outer_diameter_mm,length_mm,failure_text\n";
     double best = NAN;
     for (size_t i = 0; i < r.history.size(); ++i) {
       const Evaluation& e = r.history[i];
@@ -250,9 +254,10 @@ void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::strin
       for (double v : e.values) o << fmt::format(",{:.6g}", v);
       std::string why = e.reason;
       for (char& ch : why) if (ch == ',' || ch == '\n' || ch == '"') ch = ' ';
-      o << fmt::format(",{},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", e.feasible ? 1 : 0, e.max_violation,
-                       e.ok ? fmt::format("{:.6g}", e.objective_value) : "", std::isnan(best) ? "" : fmt::format("{:.6g}", best),
-                       e.stall_hot, e.f_n, e.m_a, e.m_total, e.od * 1e3, e.length * 1e3, why);
+      o << fmt::format(",{},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", e.feasible ? 1 : 0,
+                       e.max_violation, e.ok ? fmt::format("{:.6g}", e.objective_value) : "",
+                       std::isnan(best) ? "" : fmt::format("{:.6g}", best), e.stall_hot, e.f_n, e.stall_hot * e.calibration.stall,
+                       e.f_n * e.calibration.f_n, e.m_a, e.m_total, e.od * 1e3, e.length * 1e3, why);
     }
   });
 }

@@ -24,8 +24,6 @@ bool is_sizing_spec(const YAML::Node& root) {
   return root.IsMap() && root["model"] && root["model"].IsScalar() && root["model"].Scalar() == "gear_spec";
 }
 
-namespace {
-
 // Relative `file:` entries (B-H tables) become absolute, so that the candidate documents and
 // best.yaml resolve them wherever they are written.
 void absolutise_files(YAML::Node n, const fs::path& dir) {
@@ -43,6 +41,8 @@ void absolutise_files(YAML::Node n, const fs::path& dir) {
     for (auto e : n) absolutise_files(e, dir);
   }
 }
+
+namespace {
 
 std::pair<double, double> bounds_of(const model::YamlAccess& y, const YAML::Node& n, const std::string& key) {
   return y.interval(n, key);
@@ -256,7 +256,8 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
 SizingSpec load_sizing_spec(const std::string& path) {
   model::YamlAccess y(path);
   const YAML::Node root = y.load();
-  y.allow_keys(root, "", {"model", "description", "base", "parameters", "counts", "targets", "objective", "lengths", "search"});
+  y.allow_keys(root, "",
+               {"model", "description", "base", "parameters", "counts", "targets", "objective", "lengths", "tolerances", "search"});
   if (y.text(root["model"], "model") != "gear_spec") y.fail("model", "expected 'gear_spec'");
   SizingSpec s;
   s.file = path;
@@ -288,6 +289,26 @@ SizingSpec load_sizing_spec(const std::string& path) {
     const std::string l = y.text(root["lengths"], "lengths");
     if (l != "derived" && l != "fixed") y.fail("lengths", "expected derived or fixed (got '" + l + "')");
     s.derive_lengths = l == "derived";
+  }
+  if (const YAML::Node t = root["tolerances"]) {
+    y.require_map(t, "tolerances");
+    y.unique_keys(t, "tolerances");
+    for (const auto& kv : t) {
+      ToleranceItem it;
+      it.key = kv.first.Scalar();
+      it.half_width = y.positive(kv.second, "tolerances." + it.key);
+      if (it.key == "stator.magnet.Br_percent" || it.key == "fast.magnet.Br_percent") {
+        it.kind = it.key[0] == 's' ? ToleranceItem::Kind::StatorBr : ToleranceItem::Kind::FastBr;
+        if (it.half_width >= 20) y.fail("tolerances." + it.key, "a remanence spread of 20 % or more is not a tolerance");
+      } else {
+        const YAML::Node v = node_at(s.base, it.key);
+        if (!v || !v.IsScalar())
+          y.fail("tolerances." + it.key, "not a number in the base design " + s.base_file +
+                                             " (or stator.magnet.Br_percent, fast.magnet.Br_percent)");
+        y.number(v, it.key);
+      }
+      s.tolerances.push_back(it);
+    }
   }
   read_search(y, root["search"], s.search);
   if (s.f_n_device && (!s.search.confirm || s.search.confirm_scope != "device"))

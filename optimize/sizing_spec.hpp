@@ -3,6 +3,7 @@
 // constraints, the objective and the search settings. Units as in the YAML keys at the edge,
 // SI inside (metres, newtons, kilograms, hertz).
 #pragma once
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,15 @@ struct FreeParameter {
   bool integer = false;
   bool pitch_fraction = false;
   std::vector<std::string> also;
+};
+
+// A manufacturing tolerance: a half-width in the key's units (uniform spread), or the
+// remanence of a stack's magnets in percent.
+struct ToleranceItem {
+  enum class Kind { Dimension, StatorBr, FastBr };
+  std::string key;
+  double half_width = 0;
+  Kind kind = Kind::Dimension;
 };
 
 struct CountCombination {
@@ -50,7 +60,8 @@ struct SearchSettings {
   std::string confirm_mesh;          // empty: the base design's own preset
   std::string confirm_scope = "device";
   // Confirmations at most: after a failed one, the search's figures are calibrated to it and
-  // the search resumes from its winner with what is left of the budget.
+  // the search resumes from its winner with what is left of the budget (0, internal: none;
+  // the base calibration still runs).
   int confirm_rounds = 3;
   // With a device-scope confirmation: analyse the base design both ways first and search on
   // the cell's figures times the measured ratios.
@@ -87,8 +98,12 @@ struct SizingSpec {
   // so that they follow the stacks; fixed — they keep the base's lengths. A length that is a
   // free parameter is never derived.
   bool derive_lengths = true;
+  std::vector<ToleranceItem> tolerances;  // `tolerances:` (optimize --spread)
   SearchSettings search;
 };
+
+// Relative `file:` entries of a design document made absolute against `dir`.
+void absolutise_files(YAML::Node n, const std::filesystem::path& dir);
 
 // Reads and checks a spec; every problem is a zg::InputError naming the file and the key.
 SizingSpec load_sizing_spec(const std::string& path);

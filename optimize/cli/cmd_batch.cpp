@@ -76,7 +76,7 @@ nlohmann::json key_figures(const Item& it, const fs::path& dir) {
     if (r.contains("mass_kg")) f["total_mass_kg"] = r["mass_kg"].value("total", 0.0), f["fast_mass_kg"] = r["mass_kg"].value("fast", 0.0);
   } else if (r.contains("best") && r["best"].contains("figures")) {
     const auto& b = r["best"]["figures"];
-    f["stall_force_N"] = b.value("stall_force_hot_N", 0.0);
+    f["stall_force_N"] = b.value("stall_force_hot_calibrated_N", b.value("stall_force_hot_N", 0.0));
     f["natural_frequency_Hz"] = b.value("natural_frequency_Hz", 0.0);
     f["total_mass_kg"] = b.value("total_mass_kg", 0.0), f["fast_mass_kg"] = b.value("fast_mass_kg", 0.0);
   }

@@ -1,10 +1,15 @@
 // `zgear optimize SPEC.yaml --out DIR`: size a gear design to the spec's targets.
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/optimize_commands.hpp"
+#include "common/input_error.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "optimizer.hpp"
+#include "pareto.hpp"
+#include "tolerance.hpp"
 #include "report/atomic_file.hpp"
 #include "sizing_report.hpp"
 
@@ -12,7 +17,9 @@ namespace zg::cli {
 
 void add_optimize_command(CLI::App& app) {
   struct Args {
-    std::string spec, out;
+    std::string spec, out, pareto, spread_design;
+    int pareto_evaluations = 30, spread = 0;
+    unsigned spread_seed = 1;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -25,10 +32,57 @@ void add_optimize_command(CLI::App& app) {
       "report.json, report.md, history.csv, history.png. Exit 1 when no design is feasible.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
+  c->add_option("--pareto", a->pareto,
+                "FROM:TO:LEVELS: instead of one search, the lightest design at each stall-force minimum from FROM\n"
+                "to TO N (every other constraint kept; epsilon-constraint, warm-started level to level);\n"
+                "DIR/pareto.csv, pareto.png, pareto.md");
+  c->add_option("--pareto-evaluations", a->pareto_evaluations, "analyses per --pareto level (default 30)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--spread", a->spread,
+                "N: instead of a search, the spread of the stall force, k_a and f_n under the spec's tolerances:\n"
+                "first order (one analysis per tolerance) and N seeded Monte-Carlo draws; DIR/tolerance.json, .csv, .md")
+      ->check(CLI::Range(2, 100000));
+  c->add_option("--spread-design", a->spread_design, "gear design assessed by --spread (default: the spec's base design)");
+  c->add_option("--spread-seed", a->spread_seed, "seed of --spread's draws (default 1)");
   c->callback([a, c] {
     check_output_directory(a->out);
+    if (!a->pareto.empty() && a->spread > 0) throw CLI::ValidationError("--spread", "one of --pareto and --spread at a time");
+    double p_from = 0, p_to = 0;
+    int p_levels = 0;
+    if (!a->pareto.empty()) {
+      char tail = 0;
+      if (std::sscanf(a->pareto.c_str(), "%lf:%lf:%d%c", &p_from, &p_to, &p_levels, &tail) != 3 || !(p_from > 0) ||
+          !(p_to > p_from) || p_levels < 2)
+        throw CLI::ValidationError("--pareto", "expected FROM:TO:LEVELS with 0 < FROM < TO (N) and LEVELS >= 2, got '" + a->pareto + "'");
+    }
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
     Progress progress(*c);
+    if (a->spread > 0) {
+      if (spec.tolerances.empty()) throw zg::InputError(a->spec, "tolerances", "missing: --spread varies them");
+      YAML::Node doc = YAML::Clone(spec.base);
+      std::string name = spec.base_file;
+      if (!a->spread_design.empty()) {
+        gear::load_gear_design(a->spread_design);  // InputError naming the file and key
+        doc = YAML::LoadFile(a->spread_design);
+        opt::absolutise_files(doc, std::filesystem::absolute(a->spread_design).parent_path());
+        name = a->spread_design;
+      }
+      const opt::ToleranceSpread t = opt::tolerance_spread(spec, doc, name, a->spread, a->spread_seed,
+                                                           [&](const std::string& s) { progress(s); });
+      progress.finish();
+      opt::write_tolerance_outputs(t, a->out);
+      std::cout << "wrote " << a->out << "/tolerance.json, tolerance.csv, tolerance.md\n";
+      return;
+    }
+    if (p_levels > 0) {
+      if (!spec.stall_min) throw zg::InputError(a->spec, "targets.stall_force_N", "missing: --pareto varies its minimum (its temperature is kept)");
+      const opt::ParetoFront f = opt::pareto_front(spec, p_from, p_to, p_levels, a->pareto_evaluations,
+                                                   [&](const std::string& s) { progress(s); });
+      progress.finish();
+      opt::write_pareto_outputs(spec, f, a->out);
+      std::cout << "wrote " << a->out << "/pareto.csv, pareto.png, pareto.md\n";
+      return;
+    }
     // history.csv is kept current during the run: an interrupted run leaves its evaluations.
     bool dir_made = false;
     const opt::SizingRun run = opt::run_sizing(

@@ -167,7 +167,8 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
     const GearMaterial& s = *p.mat;
     if (x.density != s.density || x.conductivity != s.conductivity || x.laminated != s.laminated ||
         (s.kind == GearMaterial::Kind::Linear && x.mu_r != s.mu_r) ||
-        (s.kind == GearMaterial::Kind::Magnet && x.mu_rec != s.mu_rec))
+        (s.kind == GearMaterial::Kind::Magnet &&
+         (x.mu_rec != s.mu_rec || x.Br != s.Br_at(d_.temperature_C) || x.Hcj != s.Hcj_at(d_.temperature_C))))
       throw std::invalid_argument("expand_gear: two parts name the material '" + s.name + "' with different properties");
   } else {
     const GearMaterial& s = *p.mat;
