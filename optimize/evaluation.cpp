@@ -207,6 +207,7 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
 void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   e.calibration = cal;
   e.constraints.clear();
+  e.assess_notes.clear();
   e.max_violation = 0;
   const CountCombination& cc = s.combinations[e.combo];
   const gear::GearDesign& d = e.design;
@@ -235,8 +236,8 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
     const bool computed = e.ok && std::isfinite(g.demag_min_margin);
     C.push_back(range(computed ? "demagnetisation margin" : "demagnetisation margin (not computed by analyze_gear: skipped)",
                       "kA/m", 1e-3, computed ? g.demag_min_margin : 0, computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
-    if (e.ok && !computed) e.notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
-    if (computed && !g.demag_worst.empty()) e.notes.push_back("demagnetisation, worst point: " + g.demag_worst);
+    if (e.ok && !computed) e.assess_notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
+    if (computed && !g.demag_worst.empty()) e.assess_notes.push_back("demagnetisation, worst point: " + g.demag_worst);
   }
   if (s.cogging_tol) {
     const double lf = e.ok ? 2 * d.L / d.fast.poles : 1;

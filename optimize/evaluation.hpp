@@ -54,7 +54,9 @@ struct Evaluation {
   gear::GearFigures figures;
   gear::GearDesign design;
   YAML::Node document;
-  std::vector<std::string> notes;
+  std::vector<std::string> notes;         // from the analysis
+  std::vector<std::string> assess_notes;  // from the last assessment
+  bool from_cache = false;                // read back from an earlier run's cache
 };
 
 enum class EvalMode { Search, Confirm };

@@ -36,6 +36,7 @@ struct Context {
   int combo = 0, start_evals = 0, start_cap = 0;
   bool global_stop = false;
   Calibration calibration;          // applied to every evaluation's constraints
+  SizingCache* disk = nullptr;      // an earlier run's analyses, and where this run's go
   StartRecord* start = nullptr;     // the NLopt run asking
 
   bool better(size_t a, const std::optional<size_t>& b) const {
@@ -98,7 +99,9 @@ struct Context {
                              c.teeth, c.stator_poles, c.fast_poles, what, best_line()));
     };
     say("start");
-    Evaluation e = evaluate_candidate(spec, combo, x, EvalMode::Search, say);
+    std::optional<Evaluation> cached = disk ? disk->find(combo, x) : std::nullopt;
+    Evaluation e = cached ? std::move(*cached) : evaluate_candidate(spec, combo, x, EvalMode::Search, say);
+    if (disk && !e.from_cache) disk->add(e);
     if (!calibration.none()) assess(spec, calibration, e);
     run.history.push_back(std::move(e));
     run.history_time.push_back(elapsed());
@@ -240,12 +243,46 @@ void confirm(Context& ctx) {
   run.confirmed = std::move(c);
 }
 
+// The base design analysed both ways (its search evaluation, then the full analysis): the
+// ratios of the full analysis's stall force and f_n to the search's calibrate the search. An
+// earlier run's calibration (the cache) is taken as it is.
+void calibrate_at_base(Context& ctx) {
+  const SizingSpec& spec = ctx.spec;
+  SizingRun& run = ctx.run;
+  const std::vector<double> xb = base_point(spec, spec.combinations[0]);
+  ctx.combo = 0, ctx.start_cap = 1, ctx.start_evals = 0;
+  const Evaluation& w = ctx.eval(xb);
+  if (ctx.disk && ctx.disk->base_calibration()) {
+    run.calibrations.push_back(*ctx.disk->base_calibration());
+    recalibrate(ctx, run.calibrations.back());
+    return;
+  }
+  if (ctx.progress) ctx.progress("calibrating the search at the base design (full analysis)");
+  Evaluation cf = evaluate_candidate(spec, 0, xb, EvalMode::Confirm, [&](const std::string& m) {
+    if (ctx.progress) ctx.progress("calibration: " + m);
+  });
+  if (!cf.ok || !w.ok) {
+    run.notes.push_back("the base design's calibration failed (" + (cf.ok ? w.reason : cf.reason) + "): the search is uncalibrated");
+    return;
+  }
+  Calibration cal;
+  if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
+  if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
+  cal.basis = fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
+                          spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh);
+  run.calibrations.push_back(cal);
+  run.base_analysis = std::move(cf);
+  recalibrate(ctx, cal);
+  if (ctx.disk) ctx.disk->add_base_calibration(cal);
+}
+
 }  // namespace
 
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after,
-                     const RunFrom& from) {
+                     const RunFrom& from, SizingCache* cache) {
   SizingRun run;
-  Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, nullptr};
+  Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, cache, nullptr};
+  if (cache && !cache->note().empty()) run.notes.push_back(cache->note());
   run.starts.reserve(1024);  // StartRecord pointers stay valid
   const int dim = static_cast<int>(spec.parameters.size());
   if (spec.combinations.empty()) {
@@ -274,25 +311,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     recalibrate(ctx, *from.calibration);
   } else if (spec.search.confirm && spec.search.calibrate_at_base &&
              (spec.search.confirm_scope == "device" || spec.f_n_device)) {
-    const std::vector<double> xb = base_point(spec, spec.combinations[0]);
-    ctx.combo = 0, ctx.start_cap = 1, ctx.start_evals = 0;
-    const Evaluation& w = ctx.eval(xb);
-    if (progress) progress("calibrating the search at the base design (full analysis)");
-    Evaluation cf = evaluate_candidate(spec, 0, xb, EvalMode::Confirm, [&](const std::string& m) {
-      if (progress) progress("calibration: " + m);
-    });
-    if (cf.ok && w.ok) {
-      Calibration cal;
-      if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
-      if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
-      cal.basis = fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
-                              spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh);
-      run.calibrations.push_back(cal);
-      run.base_analysis = std::move(cf);
-      recalibrate(ctx, cal);
-    } else {
-      run.notes.push_back("the base design's calibration failed (" + (cf.ok ? w.reason : cf.reason) + "): the search is uncalibrated");
-    }
+    calibrate_at_base(ctx);
   }
   for (size_t si = 0; si < starts.size() && !ctx.global_stop; ++si)
     for (size_t c = 0; c < spec.combinations.size() && !ctx.global_stop; ++c)

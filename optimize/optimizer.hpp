@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "evaluation.hpp"
+#include "sizing_cache.hpp"
 
 namespace zg::opt {
 
@@ -58,6 +59,7 @@ struct RunFrom {
 };
 
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress = {},
-                     const std::function<void(const SizingRun&)>& after_evaluation = {}, const RunFrom& from = {});
+                     const std::function<void(const SizingRun&)>& after_evaluation = {}, const RunFrom& from = {},
+                     SizingCache* cache = nullptr);
 
 }  // namespace zg::opt

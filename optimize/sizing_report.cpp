@@ -45,7 +45,8 @@ nlohmann::json evaluation_json(const SizingSpec& s, const Evaluation& e) {
                    {"objective", {{"value", e.objective_value}, {"unit", e.objective_unit}}},
                    {"constraints", constraints_json(e)},
                    {"time_s", e.time_s},
-                   {"notes", e.notes}};
+                   {"notes", [&] { auto n = e.notes; n.insert(n.end(), e.assess_notes.begin(), e.assess_notes.end()); return n; }()},
+                   {"from_cache", e.from_cache}};
   if (!e.ok) j["failure"] = e.reason;
   if (e.ok) {
     j["calibration"] = {{"stall_force_factor", e.calibration.stall}, {"natural_frequency_factor", e.calibration.f_n}};

@@ -83,14 +83,12 @@ void add_optimize_command(CLI::App& app) {
       std::cout << "wrote " << a->out << "/pareto.csv, pareto.png, pareto.md\n";
       return;
     }
-    // history.csv is kept current during the run: an interrupted run leaves its evaluations.
-    bool dir_made = false;
+    // history.csv is kept current during the run, and DIR/cache.jsonl holds every analysed
+    // point: an interrupted run leaves its evaluations, and the next run resumes from them.
+    opt::SizingCache cache(spec, a->out);
     const opt::SizingRun run = opt::run_sizing(
         spec, [&](const std::string& s) { progress(s); },
-        [&](const opt::SizingRun& r) {
-          if (!dir_made) report::ensure_directory(a->out), dir_made = true;
-          opt::write_history_csv(spec, r, a->out + "/history.csv");
-        });
+        [&](const opt::SizingRun& r) { opt::write_history_csv(spec, r, a->out + "/history.csv"); }, {}, &cache);
     progress.finish();
     opt::write_sizing_outputs(spec, run, a->out);
     std::cout << opt::sizing_report_markdown(spec, run);

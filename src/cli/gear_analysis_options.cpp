@@ -13,6 +13,7 @@
 #include "cli/progress.hpp"
 #include "gear/convergence_check.hpp"
 #include "gear/design_overrides.hpp"
+#include "report/content_hash.hpp"
 
 namespace zg::cli {
 
@@ -57,17 +58,14 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
 }
 
 std::string analysis_key(const std::string& design_path, const GearAnalysisArgs& a) {
-  std::ifstream in(design_path, std::ios::binary);
   std::ostringstream text;
-  text << in.rdbuf();
+  text << report::file_bytes(design_path);
   text << "\n--zgear analysis options--\nmesh=" << a.mesh << "\ninput_steps=" << a.input_steps
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
        << "\nrefined=" << a.refined;
   for (const auto& s : a.overrides) text << "\nset=" << s;
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bit
-  for (const unsigned char c : text.str()) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
+  return report::fnv1a_hex(text.str());
 }
 
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,

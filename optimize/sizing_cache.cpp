@@ -1,0 +1,128 @@
+#include "sizing_cache.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "candidate.hpp"
+#include "report/atomic_file.hpp"
+#include "report/content_hash.hpp"
+
+namespace zg::opt {
+namespace {
+
+std::string spec_key(const SizingSpec& s) {
+  return report::fnv1a_hex(report::file_bytes(s.file) + "\n--base--\n" + report::file_bytes(s.base_file) +
+                           "\n--zgear sizing cache v1--\n");
+}
+
+// What assess() and the reports read of an evaluation; the design and its document are rebuilt
+// from the point (deterministic).
+nlohmann::json to_json(const Evaluation& e) {
+  const gear::GearFigures& g = e.figures;
+  return {{"combo", e.combo}, {"x", e.x}, {"ok", e.ok}, {"reason", e.reason}, {"stall_hot", e.stall_hot},
+          {"stall_ref", e.stall_ref}, {"f_n", e.f_n}, {"k_a", e.k_a}, {"m_a", e.m_a}, {"m_total", e.m_total},
+          {"magnet_volume", e.magnet_volume}, {"od", e.od}, {"length", e.length}, {"time_s", e.time_s}, {"notes", e.notes},
+          {"demag_min_margin", std::isfinite(g.demag_min_margin) ? nlohmann::json(g.demag_min_margin) : nlohmann::json(nullptr)},
+          {"demag_worst", g.demag_worst}, {"working_amplitude", g.working_amplitude}, {"k_a_effective", g.k_a_effective},
+          {"fast_curve_shift", g.fast_curve.shift}, {"fast_curve_force", g.fast_curve.force}, {"scope", g.scope},
+          {"unknowns", g.unknowns}};
+}
+
+Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
+  Evaluation e;
+  e.combo = j.at("combo").get<int>();
+  e.x = j.at("x").get<std::vector<double>>();
+  e.values = parameter_values(s, e.x);
+  e.ok = j.at("ok").get<bool>(), e.reason = j.at("reason").get<std::string>();
+  e.stall_hot = j.at("stall_hot"), e.stall_ref = j.at("stall_ref"), e.f_n = j.at("f_n"), e.k_a = j.at("k_a");
+  e.m_a = j.at("m_a"), e.m_total = j.at("m_total"), e.magnet_volume = j.at("magnet_volume"), e.od = j.at("od");
+  e.length = j.at("length"), e.time_s = j.at("time_s");
+  e.notes = j.at("notes").get<std::vector<std::string>>();
+  gear::GearFigures& g = e.figures;
+  if (!j.at("demag_min_margin").is_null()) g.demag_min_margin = j.at("demag_min_margin");
+  g.demag_worst = j.at("demag_worst"), g.working_amplitude = j.at("working_amplitude"), g.k_a_effective = j.at("k_a_effective");
+  g.fast_curve.shift = j.at("fast_curve_shift").get<std::vector<double>>();
+  g.fast_curve.force = j.at("fast_curve_force").get<std::vector<double>>();
+  g.scope = j.at("scope"), g.unknowns = j.at("unknowns");
+  e.document = candidate_document(s, s.combinations.at(e.combo), e.values);
+  if (e.ok) e.design = parse_candidate(s, e.document), g.masses = gear::gear_masses(e.design);
+  e.from_cache = true;
+  assess(s, Calibration{}, e);
+  return e;
+}
+
+}  // namespace
+
+SizingCache::SizingCache(const SizingSpec& spec, const std::string& dir) : spec_(spec), path_(dir + "/cache.jsonl") {
+  const std::string key = spec_key(spec);
+  std::ifstream in(path_);
+  std::string line;
+  bool matches = false;
+  if (in && std::getline(in, line)) {
+    try {
+      matches = nlohmann::json::parse(line).at("key").get<std::string>() == key;
+    } catch (const std::exception&) {
+    }
+  }
+  if (matches) {
+    int bad = 0;
+    while (std::getline(in, line)) {
+      try {  // a line cut short by a kill is skipped: that point is analysed again
+        const auto j = nlohmann::json::parse(line);
+        if (j.contains("calibration")) {
+          Calibration c;
+          c.stall = j["calibration"].at("stall"), c.f_n = j["calibration"].at("f_n"), c.basis = j["calibration"].at("basis");
+          calibration_ = c;
+        } else {
+          entries_[{j.at("combo").get<int>(), j.at("x").get<std::vector<double>>()}] = line;
+        }
+      } catch (const std::exception&) {
+        ++bad;
+      }
+    }
+    note_ = "resumed from " + path_ + ": " + std::to_string(entries_.size()) + " analysed points" +
+            (calibration_ ? " and the base calibration" : "") + (bad ? ", " + std::to_string(bad) + " unreadable line(s) skipped" : "");
+  } else {
+    if (in) note_ = path_ + " belongs to another spec or an edited one: started afresh";
+    in.close();
+    report::ensure_directory(dir);
+    std::ofstream(path_, std::ios::trunc) << nlohmann::json{{"key", key}, {"spec", spec.file}}.dump() << "\n";
+  }
+}
+
+std::optional<Evaluation> SizingCache::find(int combo, const std::vector<double>& x) const {
+  const auto it = entries_.find({combo, x});
+  if (it == entries_.end()) return std::nullopt;
+  try {
+    return from_json(spec_, nlohmann::json::parse(it->second));
+  } catch (const std::exception&) {
+    return std::nullopt;  // an entry that no longer parses (edited by hand) is analysed again
+  }
+}
+
+void SizingCache::append(const std::string& line) {
+  // Appended and flushed to disk at once: a kill leaves at most the line being written cut.
+  const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (fd < 0) return;  // the cache is an aid: a run goes on without it
+  const std::string l = line + "\n";
+  if (::write(fd, l.data(), l.size()) == static_cast<ssize_t>(l.size())) ::fsync(fd);
+  ::close(fd);
+}
+
+void SizingCache::add(const Evaluation& e) {
+  const std::string line = to_json(e).dump();
+  entries_[{e.combo, e.x}] = line;
+  append(line);
+}
+
+void SizingCache::add_base_calibration(const Calibration& c) {
+  calibration_ = c;
+  append(nlohmann::json{{"calibration", {{"stall", c.stall}, {"f_n", c.f_n}, {"basis", c.basis}}}}.dump());
+}
+
+}  // namespace zg::opt
