@@ -48,11 +48,21 @@ objective: min_total_mass
 # what it holds: the housing the fast stage's travel), so a shorter gear is a lighter one; the
 # structural allowance stays the base's fixed 0.917 kg.
 lengths: derived
+# Manufacturing tolerances for `zgear optimize ... --spread N` (half-widths, uniform): both air
+# gaps +-0.05 mm (the teeth's bore, the stator's bore), the concentrators +-0.1 mm (the magnets
+# between them change by as much the other way), the magnets' remanence +-2 %.
+tolerances:
+  input.tooth.r_inner_mm: 0.05
+  stator.r_inner_mm: 0.05
+  stator.concentrator.length_mm: 0.1
+  fast.concentrator.length_mm: 0.1
+  stator.magnet.Br_percent: 2
+  fast.magnet.Br_percent: 2
 search:
   algorithm: cobyla
   starts: 4                    # the base design's point and 3 Latin-hypercube points
   seed: 7
-  max_evaluations: 200          # ~3.4 s each on this 2-core machine (coarse mesh, measured)
+  max_evaluations: 200          # 3.4-4 s each on this 2-core machine (coarse mesh, measured)
   max_time_s: 900
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),

@@ -10,18 +10,42 @@
 
 namespace zg::opt {
 
+namespace {
+
+// The lightest design among everything analysed so far that meets level spec `s` (every
+// analysis of every level is a candidate for every level: the front costs no more for it).
+std::optional<Evaluation> lightest(const std::vector<Evaluation>& pool, const SizingSpec& s, const Calibration& cal) {
+  std::optional<Evaluation> best;
+  for (const Evaluation& e : pool) {
+    if (!e.ok) continue;
+    Evaluation c = e;
+    assess(s, cal, c);
+    if (c.feasible && (!best || c.objective < best->objective)) best = std::move(c);
+  }
+  return best;
+}
+
+}  // namespace
+
 ParetoFront pareto_front(const SizingSpec& spec, double from, double to, int points, int evaluations,
                          const Progress& progress) {
   if (points < 2 || !(to > from) || !(from > 0) || evaluations < 1)
     throw std::invalid_argument("pareto_front: 2+ levels over an increasing positive force range and 1+ evaluations");
   const auto t0 = std::chrono::steady_clock::now();
   ParetoFront f;
-  RunFrom start;  // the first level from the base point; each next one from the last best
-  for (int i = 0; i < points; ++i) {
+  RunFrom start;  // the first level from the base point; each next one from the lightest design meeting it so far
+  std::vector<Evaluation> pool;
+  const auto level_spec = [&](int i) {
     SizingSpec s = spec;
     s.stall_min = from + (to - from) * i / (points - 1);
     s.search.starts = 1, s.search.max_evaluations = evaluations;
     s.search.confirm_rounds = 0;  // the base calibration only (first level), no confirmations
+    return s;
+  };
+  for (int i = 0; i < points; ++i) {
+    const SizingSpec s = level_spec(i);
+    if (i > 0)
+      if (const auto b = lightest(pool, s, *start.calibration)) start.x0 = b->x, start.combo = b->combo;
     const auto say = [&](const std::string& m) {
       if (progress) progress(fmt::format("level {}/{} ({:.0f} N): {}", i + 1, points, *s.stall_min, m));
     };
@@ -30,13 +54,14 @@ ParetoFront pareto_front(const SizingSpec& spec, double from, double to, int poi
     if (!start.calibration) start.calibration = Calibration{};
     ParetoLevel l;
     l.stall_min = *s.stall_min, l.evaluations = static_cast<int>(r.history.size()), l.stop = r.stop_reason;
-    if (r.best) {
-      l.best = r.history[*r.best];
-      start.x0 = l.best->x, start.combo = l.best->combo;
-    }
+    if (r.best) start.x0 = r.history[*r.best].x, start.combo = r.history[*r.best].combo;
+    pool.insert(pool.end(), r.history.begin(), r.history.end());
     f.evaluations += l.evaluations;
     f.levels.push_back(std::move(l));
   }
+  // Each level's answer: the lightest of all analyses that meets it (its own search's best, or
+  // a point another level's search found).
+  for (int i = 0; i < points; ++i) f.levels[i].best = lightest(pool, level_spec(i), f.calibration);
   f.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return f;
 }
@@ -71,7 +96,12 @@ void write_pareto_outputs(const SizingSpec& spec, const ParetoFront& f, const st
   for (const ParetoLevel& l : f.levels)
     if (l.best) front.x.push_back(l.best->stall_hot * l.best->calibration.stall), front.y.push_back(l.best->m_total);
   if (!front.x.empty()) p.series.push_back(front);
-  p.series.push_back({"built prototype (4670 N measured, 9.3 kg)", {4670, 4670}, {kPrototypeTotalMass - 0.02, kPrototypeTotalMass + 0.02}, true});
+  // The built prototype as a cross (one polyline: left, right, centre, up, down).
+  const double dx = 0.012 * (f.levels.back().stall_min - f.levels.front().stall_min), dy = 0.04;
+  p.series.push_back({"built prototype (4670 N measured, 9.3 kg)",
+                      {4670 - dx, 4670 + dx, 4670, 4670, 4670},
+                      {kPrototypeTotalMass, kPrototypeTotalMass, kPrototypeTotalMass, kPrototypeTotalMass + dy, kPrototypeTotalMass - dy},
+                      false});
   p.markers.push_back({4670, "prototype"});
   report::write_line_plot_png(p, dir + "/pareto.png");
   std::string m = fmt::format("# Mass against stall force: {}\n\n{} levels, {} analyses in {:.0f} s. Each level is the "
@@ -82,6 +112,7 @@ void write_pareto_outputs(const SizingSpec& spec, const ParetoFront& f, const st
                             : fmt::format(" The cell's stall force is scaled by {:.4f} and f_n by {:.4f}, measured on {}; "
                                           "the levels' designs are not confirmed one by one.\n\n",
                                           f.calibration.stall, f.calibration.f_n, f.calibration.basis);
+  m += "Each level's design is the lightest of all the front's analyses that meets it.\n\n";
   m += "| stall force min [N] | lightest feasible [kg] | its stall force [N] | f_n [Hz] | m_a [kg] | analyses |\n|---|---|---|---|---|---|\n";
   for (const ParetoLevel& l : f.levels) {
     if (l.best)

@@ -14,7 +14,7 @@ namespace zg::opt {
 
 struct ParetoLevel {
   double stall_min = 0;          // N, the constraint at this level
-  std::optional<Evaluation> best;  // the lightest feasible design found (none: infeasible level)
+  std::optional<Evaluation> best;  // the lightest analysed design meeting the level (none found: nullopt)
   int evaluations = 0;
   std::string stop;
 };

@@ -28,8 +28,11 @@ void add_optimize_command(CLI::App& app) {
       "bounds, count combinations realising the target ratio, targets and constraints (ratio, f_n,\n"
       "stall force at the hottest temperature, m_a, envelope, stroke, clearances, demagnetisation,\n"
       "fast cogging) and an objective. Multi-start NLopt (COBYLA or AUGLAG/BOBYQA) on the periodic\n"
-      "cell, winner confirmed by a full analysis. Writes DIR/best.yaml (only if feasible),\n"
-      "report.json, report.md, history.csv, history.png. Exit 1 when no design is feasible.");
+      "cell, calibrated at the base design to the full analysis (the device's stall force), the winner\n"
+      "confirmed by it (recalibrated and searched on when that fails). Writes DIR/best.yaml (only if\n"
+      "feasible and confirmed), report.json, report.md, history.csv, history.png, cache.jsonl (a re-run\n"
+      "resumes from it). Exit 1 when no design is feasible or the winner fails its confirmation.\n"
+      "--pareto: the mass-vs-stall-force front instead; --spread: the tolerance spread of one design.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--pareto", a->pareto,
