@@ -44,7 +44,7 @@ search:
   algorithm: cobyla
   starts: 1                    # the base design's point; more starts multiply the cost
   seed: 7
-  max_evaluations: 10           # ~2.2 min each on the draft mesh; coarse: not re-measured
+  max_evaluations: 10           # time per analysis not re-measured here (the 15 C spec: 3.4-4 s at 8 steps, 8 fast samples)
   max_time_s: 3000
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
