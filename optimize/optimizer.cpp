@@ -283,7 +283,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   SizingRun run;
   Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, cache, nullptr};
   if (cache && !cache->note().empty()) run.notes.push_back(cache->note());
-  run.starts.reserve(1024);  // StartRecord pointers stay valid
+  // ctx.start points at the running start's record; records are added only between starts.
   const int dim = static_cast<int>(spec.parameters.size());
   if (spec.combinations.empty()) {
     run.stop_reason = "no count combination";
