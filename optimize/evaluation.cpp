@@ -212,7 +212,7 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   const CountCombination& cc = s.combinations[e.combo];
   const gear::GearDesign& d = e.design;
   const gear::GearFigures& g = e.figures;
-  const double f_n = e.f_n * cal.f_n, stall_hot = e.stall_hot * cal.stall;
+  const double f_n = e.f_n * cal.f_n, stall_hot = e.stall_hot * cal.stall * cal.stall_quantile;
   // The constraints, in a fixed order (NLopt needs a constant count).
   auto& C = e.constraints;
   const double n = cc.ratio();
@@ -223,7 +223,10 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
                       "Hz", 1, f_n,
                       *s.f_n - *s.f_n_tol, *s.f_n + *s.f_n_tol, *s.f_n));
   if (s.stall_min)
-    C.push_back(range(fmt::format("stall force at {:.0f} C", s.T_hot_C), "N", 1, stall_hot, *s.stall_min, kInf, *s.stall_min));
+    C.push_back(range(s.stall_quantile > 0 ? fmt::format("stall force at {:.0f} C, {:.0f} % of units (tolerances, first order)",
+                                                          s.T_hot_C, 100 * s.stall_quantile)
+                                            : fmt::format("stall force at {:.0f} C", s.T_hot_C),
+                      "N", 1, stall_hot, *s.stall_min, kInf, *s.stall_min));
   if (s.m_a) C.push_back(range("fast-stage mass m_a", "kg", 1, e.m_a, *s.m_a - *s.m_a_tol, *s.m_a + *s.m_a_tol, *s.m_a));
   if (s.m_eff)
     C.push_back(range("effective mass n^2 m_a", "kg", 1, n * n * e.m_a, *s.m_eff - *s.m_eff_tol, *s.m_eff + *s.m_eff_tol, *s.m_eff));

@@ -32,7 +32,10 @@ struct Constraint {
 struct Calibration {
   double stall = 1, f_n = 1;
   std::string basis;  // what they were measured on
-  bool none() const { return stall == 1 && f_n == 1; }
+  // The stall force's quantile at targets.stall_force_N.quantile over the nominal (1 - z
+  // sigma_rel; 1: none): applied to every assessment, the confirmation's too.
+  double stall_quantile = 1;
+  bool none() const { return stall == 1 && f_n == 1 && stall_quantile == 1; }
 };
 
 struct Evaluation {

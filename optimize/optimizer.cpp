@@ -10,6 +10,7 @@
 #include <nlopt.hpp>
 
 #include "candidate.hpp"
+#include "tolerance.hpp"
 
 namespace zg::opt {
 namespace {
@@ -239,8 +240,39 @@ void confirm(Context& ctx) {
   Evaluation c = evaluate_candidate(ctx.spec, b.combo, b.x, EvalMode::Confirm, [&](const std::string& s) {
     if (ctx.progress) ctx.progress("confirm: " + s);
   });
+  if (ctx.calibration.stall_quantile != 1 && c.ok) {  // the confirmation's force at the same quantile
+    Calibration q;
+    q.stall_quantile = ctx.calibration.stall_quantile;
+    assess(ctx.spec, q, c);
+  }
   run.confirmations.push_back(c);
   run.confirmed = std::move(c);
+}
+
+// The standard normal's q-quantile (bisection on the normal distribution function).
+double normal_quantile(double q) {
+  double lo = -10, hi = 10;
+  for (int i = 0; i < 100; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-m / std::sqrt(2.0)) < q ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Feasibility at a quantile: the stall force's first-order spread under the spec's tolerances
+// at the base design (one search-engine analysis per tolerance), held as a fraction of the
+// force for every candidate.
+void quantile_factor(Context& ctx) {
+  const SizingSpec& spec = ctx.spec;
+  if (ctx.progress) ctx.progress("the stall force's tolerance spread at the base design");
+  const ToleranceSpread t = tolerance_spread(spec, spec.base, spec.base_file, 0, 1, ctx.progress);
+  const ToleranceFigure& F = t.figures.at(0);
+  const double sigma = F.nominal > 0 ? F.linear_std / F.nominal : 0, z = normal_quantile(spec.stall_quantile);
+  ctx.calibration.stall_quantile = 1 - z * sigma;
+  ctx.run.notes.push_back(fmt::format(
+      "stall force required of {:.0f} % of the units built: the nominal force x {:.4f} (1 - {:.3f} x {:.3f} %, the "
+      "first-order spread of the spec's {} tolerances at the base design, held as a fraction for every candidate)",
+      100 * spec.stall_quantile, ctx.calibration.stall_quantile, z, 100 * sigma, t.items.size()));
 }
 
 // The base design analysed both ways (its search evaluation, then the full analysis): the
@@ -254,6 +286,7 @@ void calibrate_at_base(Context& ctx) {
   const Evaluation& w = ctx.eval(xb);
   if (ctx.disk && ctx.disk->base_calibration()) {
     run.calibrations.push_back(*ctx.disk->base_calibration());
+    run.calibrations.back().stall_quantile = ctx.calibration.stall_quantile;
     recalibrate(ctx, run.calibrations.back());
     return;
   }
@@ -266,6 +299,7 @@ void calibrate_at_base(Context& ctx) {
     return;
   }
   Calibration cal;
+  cal.stall_quantile = ctx.calibration.stall_quantile;
   if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
   if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
   cal.basis = fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
@@ -306,6 +340,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   // the search on the periodic cell: the base design, analysed both ways before the search,
   // calibrates the search's figures (the stacks' ends move the prototype's stall force by ~5 %,
   // so an uncalibrated search would aim at the wrong force). Re-checked by every confirmation.
+  if (spec.stall_quantile > 0 && !from.calibration) quantile_factor(ctx);
   if (from.calibration) {
     run.calibrations.push_back(*from.calibration);
     recalibrate(ctx, *from.calibration);
@@ -332,7 +367,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
       break;
     }
     const Evaluation& w = run.history[*run.best];
-    Calibration cal = ctx.calibration;
+    Calibration cal = ctx.calibration;  // the quantile factor carries over
     if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
     if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
     cal.basis = fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design",

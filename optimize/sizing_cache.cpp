@@ -77,6 +77,7 @@ SizingCache::SizingCache(const SizingSpec& spec, const std::string& dir) : spec_
         if (j.contains("calibration")) {
           Calibration c;
           c.stall = j["calibration"].at("stall"), c.f_n = j["calibration"].at("f_n"), c.basis = j["calibration"].at("basis");
+          // (the quantile factor is recomputed by the run: it is not read back)
           calibration_ = c;
         } else {
           entries_[{j.at("combo").get<int>(), j.at("x").get<std::vector<double>>()}] = line;

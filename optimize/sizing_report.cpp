@@ -130,7 +130,8 @@ std::string calibration_lines(const SizingRun& r) {
   std::string t;
   for (size_t i = 0; i < r.calibrations.size(); ++i) {
     const Calibration& c = r.calibrations[i];
-    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}, measured on {}\n", i + 1, c.stall, c.f_n, c.basis);
+    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}, measured on {}{}\n", i + 1, c.stall, c.f_n, c.basis,
+                     c.stall_quantile != 1 ? fmt::format("; the stall force's quantile factor x {:.4f}", c.stall_quantile) : "");
   }
   return t;
 }

@@ -177,7 +177,12 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
   value_tol("effective_mass_kg", s.m_eff, s.m_eff_tol, {});
   if (const YAML::Node f = t["stall_force_N"]) {
     y.require_map(f, "targets.stall_force_N");
-    y.allow_keys(f, "targets.stall_force_N", {"min", "temperature_C"});
+    y.allow_keys(f, "targets.stall_force_N", {"min", "temperature_C", "quantile"});
+    if (f["quantile"]) {
+      s.stall_quantile = y.number(f["quantile"], "targets.stall_force_N.quantile");
+      if (!(s.stall_quantile >= 0.5 && s.stall_quantile < 1))
+        y.fail("targets.stall_force_N.quantile", "a fraction of the units built that must reach min: in [0.5, 1)");
+    }
     s.stall_min = y.positive(f["min"], "targets.stall_force_N.min");
     if (f["temperature_C"]) s.T_hot_C = y.number(f["temperature_C"], "targets.stall_force_N.temperature_C");
     const auto& b = s.base_design;
@@ -310,6 +315,8 @@ SizingSpec load_sizing_spec(const std::string& path) {
       s.tolerances.push_back(it);
     }
   }
+  if (s.stall_quantile > 0 && s.tolerances.empty())
+    y.fail("targets.stall_force_N.quantile", "needs tolerances: (the spread it is a quantile of)");
   read_search(y, root["search"], s.search);
   if (s.f_n_device && (!s.search.confirm || s.search.confirm_scope != "device"))
     y.fail("targets.natural_frequency_Hz.scope", "device needs search.confirm: true and search.confirm_scope: device");

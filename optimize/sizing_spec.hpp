@@ -83,6 +83,10 @@ struct SizingSpec {
   bool f_n_effective = true;                                  // effective (describing) k_a, else local
   bool f_n_device = false;   // the confirmation checks the full device's f_n (effective k_a with the stacks' ends)
   std::optional<double> stall_min;                            // N, at T_hot
+  // Feasibility at a quantile of the tolerance spread: the stall force's q-quantile (first
+  // order, normal: nominal x (1 - z_q sigma_rel), sigma_rel from the spec's tolerances at the
+  // base design) must reach stall_min. 0: the nominal design's force.
+  double stall_quantile = 0;
   double T_hot_C = 0;                                         // hottest temperature honoured
   std::optional<double> m_a, m_a_tol;                         // kg (fast-stage mass)
   std::optional<double> m_eff, m_eff_tol;                     // kg (n^2 m_a)

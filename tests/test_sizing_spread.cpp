@@ -99,3 +99,40 @@ TEST(SizingSpread, ParetoLevelsLandOnTheKnownOptima) {
   EXPECT_TRUE(fs::exists(dir / "pareto.png"));
   fs::remove_all(dir);
 }
+
+// 3. Feasibility at a quantile: with the stator's remanence +-1 % and 90 % of the units required
+//    to reach F_min, the search must size the nominal stall force to F_min / (1 - z sigma_rel),
+//    z = 1.28155 (the normal's 90 % point), sigma_rel the first-order spread of a uniform +-1 %
+//    remanence at the base design: computed here on the design directly (Br scaled by hand).
+TEST(SizingSpread, StallForceQuantileSizesTheNominalAboveTheMinimum) {
+  const fs::path dir = scratch("zgear_quantile");
+  const int steps = 8;
+  gear::GearDesign d = gear::load_gear_design(kBase);
+  d.mesh_quality = "coarse";
+  d.temperature_C = d.T_hi_C;
+  const double F_base = opt::stall_force_only(d, steps);
+  gear::GearDesign up = d;
+  up.stator.magnet.Br *= 1.01, up.stator.magnet.name += " (+1 %)";
+  const double sigma_rel = (opt::stall_force_only(up, steps) - F_base) / std::sqrt(3.0) / F_base;
+  const double factor = 1 - 1.28155 * sigma_rel;
+  d.tooth_length = 0.45 * d.tooth_pitch();
+  const double F_min = opt::stall_force_only(d, steps);
+  std::ofstream(dir / "spec.yaml") << "model: gear_spec\nbase: " << kBase << "\n"
+                                   << "parameters:\n  input.tooth.pitch_fraction: [0.3, 0.6]\n"
+                                   << "targets: {min_clearance_mm: 0.5, stall_force_N: {min: " << fmt::format("{:.6f}", F_min)
+                                   << ", quantile: 0.9}}\n"
+                                   << "tolerances: {stator.magnet.Br_percent: 1}\n"
+                                   << "search: {starts: 1, max_evaluations: 40, xtol_rel: 0.0005, ftol_rel: 1e-9, "
+                                      "initial_step: 0.2, input_steps: "
+                                   << steps << ", mesh: coarse, confirm: false}\n";
+  const opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
+  const opt::SizingRun run = opt::run_sizing(spec);
+  ASSERT_TRUE(run.best.has_value()) << run.stop_reason;
+  const opt::Evaluation& b = run.history[*run.best];
+  std::cout << "sigma_rel " << sigma_rel << ", factor " << factor << "; nominal stall " << b.stall_hot << " N vs F_min / factor "
+            << F_min / factor << " at fraction " << b.values[0] << "\n";
+  EXPECT_NEAR(b.calibration.stall_quantile, factor, 1e-6);
+  EXPECT_NEAR(b.stall_hot / (F_min / factor), 1.0, 2e-4);  // the constraint active at the quantile
+  EXPECT_GT(b.values[0], 0.45);
+  fs::remove_all(dir);
+}
