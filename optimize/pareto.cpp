@@ -50,8 +50,14 @@ ParetoFront pareto_front(const SizingSpec& spec, double from, double to, int poi
       if (progress) progress(fmt::format("level {}/{} ({:.0f} N): {}", i + 1, points, *s.stall_min, m));
     };
     const SizingRun r = run_sizing(s, say, {}, start);
-    if (i == 0 && !r.calibrations.empty()) f.calibration = r.calibrations.front(), start.calibration = f.calibration;
-    if (!start.calibration) start.calibration = Calibration{};
+    // The first level's calibration (the base's, or just the quantile factor when the spec
+    // confirms on the cell) holds for the others; its evaluations carry it.
+    if (i == 0) {
+      f.calibration = !r.calibrations.empty() ? r.calibrations.front()
+                      : !r.history.empty()    ? r.history.front().calibration
+                                              : Calibration{};
+      start.calibration = f.calibration;
+    }
     ParetoLevel l;
     l.stall_min = *s.stall_min, l.evaluations = static_cast<int>(r.history.size()), l.stop = r.stop_reason;
     if (r.best) start.x0 = r.history[*r.best].x, start.combo = r.history[*r.best].combo;
