@@ -31,6 +31,13 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(d);
   return d;
 }
+// The base design as the stall-only search engine sees it: coarse mesh, at its hottest temperature.
+gear::GearDesign coarse_hot_base() {
+  gear::GearDesign d = gear::load_gear_design(kBase);
+  d.mesh_quality = "coarse";
+  d.temperature_C = d.T_hi_C;
+  return d;
+}
 }  // namespace
 
 TEST(SizingSpread, RemanenceSpreadIsFirstOrderSampleBySample) {
@@ -67,9 +74,7 @@ TEST(SizingSpread, RemanenceSpreadIsFirstOrderSampleBySample) {
 TEST(SizingSpread, ParetoLevelsLandOnTheKnownOptima) {
   const fs::path dir = scratch("zgear_pareto");
   const int steps = 8;
-  gear::GearDesign d = gear::load_gear_design(kBase);
-  d.mesh_quality = "coarse";
-  d.temperature_C = d.T_hi_C;
+  gear::GearDesign d = coarse_hot_base();
   std::vector<double> F;
   for (double f : {0.40, 0.45}) {
     d.tooth_length = f * d.tooth_pitch();
@@ -107,9 +112,7 @@ TEST(SizingSpread, ParetoLevelsLandOnTheKnownOptima) {
 TEST(SizingSpread, StallForceQuantileSizesTheNominalAboveTheMinimum) {
   const fs::path dir = scratch("zgear_quantile");
   const int steps = 8;
-  gear::GearDesign d = gear::load_gear_design(kBase);
-  d.mesh_quality = "coarse";
-  d.temperature_C = d.T_hi_C;
+  gear::GearDesign d = coarse_hot_base();
   const double F_base = opt::stall_force_only(d, steps);
   gear::GearDesign up = d;
   up.stator.magnet.Br *= 1.01, up.stator.magnet.name += " (+1 %)";
