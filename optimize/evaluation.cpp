@@ -148,7 +148,8 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
       if (mode == EvalMode::Search)
         o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0,
         o.describing_points = 32, o.damping = false,  // no constraint reads the damping
-        o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective;  // nor these (local f_n excepted)
+        o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective,  // nor these (local f_n excepted)
+        o.threads = s.search.analysis_threads;
       else o.device = s.search.confirm_scope == "device";
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <atomic>
 #include <map>
+#include <mutex>
+#include <numeric>
 #include <random>
+#include <thread>
 
 #include <fmt/core.h>
 #include <nlopt.hpp>
@@ -27,6 +31,15 @@ constexpr double kAimInside = 1e-5;
 constexpr double kConfirmReserve = 0.15;  // of the evaluation budget, for the rounds after a failed confirmation
 constexpr double kConstraintTolerance = 1e-6;
 
+// One NLopt run's own state. Runs of the first round may go side by side (threads), each
+// with its lane; everything they share is in Context, behind its mutex.
+struct Lane {
+  static constexpr size_t kNone = static_cast<size_t>(-1);
+  size_t record = kNone;         // its StartRecord in run.starts (kNone: the base calibration's point)
+  int combo = 0, evals = 0, cap = 0;
+  SizingSpec* spec = nullptr;    // its copy (own YAML memory: yaml-cpp reads are not thread-safe)
+};
+
 struct Context {
   const SizingSpec& spec;
   const Progress& progress;
@@ -34,25 +47,34 @@ struct Context {
   SizingRun& run;
   Clock::time_point t0;
   std::map<std::vector<long long>, size_t> cache;  // rounded point -> history index
-  int combo = 0, start_evals = 0, start_cap = 0;
   bool global_stop = false;
   Calibration calibration;          // applied to every evaluation's constraints
   SizingCache* disk = nullptr;      // an earlier run's analyses, and where this run's go
-  StartRecord* start = nullptr;     // the NLopt run asking
+  std::mutex m;                     // guards all of the above and run, while lanes run side by side
+  std::mutex print_m;               // progress lines (also said from inside running analyses)
+  std::vector<std::pair<size_t, int>> asked_by;  // per history entry: (record, its n-th analysis)
+  int lanes_running = 0;            // lanes of run_starts still running (their evaluations single-threaded)
 
   bool better(size_t a, const std::optional<size_t>& b) const {
     const Evaluation& e = run.history[a];
     return e.feasible && (!b || e.objective < run.history[*b].objective);
   }
-  void note_answer(size_t i) {
-    if (start && better(i, start->best)) start->best = i;
+  void note_answer(const Lane& lane, size_t i) {
+    if (lane.record == Lane::kNone) return;
+    StartRecord& st = run.starts[lane.record];
+    if (better(i, st.best)) st.best = i;
+  }
+  void say(const std::string& line) {
+    if (!progress) return;
+    std::lock_guard<std::mutex> lk(print_m);
+    progress(line);
   }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
   // Points closer than 1e-5 of every parameter's range are the same point (integer parameters
   // by their rounded value), so NLopt's repeated calls at one x cost one analysis.
-  std::vector<long long> key(const std::vector<double>& x) const {
+  std::vector<long long> key(int combo, const std::vector<double>& x) const {
     std::vector<long long> k{combo};
     const auto v = parameter_values(spec, x);
     for (size_t i = 0; i < v.size(); ++i) {
@@ -70,13 +92,21 @@ struct Context {
                        b.calibration.none() ? "" : ", calibrated", b.m_a);
   }
 
-  const Evaluation& eval(const std::vector<double>& x) {
+  // The history index of the analysis at x (run now, or found in the caches). The analysis
+  // itself runs outside the lock, so that lanes overlap.
+  size_t eval(Lane& lane, const std::vector<double>& x) {
+    std::unique_lock<std::mutex> lk(m);
     ++run.nlopt_calls;
-    const auto k = key(x);
+    const auto k = key(lane.combo, x);
     if (auto it = cache.find(k); it != cache.end()) {
       ++run.cache_hits;
-      note_answer(it->second);
-      return run.history[it->second];
+      note_answer(lane, it->second);
+      return it->second;
+    }
+    // A run's own share first: which run meets the global budget depends on the lanes' timing.
+    if (lane.evals >= lane.cap) {
+      if (lane.record != Lane::kNone) run.starts[lane.record].stop = "its share of the evaluation budget used";
+      throw StartDone{};
     }
     const int done = static_cast<int>(run.history.size());
     if (done >= spec.search.max_evaluations) {
@@ -87,44 +117,58 @@ struct Context {
       global_stop = true, run.stop_reason = "wall-time budget used";
       throw StartDone{};
     }
-    if (start_evals >= start_cap) {
-      if (start) start->stop = "its share of the evaluation budget used";
-      throw StartDone{};
-    }
-    ++start_evals;
-    if (start) ++start->evaluations;
-    const CountCombination& c = spec.combinations[combo];
-    auto say = [&](const std::string& what) {
-      if (progress)
-        progress(fmt::format("eval {}/{} {:.0f} s, counts {}/{}/{}: {} | {}", done + 1, spec.search.max_evaluations, elapsed(),
-                             c.teeth, c.stator_poles, c.fast_poles, what, best_line()));
+    if (global_stop) throw StartDone{};
+    ++lane.evals;
+    if (lane.record != Lane::kNone) ++run.starts[lane.record].evaluations;
+    const CountCombination& c = spec.combinations[lane.combo];
+    const std::string head =
+        lane.record == Lane::kNone ? "base design" : fmt::format("start {} eval {}", lane.record + 1, lane.evals);
+    auto say_eval = [&, head, best = best_line()](const std::string& what) {
+      say(fmt::format("{} ({}/{} in all) {:.0f} s, counts {}/{}/{}: {} | {}", head, done + 1, spec.search.max_evaluations,
+                      elapsed(), c.teeth, c.stator_poles, c.fast_poles, what, best));
     };
-    say("start");
-    std::optional<Evaluation> cached = disk ? disk->find(combo, x) : std::nullopt;
-    Evaluation e = cached ? std::move(*cached) : evaluate_candidate(spec, combo, x, EvalMode::Search, say);
+    std::optional<Evaluation> cached = disk ? disk->find(lane.combo, x) : std::nullopt;
+    // Two cores: one thread per analysis while another lane runs, both once it is alone (the
+    // figures do not depend on the threads).
+    lane.spec->search.analysis_threads = lanes_running > 1 ? 1 : 2;
+    lk.unlock();
+    say_eval("start");
+    Evaluation e = cached ? std::move(*cached) : evaluate_candidate(*lane.spec, lane.combo, x, EvalMode::Search, say_eval);
+    lk.lock();
+    if (auto it = cache.find(k); it != cache.end()) {  // another lane analysed it meanwhile
+      note_answer(lane, it->second);
+      return it->second;
+    }
     if (disk && !e.from_cache) disk->add(e);
     if (!calibration.none()) assess(spec, calibration, e);
     run.history.push_back(std::move(e));
     run.history_time.push_back(elapsed());
+    asked_by.emplace_back(lane.record, lane.evals);
     const size_t i = run.history.size() - 1;
     cache[k] = i;
-    const Evaluation& h = run.history[i];
     if (better(i, run.best)) {
       run.best = i;
       run.time_to_best_s = elapsed();
       if (run.time_to_feasible_s < 0) run.time_to_feasible_s = elapsed();
     }
-    note_answer(i);
+    note_answer(lane, i);
     if (after) after(run);
-    return h;
+    return i;
   }
+};
+
+struct Call {
+  Context* ctx;
+  Lane* lane;
 };
 
 double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
-  auto* ctx = static_cast<Context*>(data);
+  auto* c = static_cast<Call*>(data);
   try {
-    return ctx->eval(std::vector<double>(x, x + n)).objective;
+    const size_t i = c->ctx->eval(*c->lane, std::vector<double>(x, x + n));
+    std::lock_guard<std::mutex> lk(c->ctx->m);
+    return c->ctx->run.history[i].objective;
   } catch (const StartDone&) {
     throw nlopt::forced_stop();
   }
@@ -134,9 +178,11 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
 // (never active); a failed evaluation violates every side by 1.
 void constraints_cb(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   (void)grad;
-  auto* ctx = static_cast<Context*>(data);
+  auto* call = static_cast<Call*>(data);
   try {
-    const Evaluation& e = ctx->eval(std::vector<double>(x, x + n));
+    const size_t i = call->ctx->eval(*call->lane, std::vector<double>(x, x + n));
+    std::lock_guard<std::mutex> lk(call->ctx->m);
+    const Evaluation& e = call->ctx->run.history[i];
     for (unsigned j = 0; j < m; ++j) {
       const Constraint& c = e.constraints[j / 2];
       const double bound = j % 2 == 0 ? c.lo : c.hi;
@@ -180,14 +226,21 @@ std::vector<std::vector<double>> latin_hypercube(int points, int dim, unsigned s
 
 namespace {
 
-// One NLopt run from x0 for combination `combo` with at most `cap` new evaluations.
-void run_start(Context& ctx, int round, int start, int combo, std::vector<double> x0, int cap) {
+// One NLopt run from x0 for combination `combo` with at most `cap` new evaluations, recorded
+// in run.starts[record] (added by the caller, before any lane runs).
+void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
   const SizingSpec& spec = ctx.spec;
   SizingRun& run = ctx.run;
   const int dim = static_cast<int>(spec.parameters.size());
-  run.starts.push_back({round, start, combo, x0, 0, std::nullopt, ""});
-  ctx.start = &run.starts.back();
-  ctx.combo = combo, ctx.start_evals = 0, ctx.start_cap = cap;
+  std::vector<double> x0;
+  Lane lane;
+  {
+    std::lock_guard<std::mutex> lk(ctx.m);
+    x0 = run.starts[record].x0;
+    lane.record = record, lane.combo = run.starts[record].combo, lane.cap = cap, lane.spec = &lane_spec;
+    ++run.starts_run;
+  }
+  Call call{&ctx, &lane};
   const nlopt::algorithm alg = spec.search.algorithm == "cobyla" ? nlopt::LN_COBYLA : nlopt::AUGLAG;
   nlopt::opt o(alg, dim);
   if (alg == nlopt::AUGLAG) {
@@ -198,27 +251,85 @@ void run_start(Context& ctx, int round, int start, int combo, std::vector<double
   }
   o.set_lower_bounds(std::vector<double>(dim, 0.0));
   o.set_upper_bounds(std::vector<double>(dim, 1.0));
-  o.set_min_objective(objective_cb, &ctx);
+  o.set_min_objective(objective_cb, &call);
   const unsigned m = 2 * static_cast<unsigned>(constraint_count(spec));
-  o.add_inequality_mconstraint(constraints_cb, &ctx, std::vector<double>(m, kConstraintTolerance));
+  o.add_inequality_mconstraint(constraints_cb, &call, std::vector<double>(m, kConstraintTolerance));
   o.set_xtol_rel(spec.search.xtol_rel);
   o.set_ftol_rel(spec.search.ftol_rel);
   o.set_initial_step(std::vector<double>(dim, spec.search.initial_step));
   double f = 0;
-  ++run.starts_run;
+  std::string stop, note;
   try {
     const nlopt::result r = o.optimize(x0, f);
-    ctx.start->stop = r == nlopt::XTOL_REACHED   ? "converged (xtol_rel)"
-                      : r == nlopt::FTOL_REACHED ? "converged (ftol_rel)"
-                                                 : "NLopt finished (result " + std::to_string(static_cast<int>(r)) + ")";
+    stop = r == nlopt::XTOL_REACHED   ? "converged (xtol_rel)"
+           : r == nlopt::FTOL_REACHED ? "converged (ftol_rel)"
+                                      : "NLopt finished (result " + std::to_string(static_cast<int>(r)) + ")";
   } catch (const nlopt::forced_stop&) {
-    if (ctx.start->stop.empty()) ctx.start->stop = run.stop_reason.empty() ? "stopped" : run.stop_reason;
   } catch (const std::exception& ex) {
-    ctx.start->stop = std::string("NLopt stopped: ") + ex.what();
-    run.notes.push_back(fmt::format("start {} of counts {}/{}: NLopt stopped: {}", start + 1, spec.combinations[combo].teeth,
-                                    spec.combinations[combo].stator_poles, ex.what()));
+    stop = std::string("NLopt stopped: ") + ex.what();
+    note = fmt::format("start {} of counts {}/{}: NLopt stopped: {}", record + 1, spec.combinations[lane.combo].teeth,
+                       spec.combinations[lane.combo].stator_poles, ex.what());
   }
-  ctx.start = nullptr;
+  std::lock_guard<std::mutex> lk(ctx.m);
+  StartRecord& st = run.starts[record];
+  if (!stop.empty()) st.stop = stop;
+  else if (st.stop.empty()) st.stop = run.stop_reason.empty() ? "stopped" : run.stop_reason;
+  if (!note.empty()) run.notes.push_back(note);
+}
+
+// The history in the order a one-lane run would have it: by the start that asked for each
+// analysis (the base calibration's first), then by its order within that start.
+void put_in_start_order(Context& ctx) {
+  SizingRun& run = ctx.run;
+  const size_t n = run.history.size();
+  auto rank = [&](size_t i) {
+    const auto& [rec, seq] = ctx.asked_by[i];
+    return std::pair<long long, int>(rec == Lane::kNone ? -1 : static_cast<long long>(rec), seq);
+  };
+  std::vector<size_t> order(n);  // order[new] = old
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
+  std::vector<size_t> where(n);  // where[old] = new
+  for (size_t k = 0; k < n; ++k) where[order[k]] = k;
+  std::vector<Evaluation> h;
+  std::vector<double> t;
+  std::vector<std::pair<size_t, int>> by;
+  for (size_t k : order) h.push_back(std::move(run.history[k])), t.push_back(run.history_time[k]), by.push_back(ctx.asked_by[k]);
+  run.history = std::move(h), run.history_time = std::move(t), ctx.asked_by = std::move(by);
+  for (auto& [key, i] : ctx.cache) i = where[i];
+  for (StartRecord& st : run.starts)
+    if (st.best) st.best = where[*st.best];
+  run.best.reset();  // the first of equals in the new order, as a one-lane run picks
+  for (size_t i = 0; i < n; ++i)
+    if (ctx.better(i, run.best)) run.best = i;
+}
+
+// The first round's NLopt runs on `lanes` threads, each taking the next start in order. Each
+// run's path depends only on its own start and on the analyses (deterministic), so the result
+// does not depend on the lanes; the history is put back in start order afterwards (a point two
+// runs reach is analysed once, by whichever got there first).
+void run_starts(Context& ctx, const std::vector<size_t>& records, int cap, int lanes) {
+  lanes = std::max(1, std::min<int>(lanes, static_cast<int>(records.size())));
+  std::vector<SizingSpec> specs(lanes, ctx.spec);
+  for (SizingSpec& s : specs) s.base = YAML::Clone(ctx.spec.base);
+  ctx.lanes_running = lanes;
+  std::atomic<size_t> next{0};
+  auto work = [&](int l) {
+    for (size_t j; (j = next++) < records.size();) {
+      {
+        std::lock_guard<std::mutex> lk(ctx.m);
+        if (ctx.global_stop) break;
+      }
+      run_start(ctx, records[j], cap, specs[l]);
+    }
+    std::lock_guard<std::mutex> lk(ctx.m);
+    --ctx.lanes_running;
+  };
+  std::vector<std::thread> threads;
+  for (int l = 1; l < lanes; ++l) threads.emplace_back(work, l);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  if (lanes > 1) put_in_start_order(ctx);
 }
 
 // Re-assesses every evaluation under a new calibration and picks the best again.
@@ -282,8 +393,10 @@ void calibrate_at_base(Context& ctx) {
   const SizingSpec& spec = ctx.spec;
   SizingRun& run = ctx.run;
   const std::vector<double> xb = base_point(spec, spec.combinations[0]);
-  ctx.combo = 0, ctx.start_cap = 1, ctx.start_evals = 0;
-  const Evaluation& w = ctx.eval(xb);
+  SizingSpec lane_spec = spec;
+  Lane lane;
+  lane.cap = 1, lane.spec = &lane_spec;
+  const Evaluation& w = run.history[ctx.eval(lane, xb)];
   if (ctx.disk && ctx.disk->base_calibration()) {
     run.calibrations.push_back(*ctx.disk->base_calibration());
     run.calibrations.back().stall_quantile = ctx.calibration.stall_quantile;
@@ -315,9 +428,8 @@ void calibrate_at_base(Context& ctx) {
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after,
                      const RunFrom& from, SizingCache* cache) {
   SizingRun run;
-  Context ctx{spec, progress, after, run, Clock::now(), {}, 0, 0, 0, false, {}, cache, nullptr};
+  Context ctx{spec, progress, after, run, Clock::now(), {}, false, {}, cache, {}, {}, {}};
   if (cache && !cache->note().empty()) run.notes.push_back(cache->note());
-  // ctx.start points at the running start's record; records are added only between starts.
   const int dim = static_cast<int>(spec.parameters.size());
   if (spec.combinations.empty()) {
     run.stop_reason = "no count combination";
@@ -348,12 +460,17 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
              (spec.search.confirm_scope == "device" || spec.f_n_device)) {
     calibrate_at_base(ctx);
   }
-  for (size_t si = 0; si < starts.size() && !ctx.global_stop; ++si)
-    for (size_t c = 0; c < spec.combinations.size() && !ctx.global_stop; ++c)
-      run_start(ctx, 0, static_cast<int>(si), static_cast<int>(c),
-                si == 0 ? (from.x0 && from.combo == static_cast<int>(c) ? *from.x0 : base_point(spec, spec.combinations[c]))
-                        : starts[si],
-                share);
+  std::vector<size_t> records;  // round 0: every start of every combination, in a fixed order
+  for (size_t si = 0; si < starts.size(); ++si)
+    for (size_t c = 0; c < spec.combinations.size(); ++c) {
+      const bool base = si == 0;
+      std::vector<double> x0 = !base ? starts[si]
+                               : from.x0 && from.combo == static_cast<int>(c) ? *from.x0
+                                                                              : base_point(spec, spec.combinations[c]);
+      run.starts.push_back({0, static_cast<int>(si), static_cast<int>(c), x0, 0, std::nullopt, ""});
+      records.push_back(run.starts.size() - 1);
+    }
+  run_starts(ctx, records, share, spec.search.parallel_starts);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
   // (stall force and f_n, the two the confirmation computes differently) and the search goes
   // on from it with what is left of the budget.
@@ -377,7 +494,9 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     const int combo = w.combo;
     recalibrate(ctx, cal);
     ctx.global_stop = false;
-    run_start(ctx, round, 0, combo, x0, left);
+    run.starts.push_back({round, 0, combo, x0, 0, std::nullopt, ""});
+    SizingSpec lane_spec = spec;
+    run_start(ctx, run.starts.size() - 1, left, lane_spec);
     if (!run.best) break;
     bool seen = false;
     for (const Evaluation& c : run.confirmations) seen = seen || (c.x == run.history[*run.best].x && c.combo == run.history[*run.best].combo);

@@ -221,7 +221,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   y.require_map(n, "search");
   y.allow_keys(n, "search", {"algorithm", "starts", "seed", "max_evaluations", "max_time_s", "xtol_rel", "ftol_rel",
                              "initial_step", "mesh", "input_steps", "fast_step_mm", "input_amplitude_mm", "confirm",
-                             "confirm_mesh", "confirm_scope", "confirm_rounds", "calibrate_at_base"});
+                             "confirm_mesh", "confirm_scope", "confirm_rounds", "calibrate_at_base", "parallel_starts"});
   auto num = [&](const char* k, double lo, double hi, double def) {
     if (!n[k]) return def;
     const double v = y.number(n[k], std::string("search.") + k);
@@ -254,6 +254,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   preset("confirm_mesh", s.confirm_mesh, gear::mesh_presets());
   preset("confirm_scope", s.confirm_scope, {"cell", "device"});
   s.confirm_rounds = static_cast<int>(num("confirm_rounds", 1, 10, s.confirm_rounds));
+  s.parallel_starts = static_cast<int>(num("parallel_starts", 1, 64, s.parallel_starts));
 }
 
 }  // namespace

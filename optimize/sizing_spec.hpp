@@ -66,6 +66,11 @@ struct SearchSettings {
   // With a device-scope confirmation: analyse the base design both ways first and search on
   // the cell's figures times the measured ratios.
   bool calibrate_at_base = true;
+  // NLopt runs of the first round side by side, each evaluation then on one thread (two
+  // single-threaded evaluations at once beat one on two threads by ~17 % on the prototype
+  // spec); the results do not depend on it.
+  int parallel_starts = 2;
+  int analysis_threads = 2;  // threads of one search evaluation (internal: set by the search)
 };
 
 struct SizingSpec {

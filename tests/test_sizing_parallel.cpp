@@ -1,0 +1,52 @@
+// Issue 11: NLopt runs side by side (search.parallel_starts) give the run a one-lane search
+// gives. Each run's path depends only on its start and on the analyses, and the analyses are
+// deterministic, so the history (in start order), every start's record and the winner must be
+// the same bit for bit, whatever the threads' timing. The spec analyses the fast stage (f_n
+// target), so that two analyze_gear runs (meshing, sliding studies, Newton) overlap.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "optimizer.hpp"
+
+namespace fs = std::filesystem;
+using namespace zg;
+
+TEST(SizingParallel, TwoLanesGiveTheOneLaneRunBitForBit) {
+  const fs::path dir = fs::temp_directory_path() / ("zgear_sizing_parallel_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string base = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
+  auto spec_with = [&](int lanes) {
+    const fs::path p = dir / ("spec" + std::to_string(lanes) + ".yaml");
+    std::ofstream s(p);
+    s << "model: gear_spec\nbase: " << base << "\n"
+      << "parameters:\n  fast.concentrator.length_mm: [1, 4]\n"
+      << "targets: {min_clearance_mm: 0.5, natural_frequency_Hz: {value: 20, tolerance: 15}}\n"
+      << "objective: max_stall_force\n"
+      << "search: {starts: 2, max_evaluations: 6, input_steps: 8, fast_step_mm: 3, mesh: coarse, confirm: false, "
+      << "parallel_starts: " << lanes << "}\n";
+    s.close();
+    return opt::load_sizing_spec(p.string());
+  };
+  const opt::SizingRun one = opt::run_sizing(spec_with(1)), two = opt::run_sizing(spec_with(2));
+  ASSERT_EQ(one.history.size(), two.history.size());
+  ASSERT_GE(one.history.size(), 5u);  // two starts of three analyses (a point may be shared)
+  for (size_t i = 0; i < one.history.size(); ++i) {
+    const opt::Evaluation &a = one.history[i], &b = two.history[i];
+    EXPECT_EQ(a.x, b.x) << "evaluation " << i;
+    EXPECT_EQ(a.ok, b.ok) << "evaluation " << i << ": " << a.reason << " / " << b.reason;
+    EXPECT_EQ(a.stall_hot, b.stall_hot) << "evaluation " << i;
+    EXPECT_EQ(a.f_n, b.f_n) << "evaluation " << i;
+  }
+  ASSERT_EQ(one.starts.size(), two.starts.size());
+  for (size_t k = 0; k < one.starts.size(); ++k) {
+    EXPECT_EQ(one.starts[k].evaluations, two.starts[k].evaluations) << "start " << k;
+    EXPECT_EQ(one.starts[k].best, two.starts[k].best) << "start " << k;
+    EXPECT_EQ(one.starts[k].stop, two.starts[k].stop) << "start " << k;
+  }
+  EXPECT_EQ(one.best, two.best);
+  std::cout << one.history.size() << " analyses: one lane " << one.time_s << " s, two lanes " << two.time_s << " s\n";
+  fs::remove_all(dir);
+}
