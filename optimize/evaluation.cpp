@@ -127,7 +127,7 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation e;
   e.combo = combo;
-  const bool fast = needs_fast_stage(s) || mode == EvalMode::Confirm;
+  const bool fast = needs_fast_stage(s) || mode != EvalMode::Search;
   const double hot_tol = 0.5;  // C: a sweep point this close to T_hot counts as T_hot
   try {
     e.document = doc;
@@ -151,6 +151,9 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
         o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective,  // nor these (local f_n excepted)
         o.threads = s.search.analysis_threads;
       else o.device = s.search.confirm_scope == "device";
+      if (mode == EvalMode::Calibrate)
+        o.damping = false, o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective,
+        o.device_fast_stiffness = s.f_n_device;
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.
       o.temperature_sweep = s.T_hot_C > d.temperature_C + hot_tol;

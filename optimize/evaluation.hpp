@@ -62,7 +62,11 @@ struct Evaluation {
   bool from_cache = false;                // read back from an earlier run's cache
 };
 
-enum class EvalMode { Search, Confirm };
+// Search: the lean analysis on the search mesh; Confirm: the full analysis (the device's scope
+// when the spec says); Calibrate: the confirmation's analysis of what the calibration reads
+// (stall force, and f_n on the device when the spec asks) without the figures no constraint
+// reads (damping, displacement ratio, local k_a unless f_n is local).
+enum class EvalMode { Search, Confirm, Calibrate };
 
 // The figures the constraints need decide whether the fast stage is analysed at all: a spec
 // on the stall force and geometry only is evaluated from the input curve alone.

@@ -241,8 +241,13 @@ void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
     ++run.starts_run;
   }
   Call call{&ctx, &lane};
-  const nlopt::algorithm alg = spec.search.algorithm == "cobyla" ? nlopt::LN_COBYLA : nlopt::AUGLAG;
+  const std::string& name = spec.search.algorithm;
+  const nlopt::algorithm alg = name == "cobyla"  ? nlopt::LN_COBYLA
+                               : name == "isres" ? nlopt::GN_ISRES
+                               : name == "direct" ? nlopt::GN_ORIG_DIRECT_L
+                                                  : nlopt::AUGLAG;
   nlopt::opt o(alg, dim);
+  if (alg == nlopt::GN_ISRES) nlopt::srand(spec.search.seed);  // NLopt's generator is global: one lane (run_sizing)
   if (alg == nlopt::AUGLAG) {
     nlopt::opt local(nlopt::LN_BOBYQA, dim);
     local.set_xtol_rel(spec.search.xtol_rel);
@@ -404,7 +409,7 @@ void calibrate_at_base(Context& ctx) {
     return;
   }
   if (ctx.progress) ctx.progress("calibrating the search at the base design (full analysis)");
-  Evaluation cf = evaluate_candidate(spec, 0, xb, EvalMode::Confirm, [&](const std::string& m) {
+  Evaluation cf = evaluate_candidate(spec, 0, xb, EvalMode::Calibrate, [&](const std::string& m) {
     if (ctx.progress) ctx.progress("calibration: " + m);
   });
   if (!cf.ok || !w.ok) {
@@ -436,8 +441,12 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     run.notes.push_back("no count combination realises the target ratio: " + spec.combinations_note);
     return run;
   }
+  // A global algorithm (ISRES, DIRECT) covers the box itself: one run per combination (given
+  // the base point, which DIRECT ignores).
+  const bool global = spec.search.algorithm == "isres" || spec.search.algorithm == "direct";
   std::vector<std::vector<double>> starts{{}};  // [0]: the base point, per combination
-  for (auto& p : latin_hypercube(std::max(0, spec.search.starts - 1), dim, spec.search.seed)) starts.push_back(p);
+  if (!global)
+    for (auto& p : latin_hypercube(std::max(0, spec.search.starts - 1), dim, spec.search.seed)) starts.push_back(p);
   const int total_starts = static_cast<int>(starts.size() * spec.combinations.size());
   // Round 0: every start gets an equal share of the budget, fixed before the first (at least
   // the dim + 2 points COBYLA needs to build its first linear model), so that what a start
@@ -470,7 +479,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
       run.starts.push_back({0, static_cast<int>(si), static_cast<int>(c), x0, 0, std::nullopt, ""});
       records.push_back(run.starts.size() - 1);
     }
-  run_starts(ctx, records, share, spec.search.parallel_starts);
+  run_starts(ctx, records, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
   // (stall force and f_n, the two the confirmation computes differently) and the search goes
   // on from it with what is left of the budget.

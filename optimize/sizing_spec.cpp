@@ -236,7 +236,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
     if (std::find(ok.begin(), ok.end(), v) == ok.end())
       y.fail(std::string("search.") + k, "unexpected value '" + v + "' (expected one of " + list + ")");
   };
-  preset("algorithm", s.algorithm, {"cobyla", "auglag_bobyqa"});
+  preset("algorithm", s.algorithm, {"cobyla", "auglag_bobyqa", "isres", "direct"});
   s.starts = static_cast<int>(num("starts", 1, 100, s.starts));
   s.seed = static_cast<unsigned>(num("seed", 0, 4e9, s.seed));
   s.max_evaluations = static_cast<int>(num("max_evaluations", 1, 100000, s.max_evaluations));

@@ -45,7 +45,9 @@ enum class Objective { MinTotalMass, MaxStallForce, MinMagnetVolume };
 const char* objective_name(Objective o);
 
 struct SearchSettings {
-  std::string algorithm = "cobyla";  // cobyla | auglag_bobyqa
+  // cobyla | auglag_bobyqa (local, multi-start) | isres | direct (NLopt's global GN_ISRES and
+  // GN_ORIG_DIRECT_L: one run per combination over the whole box; `starts` is not used).
+  std::string algorithm = "cobyla";
   int starts = 3;                    // multi-start points per count combination
   unsigned seed = 1;
   int max_evaluations = 60;          // over the whole run (all combinations)

@@ -1,7 +1,8 @@
 // Issue 5, tests 3 and 4 through the command line: infeasible specs end with a report of the
 // unmet constraints (no crash, no best.yaml); a bad spec is refused naming file and key with no
-// output; a batch with a broken file finishes the others, and a re-run after an interrupted item
-// (its done marker deleted) redoes that item only.
+// output; a batch with a broken file finishes the others (an infeasible sizing run counts as
+// finished), a re-run after an interrupted item (its done marker deleted) redoes that item
+// only, and an edited input or a changed option re-runs the items it concerns.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -85,12 +86,14 @@ TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {
   write(d / "quick-a.yaml", quick_spec("min_clearance_mm: 0.5", 2));
   write(d / "quick-b.yaml", quick_spec("min_clearance_mm: 0.5", 2, "input.tooth.pitch_fraction: [0.5, 0.7]"));
   write(d / "broken.yaml", "model: tubular_gear\nstator: [unclosed\n");
+  // A sizing run with no design to find (no count combination gives n = 13): a finished item.
+  write(d / "no-ratio.yaml", quick_spec("ratio: {value: 13, tolerance: 0.1}", 4) + "counts: {teeth: [3, 6], stator_poles: [4, 10]}\n");
   const std::string files = (d / "quick-a.yaml").string() + " " + (d / "broken.yaml").string() + " " + kBase + " " +
-                            (d / "quick-b.yaml").string();
+                            (d / "quick-b.yaml").string() + " " + (d / "no-ratio.yaml").string();
   const std::string cmd = "batch " + files + " --jobs 2 --mesh draft --no-temperature --out " + (d / "out").string();
   EXPECT_EQ(run_zgear(cmd, d / "log1.txt"), 1);  // one item failed
   auto rows = read_json(d / "out" / "summary.json")["items"];
-  ASSERT_EQ(rows.size(), 4u);
+  ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0]["status"], "ok");
   EXPECT_EQ(rows[0]["kind"], "optimize");
   EXPECT_EQ(rows[1]["status"], "failed");
@@ -99,19 +102,40 @@ TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {
   EXPECT_EQ(rows[2]["kind"], "analyze");
   EXPECT_GT(rows[2]["figures"]["stall_force_N"].get<double>(), 1000);
   EXPECT_EQ(rows[3]["status"], "ok");
+  EXPECT_EQ(rows[4]["status"], "infeasible");  // exit 1 of optimize, but a result
+  EXPECT_TRUE(fs::exists(d / "out" / "no-ratio" / "done"));
   EXPECT_TRUE(fs::exists(d / "out" / "summary.csv"));
   EXPECT_TRUE(fs::exists(d / "out" / "gear-n4-compact" / "report.json"));
   // An interrupted item: no done marker (as if the batch had been killed while it ran).
   fs::remove(d / "out" / "quick-b" / "done");
   const auto analysed_at = fs::last_write_time(d / "out" / "gear-n4-compact" / "report.json");
+  const auto sized_at = fs::last_write_time(d / "out" / "quick-a" / "report.json");
   EXPECT_EQ(run_zgear(cmd, d / "log2.txt"), 1);
   rows = read_json(d / "out" / "summary.json")["items"];
   EXPECT_EQ(rows[0]["status"], "skipped");
   EXPECT_EQ(rows[1]["status"], "failed");
   EXPECT_EQ(rows[2]["status"], "skipped");
   EXPECT_EQ(rows[3]["status"], "ok");  // redone
+  EXPECT_EQ(rows[4]["status"], "skipped");
+  EXPECT_EQ(rows[4]["result"], "infeasible");
   EXPECT_TRUE(fs::exists(d / "out" / "quick-b" / "done"));
   EXPECT_EQ(fs::last_write_time(d / "out" / "gear-n4-compact" / "report.json"), analysed_at);  // not redone
+  EXPECT_EQ(fs::last_write_time(d / "out" / "quick-a" / "report.json"), sized_at);
+  // An edited input re-runs (here a spec's budget), the unchanged ones stay skipped; so does a
+  // changed option passed to every analysis (--mesh).
+  write(d / "quick-a.yaml", quick_spec("min_clearance_mm: 0.5", 3));
+  EXPECT_EQ(run_zgear(cmd, d / "log3.txt"), 1);
+  rows = read_json(d / "out" / "summary.json")["items"];
+  EXPECT_EQ(rows[0]["status"], "ok");
+  EXPECT_NE(rows[0]["note"].get<std::string>().find("inputs changed"), std::string::npos) << rows[0]["note"];
+  EXPECT_EQ(read_json(d / "out" / "quick-a" / "report.json")["evaluations"], 3);
+  EXPECT_EQ(rows[2]["status"], "skipped");
+  EXPECT_EQ(rows[3]["status"], "skipped");
+  const std::string coarse = "batch " + kBase + " --mesh coarse --no-temperature --out " + (d / "out").string();
+  EXPECT_EQ(run_zgear(coarse, d / "log4.txt"), 0);
+  rows = read_json(d / "out" / "summary.json")["items"];
+  EXPECT_EQ(rows[0]["status"], "ok");
+  EXPECT_NE(fs::last_write_time(d / "out" / "gear-n4-compact" / "report.json"), analysed_at);
 }
 
 TEST(OptimizeCli, BestYamlIsAnalyseReadyWithRelativeFiles) {

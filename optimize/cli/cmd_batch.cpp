@@ -2,8 +2,11 @@
 // spec (optimised), run as a child process of this same executable, N at a time. Processes, not
 // threads: a crash, a Newton failure or an exit in one item cannot take the others down, and the
 // solver stays single-threaded in each (main.cpp's thread policy is in the inherited environment).
-// DIR/<item>/done is written last, atomically, after a successful child: a re-run skips those
-// items, so a killed batch resumes where it stopped.
+// DIR/<item>/done is written last, atomically, after a finished child (a success, or a sizing
+// run that ended infeasible: a result, not a failure). It holds a hash of the item's inputs
+// (its file, the files that file reads, the batch's options and zgear's version): a re-run
+// skips the items whose inputs are unchanged and re-runs the others, so a killed batch
+// resumes where it stopped and an edited input is never answered with stale results.
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -24,7 +27,9 @@
 #include "cli/optimize_commands.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
+#include "common/version.hpp"
 #include "report/atomic_file.hpp"
+#include "report/content_hash.hpp"
 #include "sizing_spec.hpp"
 
 namespace zg::cli {
@@ -39,6 +44,9 @@ struct Item {
   double time_s = 0;
   nlohmann::json figures = nlohmann::json::object();
   Clock::time_point started;
+  std::string key;         // inputs_key(): what the done marker must match to skip the item
+  std::string result;      // ok | infeasible (a skipped item: its earlier run's)
+  std::string rerun_note;  // why a finished item ran again
 };
 
 std::string kind_of(const std::string& file) {
@@ -83,6 +91,49 @@ nlohmann::json key_figures(const Item& it, const fs::path& dir) {
   return f;
 }
 
+// Every `file:` a design document names (B-H tables), resolved against its directory.
+void referenced_files(const YAML::Node& n, const fs::path& dir, std::vector<fs::path>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (kv.first.as<std::string>() == "file" && kv.second.IsScalar()) out.push_back(dir / kv.second.as<std::string>());
+      else referenced_files(kv.second, dir, out);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& v : n) referenced_files(v, dir, out);
+  }
+}
+
+// What decides an item's result: its file's bytes, a spec's base design's, the files either
+// reads, the options batch passes on and zgear's version. An unreadable file hashes as its
+// bytes alone (the child then says what is wrong).
+std::string inputs_key(const Item& it, const std::vector<std::string>& extra) {
+  std::string text = std::string("zgear ") + kVersion + "\nkind=" + it.kind;
+  for (const std::string& e : extra) text += "\noption=" + e;
+  std::vector<fs::path> files{it.file};
+  try {
+    for (size_t i = 0; i < files.size(); ++i) {
+      const YAML::Node doc = YAML::LoadFile(files[i].string());
+      const fs::path dir = files[i].parent_path();
+      if (i == 0 && it.kind == "optimize" && doc["base"] && doc["base"].IsScalar())
+        files.push_back(dir / doc["base"].as<std::string>());
+      std::vector<fs::path> refs;
+      referenced_files(doc, dir, refs);
+      for (const fs::path& r : refs)
+        if (r.extension() != ".yaml" && r.extension() != ".yml") text += "\n--" + r.string() + "--\n" + report::file_bytes(r.string());
+    }
+  } catch (const std::exception&) {
+  }
+  for (const fs::path& f : files) text += "\n--" + f.string() + "--\n" + report::file_bytes(f.string());
+  return report::fnv1a_hex(text);
+}
+
+// A sizing run that finished without a feasible design (exit 1 with its report written).
+bool infeasible_sizing(const Item& it, const fs::path& dir) {
+  if (it.kind != "optimize" || it.exit_code != 1) return false;
+  const nlohmann::json r = read_json(dir / "report.json");
+  return r.is_object() && r.value("status", std::string()).rfind("infeasible", 0) == 0;
+}
+
 pid_t launch(const Item& it, const fs::path& dir, const std::vector<std::string>& extra) {
   std::vector<std::string> args{"zgear", it.kind, it.file, "--out", dir.string()};
   if (it.kind == "analyze") args.insert(args.end(), extra.begin(), extra.end());
@@ -106,16 +157,17 @@ void write_summary(const std::vector<Item>& items, const std::string& out) {
   };
   auto num = [](const nlohmann::json& f, const char* k) { return f.contains(k) ? fmt::format("{:.6g}", f[k].get<double>()) : ""; };
   report::write_atomically(out + "/summary.csv", [&](std::ostream& o) {
-    o << "item,file,kind,status,exit_code,time_s,stall_force_N,natural_frequency_Hz,total_mass_kg,fast_mass_kg,error\n";
+    o << "item,file,kind,status,result,exit_code,time_s,stall_force_N,natural_frequency_Hz,total_mass_kg,fast_mass_kg,error,note\n";
     for (const Item& it : items)
-      o << fmt::format("{},{},{},{},{},{:.2f},{},{},{},{},{}\n", csv_text(it.name), csv_text(it.file), it.kind, it.status,
-                       it.exit_code, it.time_s, num(it.figures, "stall_force_N"), num(it.figures, "natural_frequency_Hz"),
-                       num(it.figures, "total_mass_kg"), num(it.figures, "fast_mass_kg"), csv_text(it.error));
+      o << fmt::format("{},{},{},{},{},{},{:.2f},{},{},{},{},{},{}\n", csv_text(it.name), csv_text(it.file), it.kind, it.status,
+                       it.result, it.exit_code, it.time_s, num(it.figures, "stall_force_N"), num(it.figures, "natural_frequency_Hz"),
+                       num(it.figures, "total_mass_kg"), num(it.figures, "fast_mass_kg"), csv_text(it.error), csv_text(it.rerun_note));
   });
   nlohmann::json j = nlohmann::json::array();
   for (const Item& it : items)
-    j.push_back({{"item", it.name}, {"file", it.file}, {"kind", it.kind}, {"status", it.status}, {"exit_code", it.exit_code},
-                 {"time_s", it.time_s}, {"figures", it.figures}, {"error", it.error}});
+    j.push_back({{"item", it.name}, {"file", it.file}, {"kind", it.kind}, {"status", it.status}, {"result", it.result},
+                 {"exit_code", it.exit_code}, {"time_s", it.time_s}, {"figures", it.figures}, {"error", it.error},
+                 {"note", it.rerun_note}});
   report::write_atomically(out + "/summary.json", [&](std::ostream& o) { o << nlohmann::json{{"items", j}}.dump(2) << "\n"; });
 }
 
@@ -133,8 +185,10 @@ void add_batch_command(CLI::App& app) {
       "batch",
       "Analyse gear designs and run sizing specs, N child processes at a time. Each item's outputs\n"
       "go to DIR/<item>/ (log in DIR/<item>/log.txt); DIR/summary.csv and summary.json hold a row per\n"
-      "input (ok / failed / skipped, error, key figures, time). Items whose DIR/<item>/done exists\n"
-      "are skipped. Exit 1 if any item failed.");
+      "input (ok / infeasible / failed / skipped, error, key figures, time). An item finished before\n"
+      "(DIR/<item>/done) is skipped while its inputs are unchanged (its file, the files it reads, the\n"
+      "options, zgear's version: hashed), re-run otherwise. A sizing run without a feasible design is\n"
+      "finished (infeasible), not failed. Exit 1 if any item failed.");
   c->add_option("files", a->files, "gear designs (model: tubular_gear) and specs (model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--jobs", a->jobs, "items run at the same time")->check(CLI::Range(1, 64));
@@ -166,11 +220,16 @@ void add_batch_command(CLI::App& app) {
       while (next < items.size() && static_cast<int>(running.size()) < a->jobs) {
         Item& it = items[next++];
         const fs::path dir = fs::path(a->out) / it.name;
+        it.key = inputs_key(it, extra);
         if (fs::exists(dir / "done")) {
           const nlohmann::json d = read_json(dir / "done");
-          it.status = "skipped", it.time_s = d.is_object() ? d.value("time_s", 0.0) : 0.0;
-          it.figures = key_figures(it, dir);
-          continue;
+          if (d.is_object() && d.value("inputs_fnv1a", std::string()) == it.key) {
+            it.status = "skipped", it.time_s = d.value("time_s", 0.0), it.result = d.value("result", std::string("ok"));
+            it.figures = key_figures(it, dir);
+            continue;
+          }
+          it.rerun_note = "inputs changed since the last run (file, the files it reads, options or zgear's version): re-run";
+          fs::remove(dir / "done");
         }
         report::ensure_directory(dir.string());
         it.started = Clock::now();
@@ -191,11 +250,15 @@ void add_batch_command(CLI::App& app) {
       const fs::path dir = fs::path(a->out) / it.name;
       it.time_s = std::chrono::duration<double>(Clock::now() - it.started).count();
       it.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      if (it.exit_code == 0) {
-        it.status = "ok";
+      if (it.exit_code == 0 || infeasible_sizing(it, dir)) {
+        it.status = it.exit_code == 0 ? "ok" : "infeasible";
+        it.result = it.status;
         it.figures = key_figures(it, dir);
         report::write_atomically((dir / "done").string(), [&](std::ostream& o) {
-          o << nlohmann::json{{"kind", it.kind}, {"file", it.file}, {"time_s", it.time_s}}.dump() << "\n";
+          o << nlohmann::json{{"kind", it.kind}, {"file", it.file}, {"time_s", it.time_s}, {"result", it.result},
+                              {"inputs_fnv1a", it.key}, {"zgear_version", kVersion}}
+                   .dump()
+            << "\n";
         });
       } else {
         it.status = "failed";

@@ -17,7 +17,7 @@ namespace zg::cli {
 
 void add_optimize_command(CLI::App& app) {
   struct Args {
-    std::string spec, out, pareto, spread_design;
+    std::string spec, out, pareto, pareto_of = "stall_force", spread_design;
     int pareto_evaluations = 30, spread = 0;
     unsigned spread_seed = 1;
   };
@@ -32,13 +32,17 @@ void add_optimize_command(CLI::App& app) {
       "confirmed by it (recalibrated and searched on when that fails). Writes DIR/best.yaml (only if\n"
       "feasible and confirmed), report.json, report.md, history.csv, history.png, cache.jsonl (a re-run\n"
       "resumes from it). Exit 1 when no design is feasible or the winner fails its confirmation.\n"
-      "--pareto: the mass-vs-stall-force front instead; --spread: the tolerance spread of one design.");
+      "--pareto: the mass-vs-stall-force (or vs effective-mass) front instead; --spread: the tolerance spread of one design.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--pareto", a->pareto,
                 "FROM:TO:LEVELS: instead of one search, the lightest design at each stall-force minimum from FROM\n"
                 "to TO N (every other constraint kept; epsilon-constraint, warm-started level to level);\n"
                 "DIR/pareto.csv, pareto.png, pareto.md");
+  c->add_option("--pareto-of", a->pareto_of,
+                "the front's axis: stall_force (FROM:TO in N, default) or effective_mass (FROM:TO in kg: the\n"
+                "lightest design giving at least n^2 m_a, the fast-stage mass target dropped)")
+      ->check(CLI::IsMember({"stall_force", "effective_mass"}));
   c->add_option("--pareto-evaluations", a->pareto_evaluations, "analyses per --pareto level (default 30)")
       ->check(CLI::Range(1, 100000));
   c->add_option("--spread", a->spread,
@@ -56,7 +60,7 @@ void add_optimize_command(CLI::App& app) {
       char tail = 0;
       if (std::sscanf(a->pareto.c_str(), "%lf:%lf:%d%c", &p_from, &p_to, &p_levels, &tail) != 3 || !(p_from > 0) ||
           !(p_to > p_from) || p_levels < 2)
-        throw CLI::ValidationError("--pareto", "expected FROM:TO:LEVELS with 0 < FROM < TO (N) and LEVELS >= 2, got '" + a->pareto + "'");
+        throw CLI::ValidationError("--pareto", "expected FROM:TO:LEVELS with 0 < FROM < TO (N or kg) and LEVELS >= 2, got '" + a->pareto + "'");
     }
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
     Progress progress(*c);
@@ -78,9 +82,13 @@ void add_optimize_command(CLI::App& app) {
       return;
     }
     if (p_levels > 0) {
-      if (!spec.stall_min) throw zg::InputError(a->spec, "targets.stall_force_N", "missing: --pareto varies its minimum (its temperature is kept)");
+      const opt::ParetoAxis axis = a->pareto_of == "stall_force" ? opt::ParetoAxis::StallForce : opt::ParetoAxis::EffectiveMass;
+      if (axis == opt::ParetoAxis::StallForce && !spec.stall_min)
+        throw zg::InputError(a->spec, "targets.stall_force_N", "missing: --pareto varies its minimum (its temperature is kept)");
+      if (axis == opt::ParetoAxis::EffectiveMass && spec.m_eff)
+        throw zg::InputError(a->spec, "targets.effective_mass_kg", "--pareto-of effective_mass sets it level by level: remove it");
       const opt::ParetoFront f = opt::pareto_front(spec, p_from, p_to, p_levels, a->pareto_evaluations,
-                                                   [&](const std::string& s) { progress(s); });
+                                                   [&](const std::string& s) { progress(s); }, axis);
       progress.finish();
       opt::write_pareto_outputs(spec, f, a->out);
       std::cout << "wrote " << a->out << "/pareto.csv, pareto.png, pareto.md\n";

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/optimize_commands.hpp"  // optimize/cli/
 #include "common/input_error.hpp"
+#include "common/version.hpp"
 
 namespace {
 
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
       "zgear: magnetostatic design and optimisation of tubular linear magnetic gears\n"
       "and of the impedance-matching tuned vibration absorber (Z-TVA) built on one."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "zgear 0.1.0");
+  app.set_version_flag("--version", std::string("zgear ") + zg::kVersion);
   app.add_flag("--quiet", "no progress display (cli/progress.hpp); results and errors still print");
   app.fallthrough();  // --quiet may also follow the command
   zg::cli::add_solve_command(app);

@@ -64,7 +64,7 @@ GearFigures GearAnalysis::run() {
   if (fast_stable_) {
     timed("fast equilibrium", [&] { fast_equilibrium(); });
     g_.working_amplitude = working_amplitude();
-    if (device_ && g_.working_amplitude > 0)
+    if (device_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
       device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(d_, so_, g_.fast_equilibrium, g_.working_amplitude);
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;

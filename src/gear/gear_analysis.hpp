@@ -126,6 +126,8 @@ struct AnalysisOptions {
   double displacement_span = 0;
   bool temperature_sweep = true;
   bool device = false;           // also the full device's stall force (scope device)
+  // With `device`: also the fast stage's k_a effective on the device (8 device solves).
+  bool device_fast_stiffness = true;
   int temperature_points = 3;
   // Sampling: the counts' sample numbers are doubled (new samples between the old) until
   // the measured interpolation error (see GearFigures) is within this fraction of the peak,
