@@ -9,3 +9,7 @@ add_dependencies(zgear_tests zgear)
 include(GoogleTest)
 gtest_discover_tests(zgear_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OMP_WAIT_POLICY=passive;OPENBLAS_NUM_THREADS=1")
+# `mpirun -n 2 zgear batch` is tested when the build found MPI (optimize/CMakeLists.txt).
+if(ZGEAR_MPIEXEC)
+  target_compile_definitions(zgear_tests PRIVATE ZGEAR_MPIEXEC="${ZGEAR_MPIEXEC}")
+endif()

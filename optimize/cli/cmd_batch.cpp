@@ -7,168 +7,53 @@
 // (its file, the files that file reads, the batch's options and zgear's version): a re-run
 // skips the items whose inputs are unchanged and re-runs the others, so a killed batch
 // resumes where it stopped and an edited input is never answered with stale results.
-#include <fcntl.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
-#include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
-#include "gear/gear_design.hpp"
+#include "cli/batch_items.hpp"
+#include "cli/batch_mpi.hpp"
 #include "cli/optimize_commands.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
-#include "common/version.hpp"
+#include "gear/gear_design.hpp"
 #include "report/atomic_file.hpp"
-#include "report/content_hash.hpp"
-#include "sizing_spec.hpp"
 
 namespace zg::cli {
 namespace {
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
-struct Item {
-  std::string file, name, kind;  // kind: analyze | optimize
-  std::string status = "pending", error;
-  int exit_code = 0;
-  double time_s = 0;
-  nlohmann::json figures = nlohmann::json::object();
-  Clock::time_point started;
-  std::string key;         // inputs_key(): what the done marker must match to skip the item
-  std::string result;      // ok | infeasible (a skipped item: its earlier run's)
-  std::string rerun_note;  // why a finished item ran again
-};
-
-std::string kind_of(const std::string& file) {
-  try {
-    return opt::is_sizing_spec(YAML::LoadFile(file)) ? "optimize" : "analyze";
-  } catch (const std::exception&) {
-    return "analyze";  // unreadable: the child says why, in the usual words
-  }
-}
-
-std::string last_line(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    const auto p = line.find_last_of('\r');  // progress lines overwritten in place
-    if (p != std::string::npos) line = line.substr(p + 1);
-    if (line.find_first_not_of(" \t\033[K") != std::string::npos) last = line;
-  }
-  return last;
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
-}
-
-// Key figures from the item's report.json (an analysis or a sizing report).
-nlohmann::json key_figures(const Item& it, const fs::path& dir) {
-  const nlohmann::json r = read_json(dir / "report.json");
-  nlohmann::json f = nlohmann::json::object();
-  if (!r.is_object()) return f;
-  if (it.kind == "analyze") {
-    f["stall_force_N"] = r.value("stall_force_N", 0.0);
-    f["natural_frequency_Hz"] = r.value("natural_frequency_effective_Hz", 0.0);
-    if (r.contains("mass_kg")) f["total_mass_kg"] = r["mass_kg"].value("total", 0.0), f["fast_mass_kg"] = r["mass_kg"].value("fast", 0.0);
-  } else if (r.contains("best") && r["best"].contains("figures")) {
-    const auto& b = r["best"]["figures"];
-    f["stall_force_N"] = b.value("stall_force_hot_calibrated_N", b.value("stall_force_hot_N", 0.0));
-    f["natural_frequency_Hz"] = b.value("natural_frequency_Hz", 0.0);
-    f["total_mass_kg"] = b.value("total_mass_kg", 0.0), f["fast_mass_kg"] = b.value("fast_mass_kg", 0.0);
-  }
-  return f;
-}
-
-// Every `file:` a design document names (B-H tables), resolved against its directory.
-void referenced_files(const YAML::Node& n, const fs::path& dir, std::vector<fs::path>& out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      if (kv.first.as<std::string>() == "file" && kv.second.IsScalar()) out.push_back(dir / kv.second.as<std::string>());
-      else referenced_files(kv.second, dir, out);
+// Up to `jobs` children at a time on this machine.
+void run_here(std::vector<batch::Item>& items, const std::string& out, const std::vector<std::string>& extra, int jobs,
+              Progress& progress) {
+  std::map<pid_t, size_t> running;
+  size_t next = 0;
+  while (next < items.size() || !running.empty()) {
+    while (next < items.size() && static_cast<int>(running.size()) < jobs) {
+      batch::Item& it = items[next++];
+      const fs::path dir = fs::path(out) / it.name;
+      if (batch::skip_if_done(it, dir)) continue;
+      const pid_t pid = batch::launch(it, dir, extra);
+      if (pid < 0) {
+        it.status = "failed", it.error = "fork failed";
+      } else {
+        running[pid] = &it - items.data();
+        progress(fmt::format("{} started ({} of {})", it.name, next, items.size()));
+      }
     }
-  } else if (n.IsSequence()) {
-    for (const auto& v : n) referenced_files(v, dir, out);
+    if (running.empty()) continue;
+    int st = 0;
+    const pid_t pid = waitpid(-1, &st, 0);
+    if (pid < 0 || !running.count(pid)) continue;
+    batch::Item& it = items[running[pid]];
+    running.erase(pid);
+    batch::finish(it, fs::path(out) / it.name, st);
+    progress.note(fmt::format("{} {} ({:.0f} s)", it.name, it.status, it.time_s));
   }
-}
-
-// What decides an item's result: its file's bytes, a spec's base design's, the files either
-// reads, the options batch passes on and zgear's version. An unreadable file hashes as its
-// bytes alone (the child then says what is wrong).
-std::string inputs_key(const Item& it, const std::vector<std::string>& extra) {
-  std::string text = std::string("zgear ") + kVersion + "\nkind=" + it.kind;
-  for (const std::string& e : extra) text += "\noption=" + e;
-  std::vector<fs::path> files{it.file};
-  try {
-    for (size_t i = 0; i < files.size(); ++i) {
-      const YAML::Node doc = YAML::LoadFile(files[i].string());
-      const fs::path dir = files[i].parent_path();
-      if (i == 0 && it.kind == "optimize" && doc["base"] && doc["base"].IsScalar())
-        files.push_back(dir / doc["base"].as<std::string>());
-      std::vector<fs::path> refs;
-      referenced_files(doc, dir, refs);
-      for (const fs::path& r : refs)
-        if (r.extension() != ".yaml" && r.extension() != ".yml") text += "\n--" + r.string() + "--\n" + report::file_bytes(r.string());
-    }
-  } catch (const std::exception&) {
-  }
-  for (const fs::path& f : files) text += "\n--" + f.string() + "--\n" + report::file_bytes(f.string());
-  return report::fnv1a_hex(text);
-}
-
-// A sizing run that finished without a feasible design (exit 1 with its report written).
-bool infeasible_sizing(const Item& it, const fs::path& dir) {
-  if (it.kind != "optimize" || it.exit_code != 1) return false;
-  const nlohmann::json r = read_json(dir / "report.json");
-  return r.is_object() && r.value("status", std::string()).rfind("infeasible", 0) == 0;
-}
-
-pid_t launch(const Item& it, const fs::path& dir, const std::vector<std::string>& extra) {
-  std::vector<std::string> args{"zgear", it.kind, it.file, "--out", dir.string()};
-  if (it.kind == "analyze") args.insert(args.end(), extra.begin(), extra.end());
-  const pid_t pid = fork();
-  if (pid != 0) return pid;  // parent (or -1)
-  // Child: die with the batch (a killed batch leaves no orphan solving on), log everything.
-  prctl(PR_SET_PDEATHSIG, SIGTERM);
-  const int fd = open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) dup2(fd, 1), dup2(fd, 2), close(fd);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execv("/proc/self/exe", argv.data());
-  _exit(127);
-}
-
-void write_summary(const std::vector<Item>& items, const std::string& out) {
-  auto csv_text = [](std::string s) {
-    for (char& c : s) if (c == ',' || c == '\n' || c == '"') c = ' ';
-    return s;
-  };
-  auto num = [](const nlohmann::json& f, const char* k) { return f.contains(k) ? fmt::format("{:.6g}", f[k].get<double>()) : ""; };
-  report::write_atomically(out + "/summary.csv", [&](std::ostream& o) {
-    o << "item,file,kind,status,result,exit_code,time_s,stall_force_N,natural_frequency_Hz,total_mass_kg,fast_mass_kg,error,note\n";
-    for (const Item& it : items)
-      o << fmt::format("{},{},{},{},{},{},{:.2f},{},{},{},{},{},{}\n", csv_text(it.name), csv_text(it.file), it.kind, it.status,
-                       it.result, it.exit_code, it.time_s, num(it.figures, "stall_force_N"), num(it.figures, "natural_frequency_Hz"),
-                       num(it.figures, "total_mass_kg"), num(it.figures, "fast_mass_kg"), csv_text(it.error), csv_text(it.rerun_note));
-  });
-  nlohmann::json j = nlohmann::json::array();
-  for (const Item& it : items)
-    j.push_back({{"item", it.name}, {"file", it.file}, {"kind", it.kind}, {"status", it.status}, {"result", it.result},
-                 {"exit_code", it.exit_code}, {"time_s", it.time_s}, {"figures", it.figures}, {"error", it.error},
-                 {"note", it.rerun_note}});
-  report::write_atomically(out + "/summary.json", [&](std::ostream& o) { o << nlohmann::json{{"items", j}}.dump(2) << "\n"; });
 }
 
 }  // namespace
@@ -188,90 +73,32 @@ void add_batch_command(CLI::App& app) {
       "input (ok / infeasible / failed / skipped, error, key figures, time). An item finished before\n"
       "(DIR/<item>/done) is skipped while its inputs are unchanged (its file, the files it reads, the\n"
       "options, zgear's version: hashed), re-run otherwise. A sizing run without a feasible design is\n"
-      "finished (infeasible), not failed. Exit 1 if any item failed.");
+      "finished (infeasible), not failed. Exit 1 if any item failed. Under `mpirun -n N` the items go to\n"
+      "the ranks as they come free (one at a time each, DIR on a shared file system), rank 0 writing\n"
+      "the summary.");
   c->add_option("files", a->files, "gear designs (model: tubular_gear) and specs (model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
-  c->add_option("--jobs", a->jobs, "items run at the same time")->check(CLI::Range(1, 64));
+  c->add_option("--jobs", a->jobs, "items run at the same time (under mpirun: one per rank, --jobs 1)")->check(CLI::Range(1, 64));
   c->add_option("--mesh", a->mesh, "mesh preset for the analyses: coarse | draft | normal | fine")
       ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--no-temperature", a->no_temperature, "analyses skip the stall force over temperature");
   c->callback([a, c] {
     check_output_directory(a->out);
-    std::vector<Item> items;
-    std::map<std::string, int> names;
-    for (const std::string& f : a->files) {
-      Item it;
-      it.file = fs::absolute(f).lexically_normal().string();
-      const std::string stem = fs::path(f).stem().string();
-      const int k = ++names[stem];
-      it.name = k == 1 ? stem : fmt::format("{}-{}", stem, k);
-      it.kind = kind_of(it.file);
-      items.push_back(it);
-    }
-    report::ensure_directory(a->out);
     std::vector<std::string> extra;
     if (!a->mesh.empty()) extra = {"--mesh", a->mesh};
     if (a->no_temperature) extra.push_back("--no-temperature");
-    std::map<pid_t, size_t> running;
-    size_t next = 0;
+    std::vector<batch::Item> items = batch::make_items(a->files, extra);
+    report::ensure_directory(a->out);
     Progress progress(*c);
-    auto finished = [&] { return next >= items.size() && running.empty(); };
-    while (!finished()) {
-      while (next < items.size() && static_cast<int>(running.size()) < a->jobs) {
-        Item& it = items[next++];
-        const fs::path dir = fs::path(a->out) / it.name;
-        it.key = inputs_key(it, extra);
-        if (fs::exists(dir / "done")) {
-          const nlohmann::json d = read_json(dir / "done");
-          if (d.is_object() && d.value("inputs_fnv1a", std::string()) == it.key) {
-            it.status = "skipped", it.time_s = d.value("time_s", 0.0), it.result = d.value("result", std::string("ok"));
-            it.figures = key_figures(it, dir);
-            continue;
-          }
-          it.rerun_note = "inputs changed since the last run (file, the files it reads, options or zgear's version): re-run";
-          fs::remove(dir / "done");
-        }
-        report::ensure_directory(dir.string());
-        it.started = Clock::now();
-        const pid_t pid = launch(it, dir, extra);
-        if (pid < 0) {
-          it.status = "failed", it.error = "fork failed";
-        } else {
-          running[pid] = &it - items.data();
-          progress(fmt::format("{} started ({} of {})", it.name, next, items.size()));
-        }
-      }
-      if (running.empty()) continue;
-      int st = 0;
-      const pid_t pid = waitpid(-1, &st, 0);
-      if (pid < 0 || !running.count(pid)) continue;
-      Item& it = items[running[pid]];
-      running.erase(pid);
-      const fs::path dir = fs::path(a->out) / it.name;
-      it.time_s = std::chrono::duration<double>(Clock::now() - it.started).count();
-      it.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      if (it.exit_code == 0 || infeasible_sizing(it, dir)) {
-        it.status = it.exit_code == 0 ? "ok" : "infeasible";
-        it.result = it.status;
-        it.figures = key_figures(it, dir);
-        report::write_atomically((dir / "done").string(), [&](std::ostream& o) {
-          o << nlohmann::json{{"kind", it.kind}, {"file", it.file}, {"time_s", it.time_s}, {"result", it.result},
-                              {"inputs_fnv1a", it.key}, {"zgear_version", kVersion}}
-                   .dump()
-            << "\n";
-        });
-      } else {
-        it.status = "failed";
-        it.error = last_line(dir / "log.txt");
-        if (it.error.empty()) it.error = fmt::format("exit status {}", it.exit_code);
-        it.figures = key_figures(it, dir);
-      }
-      progress.note(fmt::format("{} {} ({:.0f} s)", it.name, it.status, it.time_s));
+    if (batch::launched_by_mpirun()) {
+      if (!batch::run_on_ranks(items, a->out, extra, a->jobs, progress)) return;  // a worker rank: rank 0 reports
+    } else {
+      run_here(items, a->out, extra, a->jobs, progress);
     }
-    write_summary(items, a->out);
+    batch::write_summary(items, a->out);
     int failed = 0;
-    for (const Item& it : items) {
-      std::cout << fmt::format("{:<24} {:<8} {:<8} {:8.1f} s  {}\n", it.name, it.kind, it.status, it.time_s, it.error);
+    for (const batch::Item& it : items) {
+      std::cout << fmt::format("{:<24} {:<8} {:<10} {:8.1f} s  {}\n", it.name, it.kind, it.status, it.time_s, it.error);
       failed += it.status == "failed";
     }
     std::cout << "wrote " << a->out << "/summary.csv, summary.json\n";
