@@ -14,14 +14,15 @@
 #include <nlopt.hpp>
 
 #include "candidate.hpp"
+#include "search_context.hpp"
 #include "tolerance.hpp"
 
 namespace zg::opt {
 namespace {
-using Clock = std::chrono::steady_clock;
-
-// Stops one start (its share of the budget is used) or the whole run (global budget).
-struct StartDone {};
+using search::Clock;
+using search::Context;
+using search::Lane;
+using search::StartDone;
 
 // NLopt sees every bound 1e-5 (normalised) tighter than the spec's and may end within 1e-6
 // of it: a converged point then passes the strict check (violation exactly 0) that decides
@@ -30,132 +31,6 @@ struct StartDone {};
 constexpr double kAimInside = 1e-5;
 constexpr double kConfirmReserve = 0.15;  // of the evaluation budget, for the rounds after a failed confirmation
 constexpr double kConstraintTolerance = 1e-6;
-
-// One NLopt run's own state. Runs of the first round may go side by side (threads), each
-// with its lane; everything they share is in Context, behind its mutex.
-struct Lane {
-  static constexpr size_t kNone = static_cast<size_t>(-1);
-  size_t record = kNone;         // its StartRecord in run.starts (kNone: the base calibration's point)
-  int combo = 0, evals = 0, cap = 0;
-  SizingSpec* spec = nullptr;    // its copy (own YAML memory: yaml-cpp reads are not thread-safe)
-};
-
-struct Context {
-  const SizingSpec& spec;
-  const Progress& progress;
-  const std::function<void(const SizingRun&)>& after;
-  SizingRun& run;
-  Clock::time_point t0;
-  std::map<std::vector<long long>, size_t> cache;  // rounded point -> history index
-  bool global_stop = false;
-  Calibration calibration;          // applied to every evaluation's constraints
-  SizingCache* disk = nullptr;      // an earlier run's analyses, and where this run's go
-  std::mutex m;                     // guards all of the above and run, while lanes run side by side
-  std::mutex print_m;               // progress lines (also said from inside running analyses)
-  std::vector<std::pair<size_t, int>> asked_by;  // per history entry: (record, its n-th analysis)
-  int lanes_running = 0;            // lanes of run_starts still running (their evaluations single-threaded)
-
-  bool better(size_t a, const std::optional<size_t>& b) const {
-    const Evaluation& e = run.history[a];
-    return e.feasible && (!b || e.objective < run.history[*b].objective);
-  }
-  void note_answer(const Lane& lane, size_t i) {
-    if (lane.record == Lane::kNone) return;
-    StartRecord& st = run.starts[lane.record];
-    if (better(i, st.best)) st.best = i;
-  }
-  void say(const std::string& line) {
-    if (!progress) return;
-    std::lock_guard<std::mutex> lk(print_m);
-    progress(line);
-  }
-
-  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-  // Points closer than 1e-5 of every parameter's range are the same point (integer parameters
-  // by their rounded value), so NLopt's repeated calls at one x cost one analysis.
-  std::vector<long long> key(int combo, const std::vector<double>& x) const {
-    std::vector<long long> k{combo};
-    const auto v = parameter_values(spec, x);
-    for (size_t i = 0; i < v.size(); ++i) {
-      const auto& p = spec.parameters[i];
-      k.push_back(std::llround((v[i] - p.lo) / (p.hi - p.lo) * 1e5));
-    }
-    return k;
-  }
-
-  std::string best_line() const {
-    if (!run.best) return "no feasible design yet";
-    const Evaluation& b = run.history[*run.best];
-    return fmt::format("best feasible {:.4g} {} (stall {:.0f} N, f_n {:.2f} Hz{}, m_a {:.3f} kg)", b.objective_value,
-                       b.objective_unit, b.stall_hot * b.calibration.stall, b.f_n * b.calibration.f_n,
-                       b.calibration.none() ? "" : ", calibrated", b.m_a);
-  }
-
-  // The history index of the analysis at x (run now, or found in the caches). The analysis
-  // itself runs outside the lock, so that lanes overlap.
-  size_t eval(Lane& lane, const std::vector<double>& x) {
-    std::unique_lock<std::mutex> lk(m);
-    ++run.nlopt_calls;
-    const auto k = key(lane.combo, x);
-    if (auto it = cache.find(k); it != cache.end()) {
-      ++run.cache_hits;
-      note_answer(lane, it->second);
-      return it->second;
-    }
-    // A run's own share first: which run meets the global budget depends on the lanes' timing.
-    if (lane.evals >= lane.cap) {
-      if (lane.record != Lane::kNone) run.starts[lane.record].stop = "its share of the evaluation budget used";
-      throw StartDone{};
-    }
-    const int done = static_cast<int>(run.history.size());
-    if (done >= spec.search.max_evaluations) {
-      global_stop = true, run.stop_reason = "evaluation budget used";
-      throw StartDone{};
-    }
-    if (elapsed() >= spec.search.max_time_s) {
-      global_stop = true, run.stop_reason = "wall-time budget used";
-      throw StartDone{};
-    }
-    if (global_stop) throw StartDone{};
-    ++lane.evals;
-    if (lane.record != Lane::kNone) ++run.starts[lane.record].evaluations;
-    const CountCombination& c = spec.combinations[lane.combo];
-    const std::string head =
-        lane.record == Lane::kNone ? "base design" : fmt::format("start {} eval {}", lane.record + 1, lane.evals);
-    auto say_eval = [&, head, best = best_line()](const std::string& what) {
-      say(fmt::format("{} ({}/{} in all) {:.0f} s, counts {}/{}/{}: {} | {}", head, done + 1, spec.search.max_evaluations,
-                      elapsed(), c.teeth, c.stator_poles, c.fast_poles, what, best));
-    };
-    std::optional<Evaluation> cached = disk ? disk->find(lane.combo, x) : std::nullopt;
-    // Two cores: one thread per analysis while another lane runs, both once it is alone (the
-    // figures do not depend on the threads).
-    lane.spec->search.analysis_threads = lanes_running > 1 ? 1 : 2;
-    lk.unlock();
-    say_eval("start");
-    Evaluation e = cached ? std::move(*cached) : evaluate_candidate(*lane.spec, lane.combo, x, EvalMode::Search, say_eval);
-    lk.lock();
-    if (auto it = cache.find(k); it != cache.end()) {  // another lane analysed it meanwhile
-      note_answer(lane, it->second);
-      return it->second;
-    }
-    if (disk && !e.from_cache) disk->add(e);
-    if (!calibration.none()) assess(spec, calibration, e);
-    run.history.push_back(std::move(e));
-    run.history_time.push_back(elapsed());
-    asked_by.emplace_back(lane.record, lane.evals);
-    const size_t i = run.history.size() - 1;
-    cache[k] = i;
-    if (better(i, run.best)) {
-      run.best = i;
-      run.time_to_best_s = elapsed();
-      if (run.time_to_feasible_s < 0) run.time_to_feasible_s = elapsed();
-    }
-    note_answer(lane, i);
-    if (after) after(run);
-    return i;
-  }
-};
 
 struct Call {
   Context* ctx;

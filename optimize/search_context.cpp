@@ -1,0 +1,69 @@
+#include "search_context.hpp"
+
+#include <fmt/core.h>
+
+namespace zg::opt::search {
+
+size_t Context::eval(Lane& lane, const std::vector<double>& x) {
+  std::unique_lock<std::mutex> lk(m);
+  ++run.nlopt_calls;
+  const auto k = key(lane.combo, x);
+  if (auto it = cache.find(k); it != cache.end()) {
+    ++run.cache_hits;
+    note_answer(lane, it->second);
+    return it->second;
+  }
+  // A run's own share first: which run meets the global budget depends on the lanes' timing.
+  if (lane.evals >= lane.cap) {
+    if (lane.record != Lane::kNone) run.starts[lane.record].stop = "its share of the evaluation budget used";
+    throw StartDone{};
+  }
+  const int done = static_cast<int>(run.history.size());
+  if (done >= spec.search.max_evaluations) {
+    global_stop = true, run.stop_reason = "evaluation budget used";
+    throw StartDone{};
+  }
+  if (elapsed() >= spec.search.max_time_s) {
+    global_stop = true, run.stop_reason = "wall-time budget used";
+    throw StartDone{};
+  }
+  if (global_stop) throw StartDone{};
+  ++lane.evals;
+  if (lane.record != Lane::kNone) ++run.starts[lane.record].evaluations;
+  const CountCombination& c = spec.combinations[lane.combo];
+  const std::string head =
+      lane.record == Lane::kNone ? "base design" : fmt::format("start {} eval {}", lane.record + 1, lane.evals);
+  auto say_eval = [&, head, best = best_line()](const std::string& what) {
+    say(fmt::format("{} ({}/{} in all) {:.0f} s, counts {}/{}/{}: {} | {}", head, done + 1, spec.search.max_evaluations,
+                    elapsed(), c.teeth, c.stator_poles, c.fast_poles, what, best));
+  };
+  std::optional<Evaluation> cached = disk ? disk->find(lane.combo, x) : std::nullopt;
+  // Two cores: one thread per analysis while another lane runs, both once it is alone (the
+  // figures do not depend on the threads).
+  lane.spec->search.analysis_threads = lanes_running > 1 ? 1 : 2;
+  lk.unlock();
+  say_eval("start");
+  Evaluation e = cached ? std::move(*cached) : evaluate_candidate(*lane.spec, lane.combo, x, EvalMode::Search, say_eval);
+  lk.lock();
+  if (auto it = cache.find(k); it != cache.end()) {  // another lane analysed it meanwhile
+    note_answer(lane, it->second);
+    return it->second;
+  }
+  if (disk && !e.from_cache) disk->add(e);
+  if (!calibration.none()) assess(spec, calibration, e);
+  run.history.push_back(std::move(e));
+  run.history_time.push_back(elapsed());
+  asked_by.emplace_back(lane.record, lane.evals);
+  const size_t i = run.history.size() - 1;
+  cache[k] = i;
+  if (better(i, run.best)) {
+    run.best = i;
+    run.time_to_best_s = elapsed();
+    if (run.time_to_feasible_s < 0) run.time_to_feasible_s = elapsed();
+  }
+  note_answer(lane, i);
+  if (after) after(run);
+  return i;
+}
+
+}  // namespace zg::opt::search
