@@ -1,6 +1,6 @@
 # One GoogleTest binary; ctest runs each test case separately (parallel with -j).
 file(GLOB ZGEAR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(zgear_tests ${ZGEAR_TESTS})
+add_executable(zgear_tests ${ZGEAR_TESTS} fuzz/fuzz_targets.cpp)
 target_include_directories(zgear_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zgear_tests PRIVATE zgear_core zgear_optimize GTest::gtest_main)
 target_compile_definitions(zgear_tests PRIVATE
@@ -13,3 +13,9 @@ gtest_discover_tests(zgear_tests DISCOVERY_TIMEOUT 60
 if(ZGEAR_MPIEXEC)
   target_compile_definitions(zgear_tests PRIVATE ZGEAR_MPIEXEC="${ZGEAR_MPIEXEC}")
 endif()
+
+# The mutation fuzzer over every input reader (tests/fuzz/; a long campaign: .ci/fuzz).
+add_executable(fuzz_readers fuzz/fuzz_readers.cpp fuzz/fuzz_targets.cpp)
+target_include_directories(fuzz_readers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fuzz_readers PRIVATE zgear_core zgear_optimize)
+target_compile_definitions(fuzz_readers PRIVATE ZGEAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
