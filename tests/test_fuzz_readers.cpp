@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include <filesystem>
+
 #include "fuzz/fuzz_targets.hpp"
 
 TEST(FuzzReaders, ThreeThousandMutatedInputsAreRefusedOrRead) {
@@ -17,4 +19,20 @@ TEST(FuzzReaders, ThreeThousandMutatedInputsAreRefusedOrRead) {
   long refused = 0;
   for (const auto& [r, n] : c.refused_per_reader) refused += n;
   EXPECT_GT(refused, c.rounds / 3);
+}
+
+// The fuzzer's findings, kept as regressions (tests/fuzz/corpus/): every YAML reader refuses
+// each file with an error naming it — before this check an alias cycle sent the absorber
+// reader into an endless walk and the host reader into a stack overflow.
+TEST(FuzzReaders, CorpusFindingsAreRefusedByEveryYamlReader) {
+  const std::filesystem::path corpus = std::filesystem::path(ZGEAR_SOURCE_DIR) / "tests" / "fuzz" / "corpus";
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(corpus)) {
+    ++files;
+    for (const char* r : {"regions", "gear", "spec", "host", "absorber"}) {
+      const std::string why = zg::fuzz::refusal(r, f.path().string());
+      EXPECT_NE(why.find(f.path().filename().string()), std::string::npos) << r << " on " << f.path() << ": " << why;
+    }
+  }
+  EXPECT_GE(files, 3);
 }

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/version.hpp"
+#include "model/yaml_access.hpp"
 #include "report/atomic_file.hpp"
 #include "report/content_hash.hpp"
 #include "sizing_spec.hpp"
@@ -86,6 +87,7 @@ std::string inputs_key(const Item& it, const std::vector<std::string>& extra) {
   try {
     for (size_t i = 0; i < files.size(); ++i) {
       const YAML::Node doc = YAML::LoadFile(files[i].string());
+      model::check_walkable(doc, files[i].string());  // throws on a cycle: the bytes alone are hashed
       const fs::path dir = files[i].parent_path();
       if (i == 0 && it.kind == "optimize" && doc["base"] && doc["base"].IsScalar())
         files.push_back(dir / doc["base"].as<std::string>());

@@ -17,8 +17,10 @@
 namespace zg::cli::batch {
 namespace fs = std::filesystem;
 
+// mpirun sets OMPI_COMM_WORLD_SIZE, srun SLURM_STEP_NUM_TASKS for its step (not SLURM_NTASKS,
+// which a batch script's own shell has too: `zgear batch --jobs N` there runs locally).
 bool launched_by_mpirun() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_NTASKS"}) {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
     const char* s = std::getenv(v);
     if (s && std::atoi(s) > 1) return true;
   }

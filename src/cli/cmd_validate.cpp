@@ -15,6 +15,7 @@
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "common/input_error.hpp"
+#include "model/yaml_access.hpp"
 #include "gear/gear_analysis.hpp"
 #include "model/material_library.hpp"
 #include "report/atomic_file.hpp"
@@ -47,6 +48,7 @@ void add_validate_command(CLI::App& app) {
     YAML::Node meas;
     try {
       meas = YAML::LoadFile(mfile);
+      model::check_walkable(meas, mfile);
     } catch (const YAML::Exception& e) {
       throw InputError(mfile, "", std::string("cannot read measured figures: ") + e.what());
     }

@@ -8,11 +8,45 @@
 
 namespace zg::model {
 
+namespace {
+
+struct Walk {
+  const std::string& file;
+  long max_nodes, seen = 0;
+  std::vector<YAML::Node> path;
+
+  void visit(const YAML::Node& n) {
+    if (++seen > max_nodes)
+      throw InputError(file, "", "the document expands to more than " + std::to_string(max_nodes) +
+                                     " nodes through YAML aliases (*name): write the values out");
+    if (!n.IsMap() && !n.IsSequence()) return;
+    for (const YAML::Node& a : path)
+      if (a.is(n))
+        throw InputError(file, "", "a YAML alias (*name) refers to the node at line " + std::to_string(n.Mark().line + 1) +
+                                       " from inside it: a cycle no reader can follow");
+    path.push_back(n);
+    if (n.IsMap()) {
+      for (const auto& kv : n) visit(kv.first), visit(kv.second);
+    } else {
+      for (const auto& v : n) visit(v);
+    }
+    path.pop_back();
+  }
+};
+
+}  // namespace
+
+void check_walkable(const YAML::Node& root, const std::string& file, long max_nodes) {
+  Walk w{file, max_nodes, 0, {}};
+  w.visit(root);
+}
+
 YAML::Node YamlAccess::load() const {
   if (!std::filesystem::exists(file_)) throw InputError(file_, "", "file not found");
   if (std::filesystem::is_directory(file_)) throw InputError(file_, "", "is a directory, not a YAML file");
   try {
     YAML::Node n = YAML::LoadFile(file_);
+    check_walkable(n, file_);
     if (!n.IsMap()) throw InputError(file_, "", "expected a YAML map at the top level");
     return n;
   } catch (const YAML::ParserException& e) {

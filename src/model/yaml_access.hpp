@@ -38,4 +38,10 @@ class YamlAccess {
   std::string file_;
 };
 
+// Refuses, with an InputError naming `file`, a document that no reader can walk: an alias to a
+// node that contains it (a cycle: `&a` on a map, `*a` inside it) or aliases that expand it past
+// `max_nodes` (a "billion laughs" document). Every YAML reader calls it right after parsing,
+// before any recursive walk; found by the fuzzer (tests/fuzz/).
+void check_walkable(const YAML::Node& root, const std::string& file, long max_nodes = 200000);
+
 }  // namespace zg::model

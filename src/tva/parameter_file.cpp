@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "model/yaml_access.hpp"
 
 namespace zg::tva {
 namespace {
@@ -104,6 +105,7 @@ ParameterFile ParameterFile::from_yaml_text(const std::string& text, const std::
     throw InputError(file, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                                    ": " + e.msg);
   }
+  model::check_walkable(root, file);
   if (!root.IsMap()) throw InputError(file, "", "expected a mapping of 'key: value' lines");
   if (root["model"] && root["model"].IsScalar()) refuse_model_file(root["model"].Scalar(), file);
   try {

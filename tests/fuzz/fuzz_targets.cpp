@@ -107,8 +107,11 @@ std::string mutate(std::string t, std::mt19937_64& g) {
   }
 }
 
-// Reads `path` with the reader; false when it refused (an exception), true when it accepted.
-bool read_with(const std::string& reader, const std::string& path) {
+bool read_with(const std::string& reader, const std::string& path) { return refusal(reader, path).empty(); }
+
+}  // namespace
+
+std::string refusal(const std::string& reader, const std::string& path) {
   try {
     if (reader == "regions") model::load_regions_model(path);
     else if (reader == "gear") gear::load_gear_design(path);
@@ -116,13 +119,11 @@ bool read_with(const std::string& reader, const std::string& path) {
     else if (reader == "host") tva::read_host(path);
     else if (reader == "absorber") tva::read_ztva_parameters(path);
     else model::load_bh_table(path);
-    return true;
-  } catch (const std::exception&) {
-    return false;
+    return "";
+  } catch (const std::exception& e) {
+    return std::string(e.what()).empty() ? "refused" : e.what();
   }
 }
-
-}  // namespace
 
 std::string Campaign::summary() const {
   std::string s = fmt::format("{} inputs in {:.1f} s ({:.0f}/s), no crash or hang;", rounds, seconds, rounds / std::max(seconds, 1e-9));

@@ -20,4 +20,7 @@ struct Campaign {
 Campaign run_campaign(const std::filesystem::path& source, const std::filesystem::path& dir, unsigned seed, long rounds,
                       double seconds, const std::function<void(const std::string&)>& progress = {});
 
+// The reader's message when it refuses the file ("" when it reads it).
+std::string refusal(const std::string& reader, const std::string& path);
+
 }  // namespace zg::fuzz
