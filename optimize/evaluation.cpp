@@ -145,15 +145,16 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
       // plus the full device's stall force when the spec asks for the device scope.
       // The search keeps its lean sampling (no doubling: the confirmation measures and refines it).
       // k_a effective from 32 quadrature points (16 solves; on the prototype 4.8e-4 from 64).
+      // Search and calibration skip the figures no constraint reads: the damping, the
+      // displacement ratio and (unless f_n is the local one) the local k_a.
+      const auto only_constrained_figures = [&] {
+        o.damping = false, o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective;
+      };
       if (mode == EvalMode::Search)
-        o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step, o.max_doublings = 0,
-        o.describing_points = 32, o.damping = false,  // no constraint reads the damping
-        o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective,  // nor these (local f_n excepted)
-        o.threads = s.search.analysis_threads;
+        only_constrained_figures(), o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step,
+        o.max_doublings = 0, o.describing_points = 32, o.threads = s.search.analysis_threads;
       else o.device = s.search.confirm_scope == "device";
-      if (mode == EvalMode::Calibrate)
-        o.damping = false, o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective,
-        o.device_fast_stiffness = s.f_n_device;
+      if (mode == EvalMode::Calibrate) only_constrained_figures(), o.device_fast_stiffness = s.f_n_device;
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.
       o.temperature_sweep = s.T_hot_C > d.temperature_C + hot_tol;

@@ -59,13 +59,14 @@ ParetoFront pareto_front(const SizingSpec& spec, double from, double to, int poi
   f.axis = axis;
   RunFrom start;  // the first level from the base point; each next one from the lightest design meeting it so far
   std::vector<Evaluation> pool;
-  const auto level_spec = [&](int i) { return pareto_level_spec(spec, axis, from + (to - from) * i / (points - 1), evaluations); };
+  const auto level_at = [&](int i) { return from + (to - from) * i / (points - 1); };
+  const auto level_spec = [&](int i) { return pareto_level_spec(spec, axis, level_at(i), evaluations); };
   for (int i = 0; i < points; ++i) {
     const SizingSpec s = level_spec(i);
     if (i > 0)
       if (const auto b = lightest(pool, s, *start.calibration)) start.x0 = b->x, start.combo = b->combo;
     const auto say = [&](const std::string& m) {
-      if (progress) progress(fmt::format("level {}/{} ({:.1f} {}): {}", i + 1, points, from + (to - from) * i / (points - 1), axis_unit(axis), m));
+      if (progress) progress(fmt::format("level {}/{} ({:.1f} {}): {}", i + 1, points, level_at(i), axis_unit(axis), m));
     };
     const SizingRun r = run_sizing(s, say, {}, start);
     // The first level's calibration (the base's, or just the quantile factor when the spec
@@ -77,7 +78,7 @@ ParetoFront pareto_front(const SizingSpec& spec, double from, double to, int poi
       start.calibration = f.calibration;
     }
     ParetoLevel l;
-    l.level = from + (to - from) * i / (points - 1), l.evaluations = static_cast<int>(r.history.size()), l.stop = r.stop_reason;
+    l.level = level_at(i), l.evaluations = static_cast<int>(r.history.size()), l.stop = r.stop_reason;
     if (r.best) start.x0 = r.history[*r.best].x, start.combo = r.history[*r.best].combo;
     pool.insert(pool.end(), r.history.begin(), r.history.end());
     f.evaluations += l.evaluations;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "candidate.hpp"
 #include "report/atomic_file.hpp"
@@ -15,9 +16,17 @@
 namespace zg::opt {
 namespace {
 
+// The spec as parsed (comments and layout do not count) without the search settings that
+// choose which points are analysed but not what an analysis gives (lanes, budgets), then the
+// base design's bytes.
 std::string spec_key(const SizingSpec& s) {
-  return report::fnv1a_hex(report::file_bytes(s.file) + "\n--base--\n" + report::file_bytes(s.base_file) +
-                           "\n--zgear sizing cache v1--\n");
+  YAML::Node spec = YAML::Load(report::file_bytes(s.file));
+  if (YAML::Node search = spec["search"]; search && search.IsMap())
+    for (const char* k : {"parallel_starts", "max_evaluations", "max_time_s"}) search.remove(k);
+  YAML::Emitter out;
+  out << spec;
+  return report::fnv1a_hex(std::string(out.c_str()) + "\n--base--\n" + report::file_bytes(s.base_file) +
+                           "\n--zgear sizing cache v2--\n");
 }
 
 // What assess() and the reports read of an evaluation; the design and its document are rebuilt

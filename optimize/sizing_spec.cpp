@@ -1,6 +1,8 @@
 // Reading `model: gear_spec` files. Each check names the key it is about.
 #include "sizing_spec.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -78,7 +80,13 @@ void read_parameters(const model::YamlAccess& y, const YAML::Node& p, SizingSpec
     for (const std::string& k : [&] { auto v = f.also; v.insert(v.begin(), target); return v; }()) {
       const YAML::Node v = node_at(s.base, k);
       if (!v || !v.IsScalar()) y.fail(key, "'" + k + "' is not a number in the base design " + s.base_file);
-      y.number(v, k);
+      const double b = y.number(v, k);
+      // Bounds a factor 10 or more away from the base value: a unit mistake (metres for mm),
+      // which would otherwise show only as analyses failing in no time.
+      if (k == target && !f.pitch_fraction && b > 0 && (f.hi * 10 <= b || f.lo >= 10 * b))
+        y.fail(key, fmt::format("bounds [{:g}, {:g}] lie orders of magnitude from the base design's value {:g} (in {}): "
+                                "bounds are in the base file's units (lengths in mm); a unit mistake?",
+                                f.lo, f.hi, b, s.base_file));
     }
     if (f.integer && (f.lo != std::floor(f.lo) || f.hi != std::floor(f.hi)))
       y.fail(key, "an integer parameter needs whole-number bounds");

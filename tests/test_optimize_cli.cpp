@@ -79,6 +79,13 @@ TEST(OptimizeCli, BadSpecNamesFileAndKeyWritesNothing) {
   const std::string log = slurp(d / "log.txt");
   EXPECT_NE(log.find("spec.yaml: key 'parameters.stator.no_such_mm'"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(d / "out"));
+  // Bounds typed in metres for a length in mm: refused before any analysis, the cause named.
+  write(d / "spec.yaml", quick_spec("", 2, "common_length_mm: [0.04, 0.06]"));
+  EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log2.txt"), 2);
+  const std::string log2 = slurp(d / "log2.txt");
+  EXPECT_NE(log2.find("key 'parameters.common_length_mm': bounds [0.04, 0.06] lie orders of magnitude"), std::string::npos) << log2;
+  EXPECT_NE(log2.find("a unit mistake?"), std::string::npos) << log2;
+  EXPECT_FALSE(fs::exists(d / "out"));
 }
 
 TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {

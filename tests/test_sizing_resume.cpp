@@ -2,7 +2,7 @@
 // exactly where an uninterrupted run ends. Run A goes through; run B is killed (SIGTERM) once
 // its cache holds two analysed points, then run again: its history must equal A's, point by
 // point and figure by figure, and the killed run's points must come from the cache. A cache
-// of an edited spec is not used.
+// of a spec edited where it matters is not used; comments, lanes and budgets do not matter.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -44,10 +44,14 @@ TEST(SizingResume, KilledRunResumesFromItsCacheToTheSameResult) {
   zg::testing::TempDir d("zgear_resume");
   const std::string base = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const fs::path spec = d.path / "spec.yaml";
-  std::ofstream(spec) << "model: gear_spec\nbase: " << base << "\n"
-                      << "parameters:\n  input.tooth.pitch_fraction: [0.3, 0.6]\n  fast.shaft.length_mm: [200, 230]\n"
-                      << "targets: {min_clearance_mm: 0.5, stall_force_N: {min: 1500}}\n"
-                      << "search: {starts: 1, max_evaluations: 8, input_steps: 8, mesh: coarse, confirm: false}\n";
+  const auto write_spec = [&](const std::string& clearance, const std::string& search_extra) {
+    std::ofstream(spec) << "model: gear_spec\nbase: " << base << "\n"
+                        << "parameters:\n  input.tooth.pitch_fraction: [0.3, 0.6]\n  fast.shaft.length_mm: [200, 230]\n"
+                        << "targets: {min_clearance_mm: " << clearance << ", stall_force_N: {min: 1500}}\n"
+                        << "search: {starts: 1, max_evaluations: 8, input_steps: 8, mesh: coarse, confirm: false"
+                        << search_extra << "}\n";
+  };
+  write_spec("0.5", "");
   const std::string args = "optimize " + spec.string() + " --out ";
   ASSERT_EQ(zg::testing::run_zgear(args + (d.path / "a").string(), d.path / "a.log"), 0) << slurp(d.path / "a.log");
 
@@ -78,10 +82,16 @@ TEST(SizingResume, KilledRunResumesFromItsCacheToTheSameResult) {
   EXPECT_NE(notes.find("resumed from"), std::string::npos) << notes;
   EXPECT_EQ(report["best"]["from_cache"].is_boolean(), true);
 
-  // An edited spec: the cache is someone else's, and started afresh.
+  // Comments, layout and the settings that only choose which points are analysed (lanes,
+  // budgets) leave the cache valid; an edit that changes what a point's analysis means does not.
+  write_spec("0.5", ", parallel_starts: 1, max_time_s: 5000");
   std::ofstream(spec, std::ios::app) << "# edited\n";
   ASSERT_EQ(zg::testing::run_zgear(args + b.string(), d.path / "b3.log"), 0) << slurp(d.path / "b3.log");
   notes = nlohmann::json::parse(slurp(b / "report.json"))["notes"].dump();
+  EXPECT_NE(notes.find("resumed from"), std::string::npos) << notes;
+  EXPECT_EQ(history_rows(b / "history.csv"), history_rows(d.path / "a" / "history.csv"));
+  write_spec("0.4", "");
+  ASSERT_EQ(zg::testing::run_zgear(args + b.string(), d.path / "b4.log"), 0) << slurp(d.path / "b4.log");
+  notes = nlohmann::json::parse(slurp(b / "report.json"))["notes"].dump();
   EXPECT_NE(notes.find("started afresh"), std::string::npos) << notes;
-  EXPECT_EQ(history_rows(b / "history.csv"), history_rows(d.path / "a" / "history.csv"));  // same engine, same points
 }
