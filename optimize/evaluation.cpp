@@ -17,13 +17,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double ring(double ri, double ro, double h) { return kPi * (ro * ro - ri * ri) * h; }
 
-// Running clearances (mechanical gaps: the tube counts as solid).
-double inner_clearance(const gear::GearDesign& d) {
-  return d.tooth_r_inner - (d.tube_outer_side ? 0 : d.tube_thickness) - d.fast.r_outer;
-}
-double outer_clearance(const gear::GearDesign& d) {
-  return d.stator.r_inner - d.tooth_r_outer - (d.tube_outer_side ? d.tube_thickness : 0);
-}
 double device_length(const gear::GearDesign& d) {
   return std::max({d.housing_length, d.tube_length, d.shaft_length, d.stator_stack_length(), d.teeth_stack_length(),
                    d.fast_stack_length()});
@@ -238,8 +231,8 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   if (s.od_max) C.push_back(range("outer diameter", "mm", 1e3, e.od, -kInf, *s.od_max, *s.od_max));
   if (s.length_max) C.push_back(range("length", "mm", 1e3, e.length, -kInf, *s.length_max, *s.length_max));
   if (s.stroke_min) C.push_back(range("input stroke (each way)", "mm", 1e3, d.stroke, *s.stroke_min, kInf, *s.stroke_min));
-  C.push_back(range("inner running clearance", "mm", 1e3, inner_clearance(d), s.min_clearance, kInf, s.min_clearance));
-  C.push_back(range("outer running clearance", "mm", 1e3, outer_clearance(d), s.min_clearance, kInf, s.min_clearance));
+  C.push_back(range("inner running clearance", "mm", 1e3, d.inner_clearance(), s.min_clearance, kInf, s.min_clearance));
+  C.push_back(range("outer running clearance", "mm", 1e3, d.outer_clearance(), s.min_clearance, kInf, s.min_clearance));
   if (s.demag_min_margin) {
     const bool computed = e.ok && std::isfinite(g.demag_min_margin);
     C.push_back(range(computed ? "demagnetisation margin" : "demagnetisation margin (not computed by analyze_gear: skipped)",

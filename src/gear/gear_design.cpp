@@ -87,6 +87,20 @@ class Parser {
   GearMaterial library_material(const std::string& name, const std::string& key) const;
   GearMaterial material(const YAML::Node& n, const std::string& key) const;
   MagnetStack stack(const YAML::Node& n, const std::string& key, double& pitch_L) const;
+  // `sleeve: {material: copper, thickness_mm: 0.5}` under stator: or fast:.
+  Sleeve sleeve(const YAML::Node& n, const std::string& key) const {
+    Sleeve v;
+    if (!n) return v;
+    y_.require_map(n, key);
+    y_.allow_keys(n, key, {"material", "thickness_mm"});
+    v.material = material(n["material"], key + ".material");
+    if (!v.material.magnetically_air())
+      y_.fail(key + ".material", "'" + v.material.name + "' is magnetic: a damping sleeve must be non-magnetic (copper, aluminium, ...)");
+    if (!(v.material.conductivity > 0) || v.material.laminated)
+      y_.fail(key + ".material", "'" + v.material.name + "' carries no eddy current (not conducting, or laminated): a sleeve would only add mass");
+    v.thickness = length(n["thickness_mm"], key + ".thickness_mm");
+    return v;
+  }
   void radii(const YAML::Node& n, const std::string& key, double& r0, double& r1) const {
     r0 = length(n["r_inner_mm"], key + ".r_inner_mm", true);
     r1 = length(n["r_outer_mm"], key + ".r_outer_mm");
@@ -329,9 +343,10 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   // --- stator and housing
   const YAML::Node st = root["stator"];
   y_.require_map(st, "stator");
-  y_.allow_keys(st, "stator", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "housing"});
+  y_.allow_keys(st, "stator", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "housing", "sleeve"});
   double L_from = 0;
   d.stator = stack(st, "stator", L_from);
+  d.stator_sleeve = sleeve(st["sleeve"], "stator.sleeve");
   if (L_from > 0) common_length(L_from, "stator.pole_pitch_mm", d);
   if (const YAML::Node h = st["housing"]) {
     y_.require_map(h, "stator.housing");
@@ -389,8 +404,9 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   // --- fast stage and shaft
   const YAML::Node fa = root["fast"];
   y_.require_map(fa, "fast");
-  y_.allow_keys(fa, "fast", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "shaft"});
+  y_.allow_keys(fa, "fast", {"poles", "magnet", "concentrator", "r_inner_mm", "r_outer_mm", "pole_pitch_mm", "shaft", "sleeve"});
   d.fast = stack(fa, "fast", L_from);
+  d.fast_sleeve = sleeve(fa["sleeve"], "fast.sleeve");
   if (L_from > 0) common_length(L_from, "fast.pole_pitch_mm", d);
   if (const YAML::Node s = fa["shaft"]) {
     y_.require_map(s, "fast.shaft");
@@ -440,12 +456,21 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
                                          mm(d.fast.r_inner) + " mm)");
   gap(d.fast.r_outer, d.tooth_r_inner, "input.tooth.r_inner_mm", "inner air gap between fast magnets and teeth");
   gap(d.tooth_r_outer, d.stator.r_inner, "stator.r_inner_mm", "outer air gap between teeth and stator magnets");
+  // Running clearances: from the sleeves' faces to the teeth or the tube.
+  const double r_in_out = d.tooth_r_outer + (in["tube"] && d.tube_outer_side ? d.tube_thickness : 0);
+  const double r_in_in = d.tooth_r_inner - (in["tube"] && !d.tube_outer_side ? d.tube_thickness : 0);
+  const std::string inner_face = in["tube"] && !d.tube_outer_side ? "tube" : "teeth";
+  const std::string outer_face = in["tube"] && d.tube_outer_side ? "tube" : "teeth";
   if (in["tube"]) {
     if (d.tube_outer_side)
-      gap(d.tooth_r_outer + d.tube_thickness, d.stator.r_inner, "input.tube.thickness_mm", "clearance between tube and stator");
+      gap(r_in_out, d.stator.r_inner, "input.tube.thickness_mm", "clearance between tube and stator");
     else
-      gap(d.fast.r_outer, d.tooth_r_inner - d.tube_thickness, "input.tube.thickness_mm", "clearance between fast magnets and tube");
+      gap(d.fast.r_outer, r_in_in, "input.tube.thickness_mm", "clearance between fast magnets and tube");
   }
+  if (d.stator_sleeve.present())
+    gap(r_in_out, d.stator_r_running(), "stator.sleeve.thickness_mm", "clearance between " + outer_face + " and the stator's sleeve");
+  if (d.fast_sleeve.present())
+    gap(d.fast_r_running(), r_in_in, "fast.sleeve.thickness_mm", "clearance between the fast stage's sleeve and " + inner_face);
 
   // --- lengths of the parts that run beyond the stacks (defaults: the stack lengths)
   const auto at_least = [&](double& v, double stack, const std::string& key, const std::string& what) {

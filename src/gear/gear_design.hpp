@@ -55,6 +55,16 @@ struct MagnetStack {
   double r_inner = 0, r_outer = 0; // m
 };
 
+// A conducting sleeve (a damping element, issue 12): a thin non-magnetic tube along a stack,
+// on the fast magnets' outer face (moving with the fast stage) or lining the stator bore. It
+// is in the field model (for its eddy currents) although magnetically air; it narrows the
+// running clearance, not the magnetic gap.
+struct Sleeve {
+  GearMaterial material;
+  double thickness = 0;  // m; 0: no sleeve
+  bool present() const { return thickness > 0; }
+};
+
 struct GearDesign {
   std::string file, description;
   double temperature_C = 20;
@@ -84,6 +94,7 @@ struct GearDesign {
   double stroke = 0;                     // m, input stroke each way (0: not given)
 
   MagnetStack fast;
+  Sleeve stator_sleeve, fast_sleeve;     // stator.sleeve (in the bore), fast.sleeve (on the magnets)
   GearMaterial shaft;
   double shaft_r_outer = 0, shaft_length = 0;
 
@@ -93,6 +104,12 @@ struct GearDesign {
   double envelope_radius() const { return has_fins ? fins_r_outer : housing_r_outer; }
   double inner_gap() const { return tooth_r_inner - fast.r_outer; }    // magnetic gaps
   double outer_gap() const { return stator.r_inner - tooth_r_outer; }
+  // The radii the running clearances start from: the sleeves' faces (the magnets' without).
+  double fast_r_running() const { return fast.r_outer + fast_sleeve.thickness; }
+  double stator_r_running() const { return stator.r_inner - stator_sleeve.thickness; }
+  // Running (mechanical) clearances: the tube and the sleeves count as solid.
+  double inner_clearance() const { return tooth_r_inner - (tube_outer_side ? 0 : tube_thickness) - fast_r_running(); }
+  double outer_clearance() const { return stator_r_running() - tooth_r_outer - (tube_outer_side ? tube_thickness : 0); }
   // Stack lengths in the device: the stator and fast stacks are closed by a concentrator
   // at both ends (when they have concentrators); the teeth stack holds periods * teeth teeth.
   double stator_stack_length() const;
@@ -121,9 +138,9 @@ double kinematic_ratio(int teeth, int stator_poles);
 
 // Masses of the full device from ring volumes pi (ro^2 - ri^2) h and densities (kg).
 struct GearMasses {
-  double fast = 0;        // magnets + concentrators + shaft: the absorber's inertial mass m_a
+  double fast = 0;        // magnets + concentrators + shaft (+ sleeve): the absorber's inertial mass m_a
   double input = 0;       // teeth + spacers + tube
-  double stator = 0;      // magnets + concentrators
+  double stator = 0;      // magnets + concentrators (+ sleeve)
   double housing = 0;     // wall + fins
   double structural = 0;  // as given
   double total = 0;
@@ -140,7 +157,8 @@ Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_arg
 // every region of that stage along +z. Cell: one common length L (or L/2 anti-periodic)
 // with regions that cross the period ends split and wrapped; device: the finite stacks in
 // an open boundary. Non-magnetic parts (mu_r = 1: titanium, air) are left out: the field
-// sees them as air and the masses come from gear_masses.
+// sees them as air and the masses come from gear_masses; the sleeves are the exception
+// (regions "stator_sleeve", "fast_sleeve", for their eddy currents).
 model::RegionsModel expand_gear(const GearDesign& d, Scope scope, double input_shift_m = 0,
                                 double fast_shift_m = 0);
 

@@ -54,8 +54,10 @@ double stack_mass(const MagnetStack& s, int periods, double L) {
 
 GearMasses gear_masses(const GearDesign& d) {
   GearMasses m;
-  m.stator = stack_mass(d.stator, d.periods, d.L);
-  m.fast = stack_mass(d.fast, d.periods, d.L) + ring(0, d.shaft_r_outer, d.shaft_length) * d.shaft.density;
+  m.stator = stack_mass(d.stator, d.periods, d.L) +
+             ring(d.stator_r_running(), d.stator.r_inner, d.stator_stack_length()) * d.stator_sleeve.material.density;
+  m.fast = stack_mass(d.fast, d.periods, d.L) + ring(0, d.shaft_r_outer, d.shaft_length) * d.shaft.density +
+           ring(d.fast.r_outer, d.fast_r_running(), d.fast_stack_length()) * d.fast_sleeve.material.density;
   const int nt = d.periods * d.teeth;
   m.input = ring(d.tooth_r_inner, d.tooth_r_outer, nt * d.tooth_length) * d.tooth.density +
             ring(d.tooth_r_inner, d.tooth_r_outer, (nt - 1) * (d.tooth_pitch() - d.tooth_length)) * d.spacer.density;
@@ -106,8 +108,8 @@ class Expander {
   }
   // A part running along the stage: the whole cell, or `len` centred on the device's stacks.
   void continuous(std::vector<Part>& out, const std::string& name, const GearMaterial& m, double r0, double r1,
-                  double len) const {
-    if (m.magnetically_air()) return;  // titanium, air: the field does not see it (mass only)
+                  double len, bool conductor = false) const {
+    if (m.magnetically_air() && !conductor) return;  // titanium, air: the field does not see it (mass only)
     const double zc = d_.periods * d_.L / 2;
     Part p{name, &m, r0, r1, zc - len / 2, zc + len / 2};
     p.continuous = scope_ == Scope::Cell;
@@ -221,6 +223,9 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   // --- the parts of each stage in its own coordinate
   std::vector<Part> stator, input, fast;
   stack(stator, d_.stator, "stator");
+  if (d_.stator_sleeve.present())
+    continuous(stator, "stator_sleeve", d_.stator_sleeve.material, d_.stator_r_running(), d_.stator.r_inner,
+               d_.stator_stack_length(), true);
   if (d_.housing_length > 0) continuous(stator, "housing", d_.housing, d_.stator.r_outer, d_.housing_r_outer, d_.housing_length);
   const double lam = d_.tooth_pitch(), t = d_.tooth_length;
   const int nt = scope_ == Scope::Cell ? d_.teeth : d_.periods * d_.teeth;
@@ -235,11 +240,17 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
     continuous(input, "tube", d_.tube, r0, r0 + d_.tube_thickness, d_.tube_length);
   }
   stack(fast, d_.fast, "fast");
+  if (d_.fast_sleeve.present())
+    continuous(fast, "fast_sleeve", d_.fast_sleeve.material, d_.fast.r_outer, d_.fast_r_running(), d_.fast_stack_length(), true);
   if (d_.shaft_length > 0) continuous(fast, "shaft", d_.shaft, 0, d_.shaft_r_outer, d_.shaft_length);
 
   // --- mesh: the preset's sizes, bounded by the geometry's pitches and smallest features
   double pitch = std::min({lam, d_.stator_pole_pitch(), d_.fast_pole_pitch()});
-  double feature = std::min(d_.inner_gap(), d_.outer_gap());
+  // The air gaps as meshed: between the stages' outermost parts (the sleeves and the tube
+  // are parts; the titanium tube is not in the model).
+  const double tube_in = d_.tube_thickness > 0 && !d_.tube_outer_side && !d_.tube.magnetically_air() ? d_.tube_thickness : 0;
+  const double tube_out = d_.tube_thickness > 0 && d_.tube_outer_side && !d_.tube.magnetically_air() ? d_.tube_thickness : 0;
+  double feature = std::min(d_.tooth_r_inner - tube_in - d_.fast_r_running(), d_.stator_r_running() - d_.tooth_r_outer - tube_out);
   for (const auto* parts : {&stator, &input, &fast})
     for (const Part& p : *parts) feature = std::min({feature, p.r1 - p.r0, p.continuous ? 1e9 : p.z1 - p.z0});
   feature = std::min(feature, lam - t);  // the air between teeth

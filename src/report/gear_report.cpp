@@ -44,8 +44,12 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"active_length_mm", d.periods * d.L * 1e3},
                    {"common_length_mm", d.L * 1e3},
                    {"periods", d.periods},
+                   {"running_clearance_mm", {{"inner", d.inner_clearance() * 1e3}, {"outer", d.outer_clearance() * 1e3}}},
                    {"magnet_volume_cm3", {{"stator", g.masses.stator_magnet_volume * 1e6}, {"fast", g.masses.fast_magnet_volume * 1e6}}},
                    {"magnet_mass_kg", {{"stator", g.masses.stator_magnet_mass}, {"fast", g.masses.fast_magnet_mass}}}};
+  for (const auto& [stage, v] : {std::pair{"stator", &d.stator_sleeve}, std::pair{"fast", &d.fast_sleeve}})
+    if (v->present())
+      j["geometry"]["sleeves"].push_back({{"stage", stage}, {"material", v->material.name}, {"thickness_mm", v->thickness * 1e3}});
   j["natural_frequency_Hz"] = g.natural_frequency;
   j["natural_frequency_effective_Hz"] = g.natural_frequency_effective;
   j["temperature_C"] = g.temperature_C;
@@ -252,6 +256,12 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
                   2 * d.envelope_radius() * 1e3, d.housing_length * 1e3, d.periods, d.L * 1e3,
                   g.masses.stator_magnet_volume * 1e6, g.masses.fast_magnet_volume * 1e6, g.masses.stator_magnet_mass,
                   g.masses.fast_magnet_mass));
+  {
+    std::string sleeves;
+    for (const auto& [stage, v] : {std::pair{"stator bore", &d.stator_sleeve}, std::pair{"fast magnets", &d.fast_sleeve}})
+      if (v->present()) sleeves += fmt::format("; {:.2f} mm {} sleeve on the {}", v->thickness * 1e3, v->material.name, stage);
+    row("running clearances inner / outer", fmt::format("{:.2f} / {:.2f} mm{}", d.inner_clearance() * 1e3, d.outer_clearance() * 1e3, sleeves));
+  }
   row("cogging input / fast (largest period)", fmt::format("{:.1f} N ({:.2f} mm) / {:.1f} N ({:.2f} mm)", g.cogging_input,
                                                             g.cogging_period_input * 1e3, g.cogging_fast, g.cogging_period_fast * 1e3));
   if (std::isfinite(g.demag_min_margin))
