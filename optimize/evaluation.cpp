@@ -66,10 +66,10 @@ double magnet_volume(const gear::GearDesign& d) {
 
 int constraint_count(const SizingSpec& s) {
   return 2 + !!s.ratio + !!s.f_n + !!s.stall_min + !!s.m_a + !!s.m_eff + !!s.od_max + !!s.length_max + !!s.stroke_min +
-         !!s.demag_min_margin + !!s.cogging_tol;
+         !!s.demag_min_margin + !!s.cogging_tol + !!s.zeta;
 }
 
-bool needs_fast_stage(const SizingSpec& s) { return s.f_n || s.cogging_tol || s.demag_min_margin; }
+bool needs_fast_stage(const SizingSpec& s) { return s.f_n || s.cogging_tol || s.demag_min_margin || s.zeta; }
 
 double stall_force_only(const gear::GearDesign& d, int steps) {
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
@@ -138,10 +138,11 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
       // plus the full device's stall force when the spec asks for the device scope.
       // The search keeps its lean sampling (no doubling: the confirmation measures and refines it).
       // k_a effective from 32 quadrature points (16 solves; on the prototype 4.8e-4 from 64).
-      // Search and calibration skip the figures no constraint reads: the damping, the
-      // displacement ratio and (unless f_n is the local one) the local k_a.
+      // Search and calibration skip the figures no constraint reads: the damping (unless a
+      // damping ratio is targeted), the displacement ratio and (unless f_n is the local one)
+      // the local k_a.
       const auto only_constrained_figures = [&] {
-        o.damping = false, o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective;
+        o.damping = s.zeta.has_value(), o.displacement_ratio = false, o.fast_local_stiffness = !s.f_n_effective;
       };
       if (mode == EvalMode::Search)
         only_constrained_figures(), o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step,
@@ -240,6 +241,8 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
     if (e.ok && !computed) e.assess_notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
     if (computed && !g.demag_worst.empty()) e.assess_notes.push_back("demagnetisation, worst point: " + g.demag_worst);
   }
+  if (s.zeta)
+    C.push_back(range("eddy damping ratio zeta_a", "-", 1, g.zeta_a, *s.zeta - *s.zeta_tol, *s.zeta + *s.zeta_tol, *s.zeta));
   if (s.cogging_tol) {
     const double lf = e.ok ? 2 * d.L / d.fast.poles : 1;
     const double kg = e.ok ? gearing_stiffness(g.fast_curve, lf, g.working_amplitude) : 0;

@@ -26,7 +26,7 @@ std::string spec_key(const SizingSpec& s) {
   YAML::Emitter out;
   out << spec;
   return report::fnv1a_hex(std::string(out.c_str()) + "\n--base--\n" + report::file_bytes(s.base_file) +
-                           "\n--zgear sizing cache v2--\n");
+                           "\n--zgear sizing cache v3--\n");
 }
 
 // What assess() and the reports read of an evaluation; the design and its document are rebuilt
@@ -39,7 +39,7 @@ nlohmann::json to_json(const Evaluation& e) {
           {"demag_min_margin", std::isfinite(g.demag_min_margin) ? nlohmann::json(g.demag_min_margin) : nlohmann::json(nullptr)},
           {"demag_worst", g.demag_worst}, {"working_amplitude", g.working_amplitude}, {"k_a_effective", g.k_a_effective},
           {"fast_curve_shift", g.fast_curve.shift}, {"fast_curve_force", g.fast_curve.force}, {"scope", g.scope},
-          {"unknowns", g.unknowns}};
+          {"unknowns", g.unknowns}, {"zeta_a", g.zeta_a}};
 }
 
 Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
@@ -57,7 +57,7 @@ Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
   g.demag_worst = j.at("demag_worst"), g.working_amplitude = j.at("working_amplitude"), g.k_a_effective = j.at("k_a_effective");
   g.fast_curve.shift = j.at("fast_curve_shift").get<std::vector<double>>();
   g.fast_curve.force = j.at("fast_curve_force").get<std::vector<double>>();
-  g.scope = j.at("scope"), g.unknowns = j.at("unknowns");
+  g.scope = j.at("scope"), g.unknowns = j.at("unknowns"), g.zeta_a = j.at("zeta_a");
   e.document = candidate_document(s, s.combinations.at(e.combo), e.values);
   if (e.ok) e.design = parse_candidate(s, e.document), g.masses = gear::gear_masses(e.design);
   e.from_cache = true;

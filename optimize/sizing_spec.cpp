@@ -153,7 +153,8 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
   if (!t) return;
   y.require_map(t, "targets");
   y.allow_keys(t, "targets", {"ratio", "natural_frequency_Hz", "stall_force_N", "fast_mass_kg", "effective_mass_kg",
-                              "envelope", "stroke_mm", "min_clearance_mm", "demagnetisation_margin_kA_per_m", "fast_cogging"});
+                              "envelope", "stroke_mm", "min_clearance_mm", "demagnetisation_margin_kA_per_m", "fast_cogging",
+                              "damping_ratio"});
   auto value_tol = [&](const char* name, std::optional<double>& v, std::optional<double>& tol, std::initializer_list<const char*> extra) {
     const YAML::Node n = t[name];
     if (!n) return n;
@@ -183,6 +184,8 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
   }
   value_tol("fast_mass_kg", s.m_a, s.m_a_tol, {});
   value_tol("effective_mass_kg", s.m_eff, s.m_eff_tol, {});
+  if (value_tol("damping_ratio", s.zeta, s.zeta_tol, {}) && *s.zeta >= 1)
+    y.fail("targets.damping_ratio.value", "a damping ratio below 1 (an absorber's optimum is ~0.1-0.2)");
   if (const YAML::Node f = t["stall_force_N"]) {
     y.require_map(f, "targets.stall_force_N");
     y.allow_keys(f, "targets.stall_force_N", {"min", "temperature_C", "quantile"});

@@ -102,6 +102,9 @@ struct SizingSpec {
   double min_clearance = 1e-3;                                // m, running clearance of each gap
   std::optional<double> demag_min_margin;                     // A/m
   std::optional<double> cogging_tol;                          // |k_eff / k_gearing - 1|
+  // The eddy damping ratio zeta_a = c_a / (2 sqrt(k_a,eff m_a)) of the cell (c_a from every
+  // conducting part, as analyze reports it): e.g. a sleeve's thickness sized to it.
+  std::optional<double> zeta, zeta_tol;
   Objective objective = Objective::MinTotalMass;
   // lengths: derived (default) — the shaft, the tube and the housing of a candidate keep the
   // base design's length beyond what they must hold (the shaft: the fast stack; the tube: the
