@@ -117,3 +117,34 @@ TEST(DeviceStaticTest, FastStageEffectiveStiffnessMatchesTheDevicesOwnQuadrature
               g.device_fast.k_effective / direct.k - 1, tol);
   EXPECT_NEAR(g.device_fast.k_effective, direct.k, tol * direct.k);
 }
+
+// The device paired with a cell of its own mesh (device_static_test.hpp: the end effects as
+// device minus that cell at the same shifts, added to the analysis's cell curve). Paired with
+// the analysis's own cell mesh the pair's cell forces at the samples are the cell curve's own
+// values there, so the figures must be the unpaired ones up to the cell curve's interpolation
+// error (the unpaired difference subtracts the interpolant): a check of the pair's scale,
+// bodies and mirroring.
+TEST(DeviceStaticTest, PairedWithItsOwnCellMeshGivesTheUnpairedFigures) {
+  const gear::GearDesign d = n4();
+  gear::AnalysisOptions o;
+  o.device = true, o.damping = false, o.temperature_sweep = false, o.device_fast_stiffness = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  ASSERT_TRUE(g.device.done);
+  gear::CellInputCurves c;
+  c.input = &g.input_curve, c.fast = &g.fast_force_vs_input, c.period = d.tooth_pitch();
+  c.equilibrium = g.input_equilibrium, c.stall_shift = g.stall_shift, c.ratio = g.ratio_kinematic;
+  gear::DeviceStaticTestSweep paired(d, options(), c, 4.5e-3, true);
+  paired.solve_part(0), paired.solve_part(1);
+  const gear::DeviceStaticTest p = paired.figures(), &t = g.device;
+  // The cell curve's measured interpolation errors: of its values and of its slopes.
+  const double tol = g.input_curve_error, tol_slope = std::max(g.input_curve_error, g.input_slope_change);
+  std::printf("paired / unpaired: stall %.3f / %.3f N, k_in %.3f / %.3f, k_a,test %.4f / %.4f N/mm; cell curve's "
+              "interpolation error %.1e, of its slopes %.1e\n",
+              p.stall_force, t.stall_force, p.k_input * 1e-3, t.k_input * 1e-3, p.k_a_test * 1e-3, t.k_a_test * 1e-3, tol, tol_slope);
+  EXPECT_EQ(p.shift, t.shift);
+  EXPECT_EQ(p.f_input, t.f_input);  // the same device solves
+  EXPECT_NEAR(p.stall_force, t.stall_force, tol * t.stall_force);
+  EXPECT_NEAR(p.k_input, t.k_input, tol_slope * t.k_input);
+  EXPECT_NEAR(p.k_input_test, t.k_input_test, tol_slope * t.k_input_test);
+  EXPECT_NEAR(p.k_a_test, t.k_a_test, tol_slope * t.k_a_test);
+}

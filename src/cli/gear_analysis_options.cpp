@@ -36,6 +36,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                  "(fast stage locked, input over +-4.5 mm): its stall force, k_in, k_in,test, k_a,test and force "
                  "ratio, and how far the cell is from it (default: the design's scope)")
       ->check(CLI::IsMember({"cell", "device"}));
+  c->add_option("--device-mesh", a.device_mesh,
+                "with the device: solve it on this preset beside that preset's cell at the same shifts, the end "
+                "effects (their difference) added to the analysis's cell (coarse: ~3x cheaper device, figures "
+                "within ~1e-3 of a same-mesh device, the device's k_a effective within ~3e-3; README)")
+      ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
   c->add_flag("--amplitude-curve", a.amplitude_curve,
               "also k_a effective and f_n against the fast stage's amplitude, 0.1 mm to the slip amplitude "
@@ -53,6 +58,7 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.amplitude_curve = a.amplitude_curve;
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   o.threads = a.threads;
+  o.device_mesh = a.device_mesh;
   if (a.refined) o = gear::refined_options(o);
   return o;
 }
@@ -63,7 +69,7 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
   text << "\n--zgear analysis options--\nmesh=" << a.mesh << "\ninput_steps=" << a.input_steps
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
-       << "\nrefined=" << a.refined;
+       << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh);
   for (const auto& s : a.overrides) text << "\nset=" << s;
   return report::fnv1a_hex(text.str());
 }

@@ -13,6 +13,7 @@
 // interpolation check (an upper bound of the error: the spline's error falls as step^4).
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "gear/force_curve.hpp"
@@ -35,6 +36,8 @@ struct DeviceStaticTest {
   double box_length = 0, box_radius = 0;       // m: the periodic box the device is solved in
   int unknowns = 0, positions = 0, newton_iterations = 0, analyses = 0;
   bool mirror_symmetric = false;  // only the positive shifts were solved (F(-x) = -F(x))
+  std::string mesh;               // the device's mesh preset
+  bool paired = false;            // end effects from that preset's cell (else the analysis's cell curve)
   study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets (end magnets included)
   bool done = false;
 };
@@ -51,10 +54,15 @@ struct CellInputCurves {
 // own study: the positions at and above the equilibrium ascending, those below descending),
 // then read. Each part's results depend only on that part: the figures do not depend on the
 // threads.
+// The end effects on another mesh (`paired`): the device is solved on `d`'s mesh preset and,
+// beside it at the same shifts, the periodic cell of that same preset (the pair); the device
+// curve is the finer cell's interpolant plus the pair's difference. The two meshes' errors in
+// the periodic part of the device largely cancel in the difference, so a coarse pair carries
+// the end effects of a finer cell (measured in gear_analysis.hpp's AnalysisOptions::device_mesh).
 class DeviceStaticTestSweep {
  public:
   DeviceStaticTestSweep(const GearDesign& d, const study::StudyOptions& so, const CellInputCurves& cell,
-                        double half_range);
+                        double half_range, bool paired = false);
   int positions() const;  // solved (with odd forces: the positive shifts only)
   void solve_part(int part);  // 0 or 1
   DeviceStaticTest figures() const;
@@ -65,6 +73,11 @@ class DeviceStaticTestSweep {
   CellInputCurves cell_;
   double half_range_ = 0;
   std::vector<double> x_, f_in_, f_fast_;  // by shift
+  bool paired_ = false;
+  std::string mesh_;
+  model::RegionsModel pair_cell_;           // the cell on the device's mesh preset (paired)
+  double pair_scale_ = 1;                   // its forces to the device's scale
+  std::vector<double> p_in_, p_fast_;       // its forces at x_ (device scale)
   int split_ = 0;                           // x_[split_] is the equilibrium
   study::SlidingStudy::MagnetMargin margin_[2];  // each part's worst magnet working point
   bool odd_ = false;                        // mirror-symmetric at zero shifts: F(-x) = -F(x)
@@ -88,10 +101,11 @@ struct DeviceFastStiffness {
 
 class DeviceFastStiffnessSweep {
  public:
-  DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq, double X);
+  DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq, double X, bool paired = false);
   const std::vector<double>& shifts() const { return x_; }  // the fast-stage shifts solved
   void solve_part(int part);                                 // 0 or 1
-  // From the cell's k_a effective at the same amplitude and the cell's force at x_eq + x.
+  // From the cell's k_a effective at the same amplitude and the cell's force at x_eq + x
+  // (paired: the pair's cell force instead, solved beside the device).
   DeviceFastStiffness figures(double k_cell, const std::function<double(double)>& cell_force) const;
 
  private:
@@ -100,6 +114,10 @@ class DeviceFastStiffnessSweep {
   double x_eq_ = 0, X_ = 0;
   bool odd_ = false;
   std::vector<double> x_, f_;  // shifts solved and the device's fast-stage force there
+  bool paired_ = false;
+  model::RegionsModel pair_cell_;
+  double pair_scale_ = 1;
+  std::vector<double> p_;      // the pair's cell force there (device scale)
   study::SlidingStudy::MagnetMargin margin_[2];
 };
 

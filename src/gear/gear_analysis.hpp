@@ -161,6 +161,10 @@ struct AnalysisOptions {
   // On a mirror-symmetric cell (found by gear/mirror_symmetry.hpp, never assumed) solve only
   // positive shifts: the negative ones are their mirror images (F(-x) = -F(x)).
   bool use_symmetry = true;
+  // The full device's mesh preset (scope device): "" the cell's; another preset solves the
+  // device on it beside that preset's cell at the same shifts, and the device's figures are
+  // this analysis's cell plus the pair's difference (the end effects; device_static_test.hpp).
+  std::string device_mesh;
 };
 
 // The Newton tolerances every gear-analysis solve uses: forces are what the figures need,

@@ -140,6 +140,8 @@ class GearAnalysis {
   void damping_at_equilibrium();
   void summarise_damping();
   void plan_device();
+  GearDesign device_design() const;
+  bool device_paired() const;
   void device_part(int part);
   void device_fast_part(int part);
   void device_figures();

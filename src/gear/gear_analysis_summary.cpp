@@ -72,8 +72,20 @@ void GearAnalysis::plan_device() {
   c.input = &g_.input_curve, c.fast = &g_.fast_force_vs_input, c.period = ls_;
   c.equilibrium = g_.input_equilibrium, c.stall_shift = g_.stall_shift, c.ratio = g_.ratio_kinematic;
   const double h = opt_.static_test_half_range > 0 ? opt_.static_test_half_range : 4.5e-3;
-  device_ = std::make_unique<DeviceStaticTestSweep>(d_, so_, c, h);
+  device_ = std::make_unique<DeviceStaticTestSweep>(device_design(), so_, c, h, device_paired());
+  if (device_paired())
+    note(fmt::format("device: solved on the {} mesh beside the {} cell at the same shifts; its figures are this ({}) cell's "
+                     "plus that pair's difference (the end effects)",
+                     opt_.device_mesh, opt_.device_mesh, d_.mesh_quality));
 }
+
+// The device's design: the cell's, on the device's own mesh preset when one is asked for.
+GearDesign GearAnalysis::device_design() const {
+  GearDesign d = d_;
+  if (device_paired()) d.mesh_quality = opt_.device_mesh;
+  return d;
+}
+bool GearAnalysis::device_paired() const { return !opt_.device_mesh.empty() && opt_.device_mesh != d_.mesh_quality; }
 
 void GearAnalysis::device_part(int part) {
   const auto td = Clock::now();

@@ -92,6 +92,9 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"k_input_N_per_mm", g.device_k_input * 1e-3},
                    {"input_equilibrium_mm", t.equilibrium * 1e3},
                    {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
+                   {"mesh", t.mesh},
+                   {"end_effects_from", t.paired ? "the device minus the " + t.mesh + " cell at the same shifts (--device-mesh)"
+                                                 : std::string("the device minus this analysis's cell curve")},
                    {"static_test",
                     {{"half_range_mm", t.half_range * 1e3},
                      {"k_input_test_N_per_mm", t.k_input_test * 1e-3},
