@@ -65,3 +65,34 @@ TEST(DesignOverrides, BadOverridesNameTheFileAndKey) {
   for (const auto& o : {"input.tooth.lenght_mm=6", "input.tooth=6", "common_length_mm", "input.tooth.length_mm=-3"})
     EXPECT_NE(message({o}).find("gear-n4-compact.yaml"), std::string::npos) << o;
 }
+
+// `--set` on the commands that take a model file (expand, solve, sweep): expand with an
+// override writes the regions model the hand-edited file expands to; solve and sweep refuse an
+// override on a regions model (it has no gear keys) before any work, exit 2.
+TEST(DesignOverrides, ExpandSolveAndSweepTakeThem) {
+  TempDir dir("zgear_overrides_cli");
+  std::string text = slurp(kGear);
+  const std::string cl = "common_length_mm: 48 ";
+  ASSERT_NE(text.find(cl), std::string::npos);
+  text.replace(text.find(cl), cl.size(), "common_length_mm: 47 ");
+  const auto edited = dir.path / "edited.yaml";
+  std::ofstream(edited) << text;
+  const auto a = dir.path / "a.yaml", b = dir.path / "b.yaml";
+  ASSERT_EQ(zg::testing::run_zgear("expand " + kGear + " --set common_length_mm=47 --out " + a.string(), dir.path / "a.log"), 0)
+      << slurp(dir.path / "a.log");
+  ASSERT_EQ(zg::testing::run_zgear("expand " + edited.string() + " --out " + b.string(), dir.path / "b.log"), 0);
+  // Past the header (file name, description: the override's says so), the same text.
+  const auto body = [](std::string s) {
+    const size_t k = s.find("\nmaterials:");
+    return k == std::string::npos ? s : s.substr(k);
+  };
+  EXPECT_EQ(body(slurp(a)), body(slurp(b)));
+  EXPECT_NE(slurp(a).find("[what-if: common_length_mm=47]"), std::string::npos);
+  const std::string rings = std::string(ZGEAR_SOURCE_DIR) + "/designs/examples/two-rings.yaml";
+  for (const std::string& cmd : {"solve " + rings, "sweep " + rings + " --move A --from 0 --to 1 --steps 2"}) {
+    const auto log = dir.path / "refused.log";
+    EXPECT_EQ(zg::testing::run_zgear(cmd + " --set a=1 --out " + (dir.path / "out").string(), log), 2) << cmd;
+    EXPECT_NE(slurp(log).find("what-ifs apply to gear designs"), std::string::npos) << slurp(log);
+    EXPECT_FALSE(std::filesystem::exists(dir.path / "out" / "result.json"));
+  }
+}

@@ -11,6 +11,8 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
+#include "gear/design_overrides.hpp"
 #include "cli/output_check.hpp"
 #include "gear/gear_design.hpp"
 #include "gear/regions_yaml.hpp"
@@ -44,6 +46,7 @@ void add_expand_command(CLI::App& app) {
   struct Args {
     std::string gear, out, scope;
     double input_shift_mm = 0, fast_shift_mm = 0;
+    std::vector<std::string> overrides;
   };
   auto args = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -58,9 +61,10 @@ void add_expand_command(CLI::App& app) {
   c->add_option("--input-shift", args->input_shift_mm, "axial shift of the input stage (mm)")->check(CLI::Range(-1e5, 1e5));
   c->add_option("--fast-shift", args->fast_shift_mm, "axial shift of the fast stage (mm)")->check(CLI::Range(-1e5, 1e5));
   c->add_option("--out", args->out, "write the regions model to this file instead of printing it");
+  add_set_option(c, args->overrides);
   c->callback([args] {
     if (!args->out.empty()) check_output_file(args->out, /*parent_may_be_created=*/false);
-    const gear::GearDesign d = gear::load_gear_design(args->gear);
+    const gear::GearDesign d = gear::load_gear_design_with(args->gear, args->overrides);
     for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
     const std::string scope = args->scope.empty() ? d.scope : args->scope;
     const model::RegionsModel m =

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "gear/any_model.hpp"
@@ -25,6 +26,7 @@ void add_solve_command(CLI::App& app) {
     std::string damping;
     int refine = 0, order = 0;
     bool no_check = false;
+    std::vector<std::string> overrides;
   };
   auto args = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -49,10 +51,11 @@ void add_solve_command(CLI::App& app) {
       ->check(CLI::Range(1e-4, 1e3));
   c->add_option("--damping-frequency", args->damping_frequency, "give each conductor's skin depth at this frequency (Hz)")
       ->check(CLI::Range(0.0, 1e6));
+  add_set_option(c, args->overrides);
   c->callback([args, c] {
     check_output_directory(args->out);
     std::vector<std::string> warnings;
-    model::RegionsModel m = gear::load_regions_or_gear(args->model, "", &warnings);
+    model::RegionsModel m = gear::load_regions_or_gear(args->model, "", &warnings, args->overrides);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << args->model << ": " << w << "\n";
     study::StudyOptions opt;
     opt.mesh_size = args->mesh_size_mm * 1e-3;

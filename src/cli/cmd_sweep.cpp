@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "gear/any_model.hpp"
@@ -23,6 +24,7 @@ void add_sweep_command(CLI::App& app) {
     std::string model, out, body;
     double from = 0, to = 0, mesh_size_mm = 0;
     int steps = 20, order = 0;
+    std::vector<std::string> overrides;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
@@ -41,10 +43,11 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
+  add_set_option(c, a->overrides);
   c->callback([a, c] {
     check_output_directory(a->out);
     std::vector<std::string> warnings;
-    const model::RegionsModel m = gear::load_regions_or_gear(a->model, "", &warnings);
+    const model::RegionsModel m = gear::load_regions_or_gear(a->model, "", &warnings, a->overrides);
     for (const auto& w : warnings) std::cerr << "zgear: warning: " << a->model << ": " << w << "\n";
     if (m.body_index(a->body) < 0) throw InputError(a->model, "--move", "no body named '" + a->body + "'");
     if (!std::isfinite(a->from) || !std::isfinite(a->to) || std::abs(a->from) > 1e6 || std::abs(a->to) > 1e6)

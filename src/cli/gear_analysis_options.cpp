@@ -17,15 +17,19 @@
 
 namespace zg::cli {
 
+void add_set_option(CLI::App* c, std::vector<std::string>& overrides) {
+  c->add_option("--set", overrides,
+                "KEY=VALUE: a what-if on the gear design without editing it, KEY a dotted path the file has (as in "
+                "sizing specs: common_length_mm=100, input.tooth.pitch_fraction=0.6); repeatable")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   a.command = c;
   c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: coarse | draft | normal | fine")
       ->check(CLI::IsMember(gear::mesh_presets()));
-  c->add_option("--set", a.overrides,
-                "KEY=VALUE: a what-if on the design without editing it, KEY a dotted path the file has (as in "
-                "sizing specs: common_length_mm=100, input.tooth.pitch_fraction=0.6); repeatable")
-      ->take_all()
-      ->allow_extra_args(false);
+  add_set_option(c, a.overrides);
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
   c->add_option("--fast-step", a.fast_step_mm, "step of the fast-stage curve (mm; default: from the counts)")->check(CLI::Range(0.01, 50.0));
   c->add_option("--input-amplitude", a.amplitude_mm,

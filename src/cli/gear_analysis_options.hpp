@@ -23,6 +23,8 @@ struct GearAnalysisArgs {
   const CLI::App* command = nullptr;  // the subcommand these options belong to (its --quiet)
 };
 
+// `--set KEY=VALUE` (repeatable): what-ifs on a gear design (gear/design_overrides.hpp).
+void add_set_option(CLI::App* c, std::vector<std::string>& overrides);
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a);
 
 // The analysis options these arguments give for design d.

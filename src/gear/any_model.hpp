@@ -10,8 +10,11 @@
 namespace zg::gear {
 
 // `scope`: "cell" | "device" | "" (the design's own). Regions models load as they are.
-// A gear design's warnings (GearDesign::warnings) go to `warnings` when given.
+// A gear design's warnings (GearDesign::warnings) go to `warnings` when given. `overrides`:
+// what-ifs ("KEY=VALUE", gear/design_overrides.hpp) on a gear design; a regions model takes
+// none (an InputError says so).
 model::RegionsModel load_regions_or_gear(const std::string& path, const std::string& scope = "",
-                                         std::vector<std::string>* warnings = nullptr);
+                                         std::vector<std::string>* warnings = nullptr,
+                                         const std::vector<std::string>& overrides = {});
 
 }  // namespace zg::gear
