@@ -8,6 +8,7 @@
 //     differ, so only to their convergence).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -93,4 +94,31 @@ TEST(GearSleeve, ACopperBoreSleeveAddsItsOwnShareAndLeavesTheFieldAlone) {
   EXPECT_NEAR(b.stall_force, a.stall_force, 3e-4 * a.stall_force);
   EXPECT_NEAR(b.c_a - s->c_fast, a.c_a, 2e-3 * a.c_a);
   EXPECT_NEAR(b.damping_matrix[0][0] - s->c_input, a.damping_matrix[0][0], 2e-3 * a.damping_matrix[0][0]);
+}
+
+// c_a over the fast stage's stroke (AnalysisOptions::damping_over_stroke): its power-weighted
+// mean over a sinusoidal stroke is a weighted average of c along the stroke, so it lies between
+// the least and the largest c solved, and as the amplitude shrinks it tends to c_a at the
+// equilibrium (the weights sum to one; c is smooth there).
+TEST(GearSleeve, DampingOverTheStrokeAveragesAndTendsToTheLocalValue) {
+  gear::GearDesign d = gear::load_gear_design(with_sleeve("stator", "copper", 0.3), "bore-sleeve.yaml");
+  d.mesh_quality = "coarse";
+  gear::AnalysisOptions o;
+  o.temperature_sweep = false, o.displacement_ratio = false, o.fast_local_stiffness = false;
+  o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping_over_stroke = true;
+  for (const double input_amplitude : {1e-3, 1e-5}) {
+    o.input_amplitude = input_amplitude;
+    const gear::GearFigures g = gear::analyze_gear(d, o);
+    ASSERT_FALSE(g.c_a_stroke.empty());
+    const double lo = *std::min_element(g.c_a_stroke.begin(), g.c_a_stroke.end());
+    const double hi = *std::max_element(g.c_a_stroke.begin(), g.c_a_stroke.end());
+    std::printf("amplitude %.3f mm: c_a %.4f, c_a effective %.4f N s/m (along the stroke %.4f .. %.4f; check %.1e)\n",
+                g.working_amplitude * 1e3, g.c_a, g.c_a_effective, lo, hi, g.c_a_effective_change);
+    EXPECT_GE(g.c_a_effective, lo);
+    EXPECT_LE(g.c_a_effective, hi);
+    // Measured at 0.04 mm: 3e-6 apart, c varying by 1.6e-5 along that stroke.
+    if (input_amplitude < 1e-4) {
+      EXPECT_NEAR(g.c_a_effective, g.c_a, 5e-5 * g.c_a);
+    }
+  }
 }

@@ -45,6 +45,9 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                 "effects (their difference) added to the analysis's cell (coarse: ~3x cheaper device, figures "
                 "within ~1e-3 of a same-mesh device, the device's k_a effective within ~3e-3; README)")
       ->check(CLI::IsMember(gear::mesh_presets()));
+  c->add_flag("--damping-over-stroke", a.damping_over_stroke,
+              "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "
+              "viscous coefficient dissipating the same energy per cycle; 3 solves per shift, 16 phases)");
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
   c->add_flag("--amplitude-curve", a.amplitude_curve,
               "also k_a effective and f_n against the fast stage's amplitude, 0.1 mm to the slip amplitude "
@@ -63,6 +66,7 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   o.threads = a.threads;
   o.device_mesh = a.device_mesh;
+  o.damping_over_stroke = a.damping_over_stroke;
   if (a.refined) o = gear::refined_options(o);
   return o;
 }
@@ -73,7 +77,8 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
   text << "\n--zgear analysis options--\nmesh=" << a.mesh << "\ninput_steps=" << a.input_steps
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
-       << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh);
+       << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh)
+       << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "");
   for (const auto& s : a.overrides) text << "\nset=" << s;
   return report::fnv1a_hex(text.str());
 }

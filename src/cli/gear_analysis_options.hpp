@@ -12,6 +12,7 @@ namespace zg::cli {
 struct GearAnalysisArgs {
   std::string mesh;  // preset overriding the design's, or empty
   std::string device_mesh;  // the device's own preset (paired with that preset's cell), or empty
+  bool damping_over_stroke = false;
   int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
   double fast_step_mm = 0, amplitude_mm = 0;  // 0: from the counts / the design's operating case
   bool no_temperature = false;

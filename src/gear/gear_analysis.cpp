@@ -85,6 +85,7 @@ GearFigures GearAnalysis::run() {
           g_.fast_stiffness_positions = fa_.st->positions() - a0;
           if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
           if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
+          if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
           if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });

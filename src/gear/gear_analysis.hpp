@@ -92,6 +92,13 @@ struct GearFigures {
   double damping_matrix[2][2] = {{0, 0}, {0, 0}};
   double c_a = 0, c_a_valid = 0, zeta_a = 0, damping_step = 0, damping_frequency = 0;
   std::vector<DampingShare> damping_shares;
+  // With AnalysisOptions::damping_over_stroke: c_a along the fast stage's working stroke
+  // (input held at its equilibrium) and its power-weighted mean over a sinusoidal stroke of
+  // the working amplitude, c_a_effective = <c(x_eq + X sin t) cos^2 t> / <cos^2 t> (the
+  // viscous coefficient that dissipates the same energy per cycle), zeta_a_effective from it;
+  // c_a_effective_change: against the quadrature on every other phase.
+  std::vector<double> c_a_stroke_shift, c_a_stroke;  // m (from x_eq), N s/m
+  double c_a_effective = 0, zeta_a_effective = 0, c_a_effective_change = 0;
   // Full finite device (real stack lengths and ends, in a periodic box), when asked: the
   // paper's static test on it (gear/device_static_test.hpp), and from its curves the device's
   // stall force and k_in (copied below; device_solves: its Newton steps).
@@ -143,6 +150,9 @@ struct AnalysisOptions {
   bool amplitude_curve = false;
   // The eddy-current damping matrix at the equilibrium (5 input-study solves).
   bool damping = true;
+  // Also c_a along the fast stage's stroke and c_a effective at the working amplitude (16
+  // phases; 3 solves at each distinct shift, 5 shifts on a mirror-symmetric cell).
+  bool damping_over_stroke = false;
   // The local k_a (a stencil at the stable point) and the fast stall (a parabola at the
   // curve's peak): 8 fast-stage solves. Off, k_a, f_n local, the stiffness ratio and the force
   // ratio of the peaks stay 0 (sizing on the effective k_a reads none of them).

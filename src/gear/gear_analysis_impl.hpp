@@ -138,6 +138,7 @@ class GearAnalysis {
 
   // Damping, device, summaries (gear_analysis_summary.cpp).
   void damping_at_equilibrium();
+  void damping_over_stroke();
   void summarise_damping();
   void plan_device();
   GearDesign device_design() const;

@@ -16,6 +16,40 @@ void GearAnalysis::damping_at_equilibrium() {
   damping_positions_ = in_->positions() - before;
 }
 
+// --- c_a over the fast stage's working stroke: the damping of the fast stage alone (3
+// solves: -/+ the step and the point) at x_eq + X sin(t_j), t_j = 2 pi j / 16, and the
+// power-weighted mean over a cycle (trapezoid in t, exact for a smooth periodic integrand's
+// low harmonics; the 8-phase value on every other node is its check). On a mirror-symmetric
+// cell with x_eq = 0, c(-x) = c(x): the shifts at and above zero only.
+void GearAnalysis::damping_over_stroke() {
+  const double X = g_.working_amplitude;
+  if (!(X > 0)) return;
+  say("eddy damping over the fast stage's stroke");
+  const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
+  const bool even = odd_ && g_.fast_equilibrium == 0;
+  constexpr int M = 16;
+  std::map<double, double> c_at;  // by shift from x_eq
+  const int before = in_->positions();
+  const auto c = [&](double u) {
+    // Shifts equal up to rounding (sin of mirrored phases) are one shift: keyed to 1 nm.
+    const double key = std::round((even ? std::abs(u) : u) * 1e9) * 1e-9;
+    if (!c_at.count(key))
+      c_at[key] = per_device_ * study::eddy_damping(*in_, {{"input", g_.input_equilibrium}, {"fast", g_.fast_equilibrium + key}},
+                                                    {"fast"}, step).C(0, 0);
+    return c_at[key];
+  };
+  double num = 0, den = 0, num_half = 0, den_half = 0;
+  for (int j = 0; j < M; ++j) {
+    const double t = 2 * kPi * j / M, w = std::cos(t) * std::cos(t), v = c(X * std::sin(t));
+    num += w * v, den += w;
+    if (j % 2 == 0) num_half += w * v, den_half += w;
+  }
+  g_.c_a_effective = num / den;
+  g_.c_a_effective_change = g_.c_a_effective != 0 ? std::abs(num_half / den_half / g_.c_a_effective - 1) : 0.0;
+  for (const auto& [u, v] : c_at) g_.c_a_stroke_shift.push_back(u), g_.c_a_stroke.push_back(v);
+  damping_positions_ += in_->positions() - before;
+}
+
 void GearAnalysis::summarise_damping() {
   if (damping_.C.rows() != 2) return;
   g_.damping_done = true;
@@ -50,6 +84,7 @@ void GearAnalysis::summarise_damping() {
   }
   const double m = g_.masses.fast, k = g_.k_a_effective > 0 ? g_.k_a_effective : g_.k_a;
   if (k > 0 && m > 0) g_.zeta_a = g_.c_a / (2 * std::sqrt(k * m));
+  if (k > 0 && m > 0) g_.zeta_a_effective = g_.c_a_effective / (2 * std::sqrt(k * m));
   if (!thick.empty()) {
     std::string list;
     for (const auto& t : thick) list += (list.empty() ? "" : ", ") + t;

@@ -1,5 +1,6 @@
 #include "report/gear_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/core.h>
@@ -9,6 +10,10 @@
 namespace zg::report {
 
 nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigures& g) {
+  auto scaled = [](std::vector<double> v, double f) {
+    for (double& x : v) x *= f;
+    return v;
+  };
   auto or_null = [](double v, bool ok) { return ok ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
   j["design"] = d.file;
@@ -157,6 +162,18 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
         {"difference_step_mm", g.damping_step * 1e3},
         {"by_region", parts},
         {"scope", "cell x periods (no end effects), at the equilibrium"},
+        {"over_stroke",
+         g.c_a_stroke.empty()
+             ? nlohmann::json(nullptr)
+             : nlohmann::json{{"amplitude_mm", g.working_amplitude * 1e3},
+                              {"fast_shift_from_equilibrium_mm", scaled(g.c_a_stroke_shift, 1e3)},
+                              {"c_a_N_s_per_m", g.c_a_stroke},
+                              {"c_a_effective_N_s_per_m", g.c_a_effective},
+                              {"zeta_a_effective", g.zeta_a_effective},
+                              {"quadrature_check", g.c_a_effective_change},
+                              {"definition",
+                               "c_a at x_eq + X sin t over 16 phases, input held; c_a_effective = <c cos^2 t> / <cos^2 t>: "
+                               "the viscous coefficient dissipating the same energy per cycle at amplitude X"}}},
         {"definition",
          "motional eddy currents at low magnetic Reynolds number: C_jl = sum over conductors of sigma * integral "
          "D_j A D_l A dV, D_j A the derivative of A_phi in the conductor's frame for stage j's motion (central "
@@ -286,6 +303,12 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
         fmt::format("{:.2f} N s/m / {:.4f} (input stage {:.1f} N s/m, coupling {:.2f} N s/m; parts within their skin "
                     "depth at {:.1f} Hz: c_a {:.2f} N s/m)",
                     g.c_a, g.zeta_a, g.damping_matrix[0][0], g.damping_matrix[0][1], g.damping_frequency, g.c_a_valid));
+  if (!g.c_a_stroke.empty())
+    row("eddy damping over the stroke: c_a effective / zeta_a effective",
+        fmt::format("{:.2f} N s/m / {:.4f} at {:.2f} mm amplitude (c_a from {:.2f} to {:.2f} N s/m along it; quadrature check {:.1e})",
+                    g.c_a_effective, g.zeta_a_effective, g.working_amplitude * 1e3,
+                    *std::min_element(g.c_a_stroke.begin(), g.c_a_stroke.end()),
+                    *std::max_element(g.c_a_stroke.begin(), g.c_a_stroke.end()), g.c_a_effective_change));
   row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
                            g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
   row("curve sampling (positions; interpolation error; slope change)",
