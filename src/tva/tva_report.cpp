@@ -209,6 +209,9 @@ std::vector<std::string> write_tva_report(const TvaStudy& s, const std::string& 
                series(fmt::format("with Coulomb friction {:g} N (eq. 15)", s.absorber.friction_force), c.f_Hz,
                       c.alone_input_force_with_friction_N, true),
                series("fast-stage force |F_fast|", c.f_Hz, c.alone_fast_force_N)};
+  // The stall force: above it the gear slips (the input force the curves may not exceed).
+  if (const auto stall = s.absorber.stall_force_at_temperature())
+    fp.series.push_back(series(fmt::format("stall force {:.0f} N", *stall), c.f_Hz, std::vector<double>(c.f_Hz.size(), *stall), true));
   fp.markers = alone_marks;
   report::write_line_plot_png(fp, path("ztva_input_force.png"));
   return written;
