@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "common/input_error.hpp"
 #include "gear/gear_design.hpp"
 
 namespace fs = std::filesystem;
@@ -56,6 +57,20 @@ TEST(GearInputHints, LengthsTypedInMetresAreNamed) {
   const auto ok = run_zgear_split("expand " + kGear, d.path / "b", 60);
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(ok.err.find("metres"), std::string::npos) << ok.err;
+}
+
+// Only one stack's radii typed in metres (the rest in mm): the error names that key and the
+// likely cause, though not every length of the file is small.
+TEST(GearInputHints, OneStackInMetresIsNamed) {
+  YAML::Node n = YAML::LoadFile(kGear);
+  n["stator"]["r_inner_mm"] = 0.0206, n["stator"]["r_outer_mm"] = 0.025;
+  try {
+    zg::gear::load_gear_design(n, "one-stack.yaml");
+    FAIL() << "accepted";
+  } catch (const zg::InputError& e) {
+    EXPECT_EQ(e.key(), "stator.r_outer_mm");
+    EXPECT_NE(std::string(e.what()).find("lengths are in mm: typed in metres?"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GearInputHints, ValidDesignWithAllLengthsBelow1mmIsAWarning) {

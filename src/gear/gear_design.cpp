@@ -104,7 +104,8 @@ class Parser {
     r0 = length(n["r_inner_mm"], key + ".r_inner_mm", true);
     r1 = length(n["r_outer_mm"], key + ".r_outer_mm");
     if (!(r1 > r0)) y_.fail(key + ".r_outer_mm", "must exceed r_inner_mm (" + mm(r0) + " mm)");
-    if (r1 - r0 < kMinFeature) y_.fail(key + ".r_outer_mm", "radial thickness below 0.01 mm: too thin to mesh");
+    if (r1 - r0 < kMinFeature)
+      y_.fail(key + ".r_outer_mm", "radial thickness " + mm(r1 - r0) + " mm, below 0.01 mm: too thin to mesh (lengths are in mm: typed in metres?)");
   }
   // Checks the common length given directly or through a pitch; the first one given wins.
   void common_length(double L, const std::string& key, GearDesign& d) const {
