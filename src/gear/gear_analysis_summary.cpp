@@ -20,13 +20,13 @@ void GearAnalysis::damping_at_equilibrium() {
 // solves: -/+ the step and the point) at x_eq + X sin(t_j), t_j = 2 pi j / 16, and the
 // power-weighted mean over a cycle (trapezoid in t, exact for a smooth periodic integrand's
 // low harmonics; the 8-phase value on every other node is its check). On a mirror-symmetric
-// cell with x_eq = 0, c(-x) = c(x): the shifts at and above zero only.
+// cell with both stages' equilibria at 0, c(-x) = c(x): the shifts at and above zero only.
 void GearAnalysis::damping_over_stroke() {
   const double X = g_.working_amplitude;
   if (!(X > 0)) return;
   say("eddy damping over the fast stage's stroke");
   const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
-  const bool even = odd_ && g_.fast_equilibrium == 0;
+  const bool even = odd_ && g_.fast_equilibrium == 0 && g_.input_equilibrium == 0;
   constexpr int M = 16;
   std::map<double, double> c_at;  // by shift from x_eq
   const int before = in_->positions();
