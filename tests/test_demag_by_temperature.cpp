@@ -42,3 +42,21 @@ TEST(DemagByTemperature, OnePerTemperatureFallingAndTheLeastIsTheMargin) {
   const double x_mm = std::atof(g.demag_worst.c_str() + at + 10);
   EXPECT_LE(std::abs(x_mm), 0.5 * 2 * d.L / d.fast.poles * 1e3 + 1e-9) << g.demag_worst;
 }
+
+// A stack whose magnet gives no Hcj is unchecked, never passed: it is listed
+// (demagnetisation.unchecked_stacks), a note says so, and the margin reported is the other
+// stack's alone.
+TEST(DemagByTemperature, AMagnetWithoutHcjIsUncheckedNotPassed) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  d.fast.magnet.Hcj = 0, d.fast.magnet.name = "N48H without Hcj";  // a material of its own
+  gear::AnalysisOptions o;
+  o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping = false, o.temperature_sweep = false;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  ASSERT_EQ(g.demag_unchecked, std::vector<std::string>{"fast"});
+  EXPECT_TRUE(std::isfinite(g.demag_min_margin));  // the stator's, checked
+  EXPECT_EQ(g.demag_worst.rfind("stator", 0), 0u) << g.demag_worst;
+  bool said = false;
+  for (const auto& n : g.notes) said = said || n.find("the fast magnets (N48H without Hcj) give no Hcj: unchecked") != std::string::npos;
+  EXPECT_TRUE(said);
+}

@@ -44,6 +44,8 @@ struct GearFigures {
   double demag_min_margin = std::numeric_limits<double>::quiet_NaN();
   bool demag_ok = true;
   std::string demag_worst;  // which magnet, where and at what temperature
+  // Stacks whose magnet material gives no Hcj ("stator", "fast"): not checked, never passed.
+  std::vector<std::string> demag_unchecked;
   std::vector<std::pair<double, double>> demag_margin_vs_T;  // (C, least margin A/m) per temperature solved
   GearMasses masses;
   ForceCurve input_curve, fast_curve;

@@ -231,6 +231,13 @@ void GearAnalysis::summarise_demagnetisation() {
   } else {
     note("demagnetisation margins not computed: no magnet material gives Hcj");
   }
+  for (const auto& [stack, s] : {std::pair{"stator", &d_.stator}, std::pair{"fast", &d_.fast}})
+    if (!(s->magnet.Hcj > 0)) g_.demag_unchecked.push_back(stack);
+  if (!g_.demag_unchecked.empty() && std::isfinite(demag.margin))
+    for (const auto& stack : g_.demag_unchecked)
+      note(fmt::format("demagnetisation: the {} magnets ({}) give no Hcj: unchecked (the margin above is the other "
+                       "stack's only, not a pass for these)",
+                       stack, stack == std::string("stator") ? d_.stator.magnet.name : d_.fast.magnet.name));
 }
 
 void GearAnalysis::collect_statistics() {

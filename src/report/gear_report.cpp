@@ -77,6 +77,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
   j["demagnetisation"] = {{"min_margin_kA_per_m", or_null(g.demag_min_margin * 1e-3, demag)},
                           {"ok", demag ? nlohmann::json(g.demag_ok) : nlohmann::json(nullptr)},
                           {"worst", g.demag_worst},
+                          {"unchecked_stacks", g.demag_unchecked},
                           {"margin_by_temperature",
                            [&] {
                              nlohmann::json a = nlohmann::json::array();
