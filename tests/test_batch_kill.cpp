@@ -43,7 +43,7 @@ TEST(BatchKill, KilledBatchLeavesNoPartialItemAndResumes) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   while (!(fs::exists(out / "a" / "done") && fs::exists(out / "b" / "log.txt")) &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(600))  // a bound: ~5 s here, minutes under the sanitizers
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(fs::exists(out / "a" / "done")) << slurp(d.path / "batch1.log");
   kill(pid, SIGTERM);
