@@ -108,18 +108,19 @@ Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCu
 
 }  // namespace
 
-// The periodic cell of d's mesh preset and its forces' factor to the device's scale.
-static model::RegionsModel pair_cell_of(const GearDesign& d, double& scale) {
-  model::RegionsModel m = expand_gear(d, Scope::Cell);
-  scale = d.periods * d.L / (m.boundary.z1 - m.boundary.z0);
-  return m;
+PairedCell PairedCell::of(const GearDesign& d, bool on) {
+  PairedCell p;
+  if (!on) return p;
+  p.on = true;
+  p.model = expand_gear(d, Scope::Cell);
+  p.scale = d.periods * d.L / (p.model.boundary.z1 - p.model.boundary.z0);
+  return p;
 }
 
 DeviceStaticTestSweep::DeviceStaticTestSweep(const GearDesign& d, const study::StudyOptions& so,
                                              const CellInputCurves& cell, double half_range, bool paired)
-    : box_(expand_device_in_box(d)), so_(so), cell_(cell), half_range_(half_range), paired_(paired) {
+    : box_(expand_device_in_box(d)), so_(so), cell_(cell), half_range_(half_range), pair_(PairedCell::of(d, paired)) {
   mesh_ = d.mesh_quality;
-  if (paired_) pair_cell_ = pair_cell_of(d, pair_scale_);
   if (!cell.input || !cell.fast || !(cell.period > 0) || !(half_range > 0))
     throw std::invalid_argument("device static test: needs the cell's input curves and a positive range");
   // Samples every tooth pitch / 24 (0.58 mm on the prototype; at / 12 the n = 4 gear's
@@ -159,23 +160,23 @@ void DeviceStaticTestSweep::solve_part(int part) {
   // when the device is odd but that cell is not mirror-symmetric, its mirrored shifts too.
   std::unique_ptr<study::SlidingStudy> pc;
   bool pair_odd = false;
-  if (paired_) {
-    pc = std::make_unique<study::SlidingStudy>(pair_cell_, so_, "input");
+  if (pair_.on) {
+    pc = std::make_unique<study::SlidingStudy>(pair_.model, so_, "input");
     pc->setup();
-    pair_odd = find_mirror_plane(pair_cell_).has_value();
+    pair_odd = find_mirror_plane(pair_.model).has_value();
   }
-  const int c_in = pair_cell_.body_index("input"), c_fast = pair_cell_.body_index("fast");
+  const int c_in = pair_.model.body_index("input"), c_fast = pair_.model.body_index("fast");
   for (int k = first; dir > 0 ? k <= last : k >= last; k += dir) {
     const std::vector<double> f = st.solve_at(x_[k]);
     f_in_[k] = f[i_in], f_fast_[k] = f[i_fast];
     if (odd_) f_in_[2 * split_ - k] = -f[i_in], f_fast_[2 * split_ - k] = -f[i_fast];
     if (!pc) continue;
     const std::vector<double> p = pc->solve_at(x_[k]);
-    p_in_[k] = pair_scale_ * p[c_in], p_fast_[k] = pair_scale_ * p[c_fast];
+    p_in_[k] = pair_.scale * p[c_in], p_fast_[k] = pair_.scale * p[c_fast];
     if (odd_ && pair_odd) p_in_[2 * split_ - k] = -p_in_[k], p_fast_[2 * split_ - k] = -p_fast_[k];
     if (odd_ && !pair_odd) {
       const std::vector<double> q = pc->solve_at(x_[2 * split_ - k]);
-      p_in_[2 * split_ - k] = pair_scale_ * q[c_in], p_fast_[2 * split_ - k] = pair_scale_ * q[c_fast];
+      p_in_[2 * split_ - k] = pair_.scale * q[c_in], p_fast_[2 * split_ - k] = pair_.scale * q[c_fast];
     }
   }
   unknowns_[part] = st.unknowns(), newton_[part] = st.newton_iterations(), analyses_[part] = st.analyses();
@@ -191,19 +192,19 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
   t.unknowns = std::max(unknowns_[0], unknowns_[1]);
   t.positions = positions();
   t.mirror_symmetric = odd_;
-  t.mesh = mesh_, t.paired = paired_;
+  t.mesh = mesh_, t.paired = pair_.on;
   t.worst_margin = margin_[0].margin <= margin_[1].margin ? margin_[0] : margin_[1];
   t.newton_iterations = newton_[0] + newton_[1];
   t.analyses = analyses_[0] + analyses_[1];
   const double step = cell_.period / kStepsPerPitch;
   const TrigInterpolant cin(*cell_.input, cell_.period), cfast(*cell_.fast, cell_.period);
-  const auto* pin = paired_ ? &p_in_ : nullptr;
-  const auto* pfast = paired_ ? &p_fast_ : nullptr;
+  const auto* pin = pair_.on ? &p_in_ : nullptr;
+  const auto* pfast = pair_.on ? &p_fast_ : nullptr;
   const Figures a = read(DeviceCurve(x_, f_in_, &cin, pin), DeviceCurve(x_, f_fast_, &cfast, pfast), cell_, step, half_range_);
   std::vector<double> xh, fih, ffh, pih, pfh;  // every other sample, the equilibrium's included
   for (size_t k = 0; k < x_.size(); k += 2)
     xh.push_back(x_[k]), fih.push_back(f_in_[k]), ffh.push_back(f_fast_[k]), pih.push_back(p_in_[k]), pfh.push_back(p_fast_[k]);
-  const Figures b = read(DeviceCurve(xh, fih, &cin, paired_ ? &pih : nullptr), DeviceCurve(xh, ffh, &cfast, paired_ ? &pfh : nullptr),
+  const Figures b = read(DeviceCurve(xh, fih, &cin, pair_.on ? &pih : nullptr), DeviceCurve(xh, ffh, &cfast, pair_.on ? &pfh : nullptr),
                          cell_, step, half_range_);
   t.stall_force = a.stall, t.stall_shift = a.stall_at, t.force_ratio = a.force_ratio;
   t.equilibrium = a.eq, t.k_input = a.k_in;
@@ -222,11 +223,10 @@ constexpr int kDescribingPoints = 16;  // the difference's quadrature (checked a
 
 DeviceFastStiffnessSweep::DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq,
                                                    double X, bool paired)
-    : box_(expand_device_in_box(d)), so_(so), x_eq_(x_eq), X_(X), paired_(paired) {
-  if (paired_) pair_cell_ = pair_cell_of(d, pair_scale_);
+    : box_(expand_device_in_box(d)), so_(so), x_eq_(x_eq), X_(X), pair_(PairedCell::of(d, paired)) {
   if (!(X > 0)) throw std::invalid_argument("device fast-stage stiffness: a positive amplitude is required");
   // Odd forces about x_eq = 0: the positive nodes only (the pair's cell must be odd too).
-  odd_ = x_eq == 0 && find_mirror_plane(box_).has_value() && (!paired_ || find_mirror_plane(pair_cell_).has_value());
+  odd_ = x_eq == 0 && find_mirror_plane(box_).has_value() && (!pair_.on || find_mirror_plane(pair_.model).has_value());
   // The nodes as describing_stiffness_by_solves forms them, ascending.
   const int M = kDescribingPoints;
   for (int j = odd_ ? 1 : -M / 4; j <= M / 4; ++j)
@@ -239,15 +239,15 @@ void DeviceFastStiffnessSweep::solve_part(int part) {
   study::SlidingStudy st(box_, so_, "fast");
   st.setup();
   std::unique_ptr<study::SlidingStudy> pc;
-  if (paired_) {
-    pc = std::make_unique<study::SlidingStudy>(pair_cell_, so_, "fast");
+  if (pair_.on) {
+    pc = std::make_unique<study::SlidingStudy>(pair_.model, so_, "fast");
     pc->setup();
   }
-  const int i_fast = box_.body_index("fast"), c_fast = pair_cell_.body_index("fast");
+  const int i_fast = box_.body_index("fast"), c_fast = pair_.model.body_index("fast");
   const int n = static_cast<int>(x_.size()), half = (n + 1) / 2;
   const auto solve = [&](int k) {
     f_[k] = st.solve_at(x_eq_ + x_[k])[i_fast];
-    if (pc) p_[k] = pair_scale_ * pc->solve_at(x_eq_ + x_[k])[c_fast];
+    if (pc) p_[k] = pair_.scale * pc->solve_at(x_eq_ + x_[k])[c_fast];
   };
   // Part 0 the lower half ascending, part 1 the upper half descending from the far end.
   if (part == 0)
@@ -265,7 +265,7 @@ DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::
   auto diff = [&](double x) {
     const double s = odd_ && x < 0 ? -1.0 : 1.0, xs = s * x;
     for (size_t k = 0; k < x_.size(); ++k)
-      if (std::abs(x_[k] - xs) <= 1e-12 * X_) return s * (f_[k] - (paired_ ? p_[k] : cell_force(x_eq_ + x_[k])));
+      if (std::abs(x_[k] - xs) <= 1e-12 * X_) return s * (f_[k] - (pair_.on ? p_[k] : cell_force(x_eq_ + x_[k])));
     throw std::logic_error("device fast-stage stiffness: a quadrature node was not solved");
   };
   const DescribingStiffness ds =

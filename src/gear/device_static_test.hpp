@@ -54,6 +54,15 @@ struct CellInputCurves {
 // own study: the positions at and above the equilibrium ascending, those below descending),
 // then read. Each part's results depend only on that part: the figures do not depend on the
 // threads.
+// The periodic cell that pairs a device solved on its own mesh preset (see below): the cell of
+// that preset and its forces' factor to the device's scale; `on` false: no pair.
+struct PairedCell {
+  bool on = false;
+  model::RegionsModel model;
+  double scale = 1;
+  static PairedCell of(const GearDesign& d, bool on);
+};
+
 // The end effects on another mesh (`paired`): the device is solved on `d`'s mesh preset and,
 // beside it at the same shifts, the periodic cell of that same preset (the pair); the device
 // curve is the finer cell's interpolant plus the pair's difference. The two meshes' errors in
@@ -73,10 +82,8 @@ class DeviceStaticTestSweep {
   CellInputCurves cell_;
   double half_range_ = 0;
   std::vector<double> x_, f_in_, f_fast_;  // by shift
-  bool paired_ = false;
   std::string mesh_;
-  model::RegionsModel pair_cell_;           // the cell on the device's mesh preset (paired)
-  double pair_scale_ = 1;                   // its forces to the device's scale
+  PairedCell pair_;                         // the cell on the device's mesh preset (paired)
   std::vector<double> p_in_, p_fast_;       // its forces at x_ (device scale)
   int split_ = 0;                           // x_[split_] is the equilibrium
   study::SlidingStudy::MagnetMargin margin_[2];  // each part's worst magnet working point
@@ -114,9 +121,7 @@ class DeviceFastStiffnessSweep {
   double x_eq_ = 0, X_ = 0;
   bool odd_ = false;
   std::vector<double> x_, f_;  // shifts solved and the device's fast-stage force there
-  bool paired_ = false;
-  model::RegionsModel pair_cell_;
-  double pair_scale_ = 1;
+  PairedCell pair_;
   std::vector<double> p_;      // the pair's cell force there (device scale)
   study::SlidingStudy::MagnetMargin margin_[2];
 };
