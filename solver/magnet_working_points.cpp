@@ -32,7 +32,7 @@ std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& 
 }
 
 std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
-                                                      double fraction) {
+                                                      double fraction, const std::map<int, double>& knee_by_label) {
   const std::vector<double> h = magnet_field_along_magnetisation(sys, x);
   std::map<int, std::vector<std::pair<double, double>>> by_label;  // (field, volume)
   const auto& corners = sys.space().corners;
@@ -49,13 +49,22 @@ std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem&
     double total = 0;
     for (const auto& p : v) total += p.second;
     double acc = 0;
-    MagnetWorkingPoint w{label, v.back().first, total};
+    MagnetWorkingPoint w{label, v.back().first, total, 0};
     for (const auto& p : v) {
       acc += p.second;
       if (acc >= fraction * total) {
         w.field = p.first;
         break;
       }
+    }
+    const auto knee = knee_by_label.find(label);
+    if (knee != knee_by_label.end() && total > 0) {
+      double below = 0;
+      for (const auto& p : v) {
+        if (!(p.first < knee->second)) break;
+        below += p.second;
+      }
+      w.share_past_knee = below / total;
     }
     out.push_back(w);
   }

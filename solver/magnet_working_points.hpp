@@ -7,6 +7,7 @@
 // refinement while the demagnetised volume it stands for shrinks to nothing.
 #pragma once
 #include <Eigen/Dense>
+#include <map>
 #include <vector>
 
 #include "solver/magnetostatic_system.hpp"
@@ -21,12 +22,17 @@ std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& 
 // volume stays above (the volume-weighted quantile of the element means). A knee crossed
 // only in a vanishing corner volume does not lose the magnet; a quantile converges under
 // refinement where the minimum over elements would not.
+// With a knee for the label (H . M_hat below which the magnet loses magnetisation for good,
+// A/m, negative), also the share of the ring's volume whose element means lie below it: how
+// much of the magnet a knee crossing costs, not only whether one happens.
 struct MagnetWorkingPoint {
   int label = -1;
   double field = 0;   // H . M_hat (A/m) at the quantile
   double volume = 0;  // m^3, the ring's
+  double share_past_knee = 0;  // of the volume, 0..1 (0 where no knee was given)
 };
 std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
-                                                      double fraction);
+                                                      double fraction,
+                                                      const std::map<int, double>& knee_by_label = {});
 
 }  // namespace zg::solver

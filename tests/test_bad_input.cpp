@@ -196,6 +196,10 @@ std::vector<BadCase> bad_cases() {
   c.push_back({"MagnetWithoutBr",
                model("materials:\n  n48h: {type: magnet, mu_rec: 1.05}\n", "regions:\n" + ringA), {},
                "materials.n48h.Br_T", {}});
+  c.push_back({"KneeBeyondHcj",
+               model("materials:\n  n48h: {type: magnet, Br_T: 1.39, Hcj_kA_per_m: 1353, knee_fraction_of_Hcj: 1.2}\n",
+                     "regions:\n" + ringA),
+               {}, "materials.n48h.knee_fraction_of_Hcj", {"0.5 .. 1"}});
   c.push_back({"MagnetWithoutMagnetization",
                model(M, "regions:\n  - {name: ringA, body: A, material: n48h, r: [10, 20], z: [0, 10]}\n"), {},
                "regions[0].magnetization", {}});

@@ -5,7 +5,8 @@
 //    the elements at its ends), and the coordinates are in mm;
 //  - the nodal A at each shared point is the solution's value at that node;
 //  - region and body names travel as field-data legends;
-//  - the magnets' demagnetisation margin is H . M_hat + Hcj in kA/m, 0 outside magnets.
+//  - the magnets' demagnetisation margin is H . M_hat + knee (0.9 Hcj by default) in kA/m, 0
+//    outside magnets.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -116,7 +117,7 @@ TEST(Vtu, SolveOutputsCarryNamesAndTheDemagnetisationMargin) {
   double least = 1e300;
   for (size_t e = 0; e < margin.size(); ++e) {
     if (region[e] == 0) {  // the magnet, magnetised along +z: M_hat = (0, 1)
-      EXPECT_NEAR(margin[e], (H[3 * e + 1] + 1.2e6) * 1e-3, 1e-6 * 1.2e3);
+      EXPECT_NEAR(margin[e], (H[3 * e + 1] + s.model().materials[0].knee()) * 1e-3, 1e-6 * 1.2e3);  // knee 0.9 Hcj
       least = std::min(least, margin[e]);
       ++magnets;
     } else {
@@ -124,6 +125,6 @@ TEST(Vtu, SolveOutputsCarryNamesAndTheDemagnetisationMargin) {
     }
   }
   EXPECT_GT(magnets, 10);
-  // A free magnet's own field opposes its magnetisation: every margin is below Hcj.
-  EXPECT_LT(least, 1.2e3);
+  // A free magnet's own field opposes its magnetisation: every margin is below the knee.
+  EXPECT_LT(least, s.model().materials[0].knee() * 1e-3);
 }

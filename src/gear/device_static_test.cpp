@@ -193,7 +193,8 @@ DeviceStaticTest DeviceStaticTestSweep::figures() const {
   t.positions = positions();
   t.mirror_symmetric = odd_;
   t.mesh = mesh_, t.paired = pair_.on;
-  t.worst_margin = margin_[0].margin <= margin_[1].margin ? margin_[0] : margin_[1];
+  t.worst_margin = margin_[0];
+  t.worst_margin.merge(margin_[1]);
   t.newton_iterations = newton_[0] + newton_[1];
   t.analyses = analyses_[0] + analyses_[1];
   const double step = cell_.period / kStepsPerPitch;
@@ -271,7 +272,8 @@ DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::
   const DescribingStiffness ds =
       describing_stiffness_by_solves([&](double x) { return diff(x); }, 0.0, X_, kDescribingPoints / 2, 0.0, 1);
   r.difference = ds.k;
-  r.worst_margin = margin_[0].margin <= margin_[1].margin ? margin_[0] : margin_[1];
+  r.worst_margin = margin_[0];
+  r.worst_margin.merge(margin_[1]);
   r.k_effective = k_cell + ds.k;
   r.change = r.k_effective != 0 ? std::abs(ds.change * ds.k / r.k_effective) : 0.0;
   r.done = true;

@@ -6,6 +6,7 @@
 #pragma once
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,14 +40,23 @@ struct GearFigures {
   std::vector<double> temperatures_C, stall_vs_T;                       // C, N
   double stall_slope_N_per_C = 0;
   // Demagnetisation: the worst working point of every magnet, H.M_hat (A/m, negative when
-  // opposing), against its knee -Hcj(T), over the solved positions and temperatures.
-  // margin = H.M_hat + Hcj(T) (A/m); ok when every margin >= 0. NaN: not computed.
+  // opposing), against its knee -knee_fraction Hcj(T) (0.9 unless the material says), over
+  // the solved positions and temperatures.
+  // margin = H.M_hat + knee (A/m); ok when every margin >= 0. NaN: not computed.
   double demag_min_margin = std::numeric_limits<double>::quiet_NaN();
   bool demag_ok = true;
   std::string demag_worst;  // which magnet, where and at what temperature
   // Stacks whose magnet material gives no Hcj ("stator", "fast"): not checked, never passed.
   std::vector<std::string> demag_unchecked;
   std::vector<std::pair<double, double>> demag_margin_vs_T;  // (C, least margin A/m) per temperature solved
+  // Per checked stack ("stator", "fast"): the largest share of one magnet's volume whose
+  // working point lies past its knee (0..1) at any position and temperature solved, and where.
+  struct KneeShare {
+    double share = 0;
+    std::string where;
+  };
+  std::map<std::string, KneeShare> demag_past_knee;
+  std::map<std::string, double> demag_knee_fraction;  // per stack, of Hcj
   GearMasses masses;
   ForceCurve input_curve, fast_curve;
   ForceCurve fast_force_vs_input;  // the locked fast stage's force along the input curve

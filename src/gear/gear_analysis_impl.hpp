@@ -64,13 +64,21 @@ struct DemagRecord {
   void take(const study::SlidingStudy& s, const std::string& stage, double T_C, double period) {
     take(s.worst_magnet_margin(), stage, T_C, period);
   }
+  std::map<std::string, GearFigures::KneeShare> past_knee;  // by stack (body)
   void take(const study::SlidingStudy::MagnetMargin& w, const std::string& stage, double T_C, double period) {
     if (!std::isfinite(w.margin)) return;
+    const auto wrapped = [&](double s) { return period > 0 ? s - period * std::floor(s / period + 0.5) : s; };
+    for (const auto& [body, k] : w.past_knee) {
+      GearFigures::KneeShare& mine = past_knee[body];
+      if (mine.where.empty() || k.share > mine.share)
+        mine = {k.share, fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C", k.region, stage,
+                                     wrapped(k.shift) * 1e3, T_C)};
+    }
     const auto it = by_T.find(T_C);
     if (it == by_T.end() || w.margin < it->second) by_T[T_C] = w.margin;
     if (w.margin < margin) {
       margin = w.margin;
-      const double x = period > 0 ? w.shift - period * std::floor(w.shift / period + 0.5) : w.shift;
+      const double x = wrapped(w.shift);
       where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage, x * 1e3,
                           T_C, w.field * 1e-3);
     }
@@ -81,6 +89,10 @@ struct DemagRecord {
       if (it == by_T.end() || m < it->second) by_T[T] = m;
     }
     if (o.margin < margin) margin = o.margin, where = o.where;
+    for (const auto& [body, k] : o.past_knee) {
+      GearFigures::KneeShare& mine = past_knee[body];
+      if (mine.where.empty() || k.share > mine.share) mine = k;
+    }
   }
 };
 

@@ -227,12 +227,24 @@ void GearAnalysis::summarise_demagnetisation() {
     g_.demag_ok = demag.margin >= 0;
     g_.demag_worst = demag.where;
     for (const auto& [T, m] : demag.by_T) g_.demag_margin_vs_T.push_back({T, m});
-    if (!g_.demag_ok) note("WARNING: a magnet is driven past its knee (-Hcj): " + demag.where);
+    if (!g_.demag_ok) note("WARNING: a magnet is driven past its knee (-knee_fraction Hcj): " + demag.where);
   } else {
     note("demagnetisation margins not computed: no magnet material gives Hcj");
   }
-  for (const auto& [stack, s] : {std::pair{"stator", &d_.stator}, std::pair{"fast", &d_.fast}})
-    if (!(s->magnet.Hcj > 0)) g_.demag_unchecked.push_back(stack);
+  for (const auto& [stack, s] : {std::pair{"stator", &d_.stator}, std::pair{"fast", &d_.fast}}) {
+    if (!(s->magnet.Hcj > 0)) {
+      g_.demag_unchecked.push_back(stack);
+      continue;
+    }
+    g_.demag_knee_fraction[stack] = s->magnet.knee_fraction;
+    const auto it = demag.past_knee.find(stack);
+    if (it == demag.past_knee.end()) continue;
+    g_.demag_past_knee[stack] = it->second;
+    if (it->second.share > 0)
+      note(fmt::format("demagnetisation: {:.2f} % of a {} magnet's volume is past its knee ({}): that share is lost "
+                       "for good",
+                       100 * it->second.share, stack, it->second.where));
+  }
   if (!g_.demag_unchecked.empty() && std::isfinite(demag.margin))
     for (const auto& stack : g_.demag_unchecked)
       note(fmt::format("demagnetisation: the {} magnets ({}) give no Hcj: unchecked (the margin above is the other "

@@ -35,6 +35,7 @@ struct GearMaterial {
   // magnets (values at T_ref_C; alpha are fractional per C)
   double Br = 0, mu_rec = 1, Hcj = 0;  // T, -, A/m
   double alpha_Br = 0, alpha_Hcj = 0, T_ref_C = 20, T_max_C = 1e9;
+  double knee_fraction = model::Material::kDefaultKneeFraction;  // the knee at this share of Hcj(T)
   // linear
   double mu_r = 1;
   // B-H table: a shipped table by name, or an absolute path to a CSV file

@@ -170,7 +170,8 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
     if (x.density != s.density || x.conductivity != s.conductivity || x.laminated != s.laminated ||
         (s.kind == GearMaterial::Kind::Linear && x.mu_r != s.mu_r) ||
         (s.kind == GearMaterial::Kind::Magnet &&
-         (x.mu_rec != s.mu_rec || x.Br != s.Br_at(d_.temperature_C) || x.Hcj != s.Hcj_at(d_.temperature_C))))
+         (x.mu_rec != s.mu_rec || x.Br != s.Br_at(d_.temperature_C) || x.Hcj != s.Hcj_at(d_.temperature_C) ||
+          x.knee_fraction != s.knee_fraction)))
       throw std::invalid_argument("expand_gear: two parts name the material '" + s.name + "' with different properties");
   } else {
     const GearMaterial& s = *p.mat;
@@ -180,6 +181,7 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
       case GearMaterial::Kind::Magnet:
         x.type = model::Material::Type::Magnet;
         x.Br = s.Br_at(d_.temperature_C), x.mu_rec = s.mu_rec, x.Hcj = s.Hcj_at(d_.temperature_C);
+        x.knee_fraction = s.knee_fraction;
         break;
       case GearMaterial::Kind::Linear: x.type = model::Material::Type::Linear, x.mu_r = s.mu_r; break;
       case GearMaterial::Kind::BHTable:

@@ -29,7 +29,7 @@ GearMaterial GearMaterialReader::definition(const YAML::Node& n, const std::stri
     if (n["laminated"]) m.laminated = y_.boolean(n["laminated"], key + ".laminated");
   };
   if (type == "magnet") {
-    y_.allow_keys(n, key, {"type", "grade", "Br_T", "mu_rec", "Hcj_kA_per_m", "alpha_Br_pct_per_C",
+    y_.allow_keys(n, key, {"type", "grade", "Br_T", "mu_rec", "Hcj_kA_per_m", "knee_fraction_of_Hcj", "alpha_Br_pct_per_C",
                            "alpha_Hcj_pct_per_C", "T_max_C", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
     m.kind = GearMaterial::Kind::Magnet;
     if (n["grade"]) {
@@ -43,6 +43,8 @@ GearMaterial GearMaterialReader::definition(const YAML::Node& n, const std::stri
     if (m.Br > 2.5) y_.fail(key + ".Br_T", "above 2.5 T: not a permanent magnet");
     if (n["mu_rec"]) m.mu_rec = y_.positive(n["mu_rec"], key + ".mu_rec");
     if (n["Hcj_kA_per_m"]) m.Hcj = 1e3 * y_.positive(n["Hcj_kA_per_m"], key + ".Hcj_kA_per_m");
+    if (n["knee_fraction_of_Hcj"])
+      m.knee_fraction = model::parse_knee_fraction(y_, n["knee_fraction_of_Hcj"], key + ".knee_fraction_of_Hcj");
     if (n["alpha_Br_pct_per_C"]) m.alpha_Br = y_.number(n["alpha_Br_pct_per_C"], key + ".alpha_Br_pct_per_C") / 100;
     if (n["alpha_Hcj_pct_per_C"])
       m.alpha_Hcj = y_.number(n["alpha_Hcj_pct_per_C"], key + ".alpha_Hcj_pct_per_C") / 100;

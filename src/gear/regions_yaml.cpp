@@ -55,6 +55,8 @@ void write_regions_yaml(std::ostream& out, const model::RegionsModel& m,
       case model::Material::Type::Magnet:
         out << "type: magnet, Br_T: " << num(x.Br) << ", mu_rec: " << num(x.mu_rec);
         if (x.Hcj > 0) out << ", Hcj_kA_per_m: " << num(x.Hcj / 1e3);
+        if (x.Hcj > 0 && x.knee_fraction != model::Material::kDefaultKneeFraction)
+          out << ", knee_fraction_of_Hcj: " << num(x.knee_fraction);
         break;
       case model::Material::Type::Linear: out << "type: linear, mu_r: " << num(x.mu_r); break;
       case model::Material::Type::BHTable: {

@@ -5,11 +5,22 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "model/material_library.hpp"
 #include "model/yaml_access.hpp"
 #include "solver/constants.hpp"
 
 namespace zg::model {
+
+double parse_knee_fraction(const YamlAccess& y, const YAML::Node& n, const std::string& key) {
+  const double f = y.number(n, key);
+  // Hk/Hcj of a real sintered magnet lies between about 0.5 (a poor loop) and 1 (square);
+  // the knee cannot lie beyond Hcj.
+  if (!(f >= 0.5 && f <= 1)) y.fail(key, fmt::format("expected 0.5 .. 1 (the knee Hk as a fraction of Hcj), got {}", f));
+  return f;
+}
+
 namespace {
 std::string fmt_mm(double metres) {
   char b[32];
@@ -36,7 +47,8 @@ Material parse_material(const YamlAccess& y, const std::string& name, const YAML
     y.fail(key + ".conductivity_S_per_m", "expected 0 .. 1e9 S/m (copper: 5.8e7)");
   if (n["laminated"]) m.laminated = y.boolean(n["laminated"], key + ".laminated");
   if (type == "magnet") {
-    y.allow_keys(n, key, {"type", "Br_T", "mu_rec", "grade", "Hcj_kA_per_m", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
+    y.allow_keys(n, key, {"type", "Br_T", "mu_rec", "grade", "Hcj_kA_per_m", "knee_fraction_of_Hcj", "density_kg_per_m3",
+                          "conductivity_S_per_m", "laminated"});
     m.type = Material::Type::Magnet;
     if (n["grade"]) {
       try {
@@ -53,6 +65,7 @@ Material parse_material(const YamlAccess& y, const std::string& name, const YAML
     if (n["Br_T"]) m.Br = y.positive(n["Br_T"], key + ".Br_T");
     if (n["mu_rec"]) m.mu_rec = y.positive(n["mu_rec"], key + ".mu_rec");
     if (n["Hcj_kA_per_m"]) m.Hcj = 1e3 * y.positive(n["Hcj_kA_per_m"], key + ".Hcj_kA_per_m");
+    if (n["knee_fraction_of_Hcj"]) m.knee_fraction = parse_knee_fraction(y, n["knee_fraction_of_Hcj"], key + ".knee_fraction_of_Hcj");
   } else if (type == "linear") {
     y.allow_keys(n, key, {"type", "mu_r", "density_kg_per_m3", "conductivity_S_per_m", "laminated"});
     m.type = Material::Type::Linear;

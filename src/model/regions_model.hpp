@@ -8,6 +8,10 @@
 
 #include "solver/bh_curve.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace zg::model {
 
 struct Material {
@@ -20,6 +24,12 @@ struct Material {
   std::shared_ptr<const solver::BHCurve> curve;  // B-H table
   double density = 0;    // kg/m^3 (0 if not given)
   double Hcj = 0;        // A/m, intrinsic coercivity (magnets; 0 if not given)
+  // The knee of the intrinsic curve, where irreversible loss starts, as a fraction of Hcj
+  // (the loop's squareness Hk/Hcj). Grade charts rarely give it; sintered NdFeB reaches
+  // 0.9 or better, so 0.9 is the stated default.
+  static constexpr double kDefaultKneeFraction = 0.9;
+  double knee_fraction = kDefaultKneeFraction;
+  double knee() const { return knee_fraction * Hcj; }  // A/m; the magnet is lost where H.M_hat < -knee()
   double conductivity = 0;  // S/m (0: an insulator, or not given); eddy damping only
   bool laminated = false;   // carries no azimuthal current (laminations, bonded powder)
   bool is_vacuum() const { return type == Type::Linear && mu_r == 1.0; }
@@ -66,5 +76,9 @@ struct RegionsModel {
 
 // Reads and validates a regions model; every problem is an InputError naming file and key.
 RegionsModel load_regions_model(const std::string& path);
+
+// A magnet's `knee_fraction_of_Hcj` (regions models and gear designs alike), 0.5 .. 1.
+class YamlAccess;
+double parse_knee_fraction(const YamlAccess& y, const YAML::Node& n, const std::string& key);
 
 }  // namespace zg::model

@@ -85,9 +85,19 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                                a.push_back({{"temperature_C", T}, {"min_margin_kA_per_m", m * 1e-3}});
                              return a;
                            }()},
+                          {"knee_fraction_of_Hcj", g.demag_knee_fraction},
+                          {"volume_share_past_knee",
+                           [&] {
+                             nlohmann::json o = nlohmann::json::object();
+                             for (const auto& [stack, k] : g.demag_past_knee)
+                               o[stack] = {{"share", k.share}, {"where", k.where}};
+                             return o;
+                           }()},
                           {"definition",
-                           "least H.M_hat + Hcj(T) over magnets, positions solved and temperatures; H.M_hat is "
-                           "the value all but 0.5 % of a magnet's volume stays above (element means)"}};
+                           "least H.M_hat + knee over magnets, positions solved and temperatures, the knee being "
+                           "knee_fraction_of_Hcj x Hcj(T); H.M_hat is the value all but 0.5 % of a magnet's volume "
+                           "stays above (element means); volume_share_past_knee: per stack, the largest share of one "
+                           "magnet's volume whose element means lie past its knee"}};
   if (g.device_done) {
     const gear::DeviceStaticTest& t = g.device;
     nlohmann::json curve = nlohmann::json::array();
@@ -288,6 +298,13 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   if (std::isfinite(g.demag_min_margin))
     row("demagnetisation: least margin to the knee", fmt::format("{:.0f} kA/m ({}) — {}", g.demag_min_margin * 1e-3,
                                                                    g.demag_ok ? "ok" : "LOST", g.demag_worst));
+  if (!g.demag_past_knee.empty()) {
+    std::string t;
+    for (const auto& [stack, k] : g.demag_past_knee)
+      t += fmt::format("{}{}: {:.2f} %{}", t.empty() ? "" : "; ", stack, 100 * k.share,
+                       k.share > 0 ? " (" + k.where + ")" : std::string());
+    row("demagnetisation: largest share of a magnet's volume past its knee", t);
+  }
   if (g.demag_margin_vs_T.size() > 1) {
     std::string t;
     for (const auto& [T, m] : g.demag_margin_vs_T) t += fmt::format("{}{:.0f} kA/m at {:.0f} C", t.empty() ? "" : ", ", m * 1e-3, T);

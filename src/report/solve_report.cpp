@@ -51,8 +51,8 @@ void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& 
   for (size_t i = 0; i < m.regions.size(); ++i) tags[0].legend.push_back({static_cast<int>(i), m.regions[i].name});
   tags[1].legend.push_back({-1, "none"});
   for (size_t i = 0; i < m.bodies.size(); ++i) tags[1].legend.push_back({static_cast<int>(i), m.bodies[i]});
-  // The magnets' demagnetisation margin H . M_hat + Hcj per element (kA/m; negative: past the
-  // knee), 0 outside magnets and where the material gives no Hcj.
+  // The magnets' demagnetisation margin H . M_hat + knee per element (kA/m; the knee is
+  // knee_fraction Hcj; negative: past it), 0 outside magnets and where the material gives no Hcj.
   solver::CellField demag{"magnet_demag_margin_kA_per_m", {}};
   const std::vector<double> A = sys.field_values(s.solution());
   for (size_t e = 0; e < sys.labels().size(); ++e) {
@@ -60,7 +60,7 @@ void write_solve_outputs(const study::MagnetostaticStudy& s, const std::string& 
     tags[0].values.push_back(l);
     tags[1].values.push_back(s.body_of_label()[l + 1]);
     const auto& law = sys.physics_of_element(static_cast<int>(e)).law;
-    const double hcj = l >= 0 ? m.material_of(m.regions[l]).Hcj : 0.0;
+    const double hcj = l >= 0 ? m.material_of(m.regions[l]).knee() : 0.0;
     const double br = std::hypot(law.br_r, law.br_z);
     double margin = 0;
     if (law.kind == solver::MaterialLaw::Kind::Magnet && hcj > 0 && br > 0) {

@@ -302,13 +302,28 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
 
 void SlidingStudy::record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x,
                                          double shift) {
-  for (const auto& w : solver::magnet_working_points(sys, x, kDemagVolumeFraction)) {
-    if (w.label < 0) continue;
+  std::map<int, double> knee_by_label;
+  for (size_t l = 0; l < model_.regions.size(); ++l) {
+    const model::Material& mat = model_.material_of(model_.regions[l]);
+    if (mat.type == model::Material::Type::Magnet && mat.Hcj > 0) knee_by_label[static_cast<int>(l)] = -mat.knee();
+  }
+  MagnetMargin here;
+  for (const auto& w : solver::magnet_working_points(sys, x, kDemagVolumeFraction, knee_by_label)) {
+    if (w.label < 0 || !knee_by_label.count(w.label)) continue;
     const model::Region& reg = model_.regions[w.label];
-    const double hcj = model_.material_of(reg).Hcj;
-    if (!(hcj > 0)) continue;
-    const double margin = w.field + hcj;
-    if (margin < worst_margin_.margin) worst_margin_ = {margin, w.field, reg.name, shift};
+    const double margin = w.field - knee_by_label[w.label];
+    if (margin < here.margin) here.margin = margin, here.field = w.field, here.region = reg.name, here.shift = shift;
+    MagnetMargin::PastKnee& k = here.past_knee[reg.body];
+    if (k.region.empty() || w.share_past_knee > k.share) k = {w.share_past_knee, reg.name, shift};
+  }
+  worst_margin_.merge(here);
+}
+
+void SlidingStudy::MagnetMargin::merge(const MagnetMargin& o) {
+  if (o.margin < margin) margin = o.margin, field = o.field, region = o.region, shift = o.shift;
+  for (const auto& [body, k] : o.past_knee) {
+    PastKnee& mine = past_knee[body];
+    if (mine.region.empty() || k.share > mine.share) mine = k;
   }
 }
 

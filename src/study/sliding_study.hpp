@@ -83,7 +83,8 @@ class SlidingStudy {
   const StageTimes& times() const { return times_; }
 
   // The worst magnet working point over every position solved so far: the least
-  // H . M_hat + Hcj (A/m) over magnets whose material gives Hcj (margin +inf if none),
+  // H . M_hat + knee (A/m; knee = knee_fraction Hcj, model::Material) over magnets whose
+  // material gives Hcj (margin +inf if none),
   // H . M_hat taken where all but kDemagVolumeFraction of each magnet's volume stays above
   // (solver::magnet_working_points: corner singularities do not count as a lost magnet).
   static constexpr double kDemagVolumeFraction = 0.005;
@@ -92,6 +93,16 @@ class SlidingStudy {
     double field = 0;                                          // H . M_hat there (A/m)
     std::string region;
     double shift = 0;  // m, of the moving body
+    // By body holding magnets: the largest share of one magnet region's volume past its
+    // knee at any position solved (0..1), and which region and shift gave it.
+    struct PastKnee {
+      double share = 0;
+      std::string region;
+      double shift = 0;
+    };
+    std::map<std::string, PastKnee> past_knee;
+    // The lesser margin of the two and the larger share per body.
+    void merge(const MagnetMargin& o);
   };
   const MagnetMargin& worst_magnet_margin() const { return worst_margin_; }
 
