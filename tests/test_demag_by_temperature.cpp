@@ -60,3 +60,30 @@ TEST(DemagByTemperature, AMagnetWithoutHcjIsUncheckedNotPassed) {
   for (const auto& n : g.notes) said = said || n.find("the fast magnets (N48H without Hcj) give no Hcj: unchecked") != std::string::npos;
   EXPECT_TRUE(said);
 }
+
+// The knee fraction reaches every solve: with the knee at Hcj(T) instead of 0.9 Hcj(T), the
+// least margin at each temperature rises by exactly 0.1 Hcj(T) (every magnet of the design
+// has the one grade, so the same working point stays the worst), and no stack loses more
+// volume past the knee than with the lower knee.
+TEST(DemagByTemperature, TheKneeFractionMovesEveryMarginByItsShareOfHcj) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  ASSERT_EQ(d.stator.magnet.name, d.fast.magnet.name);
+  gear::AnalysisOptions o;
+  o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping = false, o.temperature_points = 3;
+  const gear::GearFigures g09 = gear::analyze_gear(d, o);
+  d.stator.magnet.knee_fraction = d.fast.magnet.knee_fraction = 1.0;
+  const gear::GearFigures g10 = gear::analyze_gear(d, o);
+  ASSERT_EQ(g09.demag_margin_vs_T.size(), 3u);
+  ASSERT_EQ(g10.demag_margin_vs_T.size(), 3u);
+  EXPECT_EQ(g09.demag_knee_fraction.at("stator"), 0.9);
+  for (size_t k = 0; k < 3; ++k) {
+    const double T = g09.demag_margin_vs_T[k].first, hcj = d.stator.magnet.Hcj_at(T);
+    EXPECT_NEAR(g10.demag_margin_vs_T[k].second - g09.demag_margin_vs_T[k].second, 0.1 * hcj, 1e-9 * hcj) << T;
+  }
+  for (const auto& [stack, k] : g09.demag_past_knee) {
+    std::printf("%s: %.4f of a magnet past 0.9 Hcj, %.4f past Hcj\n", stack.c_str(), k.share, g10.demag_past_knee.at(stack).share);
+    EXPECT_LE(g10.demag_past_knee.at(stack).share, k.share);
+  }
+  EXPECT_EQ(g09.demag_past_knee.size(), 2u);
+}
