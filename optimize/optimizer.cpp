@@ -306,7 +306,7 @@ void calibrate_at_base(Context& ctx) {
 }  // namespace
 
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after,
-                     const RunFrom& from, SizingCache* cache) {
+                     const RunFrom& from, SizingCache* cache, const RankSlice* slice) {
   SizingRun run;
   Context ctx{spec, progress, after, run, Clock::now(), {}, false, {}, cache, {}, {}, {}};
   if (cache && !cache->note().empty()) run.notes.push_back(cache->note());
@@ -336,13 +336,21 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   // the search on the periodic cell: the base design, analysed both ways before the search,
   // calibrates the search's figures (the stacks' ends move the prototype's stall force by ~5 %,
   // so an uncalibrated search would aim at the wrong force). Re-checked by every confirmation.
-  if (spec.stall_quantile > 0 && !from.calibration) quantile_factor(ctx);
+  const bool worker = slice && slice->rank > 0;  // takes rank 0's calibration
+  if (spec.stall_quantile > 0 && !from.calibration && !worker) quantile_factor(ctx);
   if (from.calibration) {
     run.calibrations.push_back(*from.calibration);
     recalibrate(ctx, *from.calibration);
   } else if (spec.search.confirm && spec.search.calibrate_at_base &&
-             (spec.search.confirm_scope == "device" || spec.f_n_device)) {
+             (spec.search.confirm_scope == "device" || spec.f_n_device) && !worker) {
     calibrate_at_base(ctx);
+  }
+  if (slice) {
+    const Calibration shared = slice->share_calibration(ctx.calibration);
+    if (worker && !shared.none()) {
+      run.calibrations.push_back(shared);
+      recalibrate(ctx, shared);
+    }
   }
   std::vector<size_t> records;  // round 0: every start of every combination, in a fixed order
   for (size_t si = 0; si < starts.size(); ++si)
@@ -354,6 +362,15 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
       run.starts.push_back({0, static_cast<int>(si), static_cast<int>(c), x0, 0, std::nullopt, ""});
       records.push_back(run.starts.size() - 1);
     }
+  if (slice) {  // this rank's starts only, then the caches carry them to rank 0's whole run
+    std::vector<size_t> mine;
+    for (size_t j = 0; j < records.size(); ++j)
+      if (static_cast<int>(j % static_cast<size_t>(slice->ranks)) == slice->rank) mine.push_back(records[j]);
+    run_starts(ctx, mine, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
+    run.stop_reason = fmt::format("rank {} of {}: its {} start(s) of the first round", slice->rank, slice->ranks, mine.size());
+    run.time_s = ctx.elapsed();
+    return run;
+  }
   run_starts(ctx, records, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
   // (stall force and f_n, the two the confirmation computes differently) and the search goes

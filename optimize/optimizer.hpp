@@ -58,8 +58,19 @@ struct RunFrom {
   std::optional<Calibration> calibration;
 };
 
+// One rank's part of a run spread over MPI ranks (optimize/cli/optimize_ranks.cpp): the first
+// round's starts whose place in the fixed start order, modulo `ranks`, is `rank`, and nothing
+// after them (no confirmation). Rank 0 calibrates as a whole run would; `share_calibration`
+// (collective: every rank calls it once, at the same point) hands rank 0's calibration to the
+// others. The slices' analyses land in their caches, from which rank 0's whole run, started
+// afterwards, takes them: what it gives is what a one-rank run gives.
+struct RankSlice {
+  int rank = 0, ranks = 1;
+  std::function<Calibration(const Calibration&)> share_calibration;
+};
+
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress = {},
                      const std::function<void(const SizingRun&)>& after_evaluation = {}, const RunFrom& from = {},
-                     SizingCache* cache = nullptr);
+                     SizingCache* cache = nullptr, const RankSlice* slice = nullptr);
 
 }  // namespace zg::opt

@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+
+#include <fmt/core.h>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -67,42 +70,70 @@ Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
 
 }  // namespace
 
-SizingCache::SizingCache(const SizingSpec& spec, const std::string& dir) : spec_(spec), path_(dir + "/cache.jsonl") {
-  const std::string key = spec_key(spec);
-  std::ifstream in(path_);
+SizingCache::SizingCache(const SizingSpec& spec, const std::string& dir, int rank)
+    : spec_(spec), key_(spec_key(spec)), dir_(dir),
+      path_(dir + (rank == 0 ? std::string("/cache.jsonl") : "/cache.rank-" + std::to_string(rank) + ".jsonl")) {
+  int taken = 0, bad = 0;
+  const bool exists = std::ifstream(path_).good();
+  const bool matches = read(path_, taken, bad);
+  if (matches) {
+    note_ = "resumed from " + path_ + ": " + std::to_string(entries_.size()) + " analysed points" +
+            (calibration_ ? " and the base calibration" : "") + (bad ? ", " + std::to_string(bad) + " unreadable line(s) skipped" : "");
+  } else {
+    if (exists) note_ = path_ + " belongs to another spec or an edited one: started afresh";
+    report::ensure_directory(dir);
+    std::ofstream(path_, std::ios::trunc) << nlohmann::json{{"key", key_}, {"spec", spec.file}}.dump() << "\n";
+  }
+  if (rank > 0) {
+    read(dir + "/cache.jsonl", taken, bad);  // rank 0's points: read here, written there
+  } else if (const int n = absorb_rank_files(); n > 0) {
+    note_ += (note_.empty() ? "" : "; ") + fmt::format("{} analysed points taken from the ranks' files of a run under mpirun", n);
+  }
+}
+
+bool SizingCache::read(const std::string& path, int& taken, int& bad, std::vector<std::string>* new_lines) {
+  std::ifstream in(path);
   std::string line;
   bool matches = false;
   if (in && std::getline(in, line)) {
     try {
-      matches = nlohmann::json::parse(line).at("key").get<std::string>() == key;
+      matches = nlohmann::json::parse(line).at("key").get<std::string>() == key_;
     } catch (const std::exception&) {
     }
   }
-  if (matches) {
-    int bad = 0;
-    while (std::getline(in, line)) {
-      try {  // a line cut short by a kill is skipped: that point is analysed again
-        const auto j = nlohmann::json::parse(line);
-        if (j.contains("calibration")) {
-          Calibration c;
-          c.stall = j["calibration"].at("stall"), c.f_n = j["calibration"].at("f_n"), c.basis = j["calibration"].at("basis");
-          // (the quantile factor is recomputed by the run: it is not read back)
-          calibration_ = c;
-        } else {
-          entries_[{j.at("combo").get<int>(), j.at("x").get<std::vector<double>>()}] = line;
-        }
-      } catch (const std::exception&) {
-        ++bad;
+  if (!matches) return false;
+  while (std::getline(in, line)) {
+    try {  // a line cut short by a kill is skipped: that point is analysed again
+      const auto j = nlohmann::json::parse(line);
+      if (j.contains("calibration")) {
+        Calibration c;
+        c.stall = j["calibration"].at("stall"), c.f_n = j["calibration"].at("f_n"), c.basis = j["calibration"].at("basis");
+        // (the quantile factor is recomputed by the run: it is not read back)
+        if (!calibration_) calibration_ = c;
+      } else if (entries_.emplace(std::pair{j.at("combo").get<int>(), j.at("x").get<std::vector<double>>()}, line).second) {
+        ++taken;
+        if (new_lines) new_lines->push_back(line);
       }
+    } catch (const std::exception&) {
+      ++bad;
     }
-    note_ = "resumed from " + path_ + ": " + std::to_string(entries_.size()) + " analysed points" +
-            (calibration_ ? " and the base calibration" : "") + (bad ? ", " + std::to_string(bad) + " unreadable line(s) skipped" : "");
-  } else {
-    if (in) note_ = path_ + " belongs to another spec or an edited one: started afresh";
-    in.close();
-    report::ensure_directory(dir);
-    std::ofstream(path_, std::ios::trunc) << nlohmann::json{{"key", key}, {"spec", spec.file}}.dump() << "\n";
   }
+  return true;
+}
+
+int SizingCache::absorb_rank_files() {
+  int taken = 0, bad = 0;
+  std::error_code ec;
+  for (const auto& f : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind("cache.rank-", 0) != 0 || f.path().extension() != ".jsonl") continue;
+    std::vector<std::string> lines;
+    if (read(f.path().string(), taken, bad, &lines)) {
+      for (const std::string& l : lines) append(l);  // in cache.jsonl before the rank's file goes
+    }
+    std::filesystem::remove(f.path(), ec);
+  }
+  return taken;
 }
 
 std::optional<Evaluation> SizingCache::find(int combo, const std::vector<double>& x) const {

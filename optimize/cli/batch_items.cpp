@@ -1,4 +1,5 @@
 #include "cli/batch_items.hpp"
+#include "cli/mpi_ranks.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -146,16 +147,22 @@ pid_t launch(Item& it, const fs::path& dir, const std::vector<std::string>& extr
   it.started = std::chrono::steady_clock::now();
   std::vector<std::string> args{"zgear", it.kind, it.file, "--out", dir.string()};
   if (it.kind == "analyze") args.insert(args.end(), extra.begin(), extra.end());
+  // Built before the fork (the child only execs): under mpirun the item is a plain zgear, not
+  // one more rank of the job (an `optimize` item would otherwise try to join it).
+  std::vector<std::string> env = environment_without_launcher();
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid != 0) return pid;  // parent (or -1)
   // Child: die with the batch (a killed batch leaves no orphan solving on), log everything.
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   const int fd = open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) dup2(fd, 1), dup2(fd, 2), close(fd);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execv("/proc/self/exe", argv.data());
+  execve("/proc/self/exe", argv.data(), envp.data());
   _exit(127);
 }
 

@@ -10,65 +10,21 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#ifdef ZGEAR_HAVE_MPI
-#include <mpi.h>
-#endif
+#include "cli/mpi_ranks.hpp"
 
 namespace zg::cli::batch {
 namespace fs = std::filesystem;
-
-// mpirun sets OMPI_COMM_WORLD_SIZE, srun SLURM_STEP_NUM_TASKS for its step (not SLURM_NTASKS,
-// which a batch script's own shell has too: `zgear batch --jobs N` there runs locally).
-bool launched_by_mpirun() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
-    const char* s = std::getenv(v);
-    if (s && std::atoi(s) > 1) return true;
-  }
-  return false;
-}
-
-#ifndef ZGEAR_HAVE_MPI
-
-bool run_on_ranks(std::vector<Item>&, const std::string&, const std::vector<std::string>&, int, Progress&) {
-  throw std::runtime_error("this zgear was built without MPI (CMake found no MPI): under mpirun every rank would run "
-                           "every item; run `zgear batch --jobs N` instead, or rebuild with libopenmpi-dev installed");
-}
-
-#else
 
 namespace {
 constexpr int kAsk = 1;   // worker -> rank 0: {"done": index or -1, "item": outcome}; asks for the next
 constexpr int kGive = 2;  // rank 0 -> worker: the index of the next item, -1: no more
 
-struct Session {  // MPI_Init / MPI_Finalize around the run, also when it throws
-  Session() { MPI_Init(nullptr, nullptr); }
-  ~Session() { MPI_Finalize(); }
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
-};
-
-void send_text(const std::string& s, int to, int tag) {
-  MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
-}
-
-std::string receive_text(int from, int tag, int* source) {
-  MPI_Status st;
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &st);
-  int n = 0;
-  MPI_Get_count(&st, MPI_CHAR, &n);
-  std::string s(static_cast<size_t>(n), '\0');
-  MPI_Recv(s.data(), n, MPI_CHAR, st.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  if (source) *source = st.MPI_SOURCE;
-  return s;
-}
-
 // Worker ranks: ask, run the item given, report it, until told there is none left.
-void serve(std::vector<Item>& items, const std::string& out, const std::vector<std::string>& extra) {
+void serve(const MpiSession& mpi, std::vector<Item>& items, const std::string& out, const std::vector<std::string>& extra) {
   nlohmann::json msg{{"done", -1}};
   for (;;) {
-    send_text(msg.dump(), 0, kAsk);
-    int index = -1;
-    MPI_Recv(&index, 1, MPI_INT, 0, kGive, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    mpi.send(msg.dump(), 0, kAsk);
+    const int index = std::stoi(mpi.receive(0, kGive, nullptr));
     if (index < 0) return;
     Item& it = items[static_cast<size_t>(index)];
     const fs::path dir = fs::path(out) / it.name;
@@ -87,12 +43,9 @@ void serve(std::vector<Item>& items, const std::string& out, const std::vector<s
 bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::vector<std::string>& extra, int jobs,
                   Progress& progress) {
   if (jobs != 1) throw CLI::ValidationError("--jobs", "under mpirun each rank runs one item at a time: give ranks (-n), not --jobs");
-  Session mpi;
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  if (rank != 0) {
-    serve(items, out, extra);
+  MpiSession mpi;  // throws when built without MPI
+  if (mpi.rank() != 0) {
+    serve(mpi, items, out, extra);
     return false;
   }
   // Rank 0: runs items itself between answering the others, in the items' order.
@@ -104,7 +57,7 @@ bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::v
     }
     return -1;
   };
-  int workers = size - 1, local = -1;
+  int workers = mpi.size() - 1, local = -1;
   pid_t local_pid = -1;
   while (workers > 0 || local >= 0 || next < items.size()) {
     bool busy = false;
@@ -115,11 +68,9 @@ bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::v
       else progress(fmt::format("{} started on rank 0 ({} of {})", it.name, next, items.size()));
       busy = true;
     }
-    int waiting = 0;
-    MPI_Iprobe(MPI_ANY_SOURCE, kAsk, MPI_COMM_WORLD, &waiting, MPI_STATUS_IGNORE);
-    if (waiting && workers > 0) {
+    if (workers > 0 && mpi.waiting(kAsk)) {
       int from = 0;
-      const nlohmann::json m = nlohmann::json::parse(receive_text(MPI_ANY_SOURCE, kAsk, &from));
+      const nlohmann::json m = nlohmann::json::parse(mpi.receive(-1, kAsk, &from));
       if (const int done = m.value("done", -1); done >= 0) {
         Item& it = items[static_cast<size_t>(done)];
         from_json(m.at("item"), it);
@@ -128,7 +79,7 @@ bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::v
       int give = take();
       if (give < 0) --workers;
       else progress(fmt::format("{} started on rank {} ({} of {})", items[static_cast<size_t>(give)].name, from, next, items.size()));
-      MPI_Send(&give, 1, MPI_INT, from, kGive, MPI_COMM_WORLD);
+      mpi.send(std::to_string(give), from, kGive);
       busy = true;
     }
     if (local >= 0) {
@@ -144,7 +95,5 @@ bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::v
   }
   return true;
 }
-
-#endif
 
 }  // namespace zg::cli::batch

@@ -12,9 +12,6 @@
 
 namespace zg::cli::batch {
 
-// True when started by mpirun/srun with more than one rank (from the launcher's environment).
-bool launched_by_mpirun();
-
 // Runs the items over the ranks; true on rank 0 (which then holds every item's outcome).
 bool run_on_ranks(std::vector<Item>& items, const std::string& out, const std::vector<std::string>& extra, int jobs,
                   Progress& progress);

@@ -17,6 +17,7 @@
 
 #include "cli/batch_items.hpp"
 #include "cli/batch_mpi.hpp"
+#include "cli/mpi_ranks.hpp"
 #include "cli/optimize_commands.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
@@ -90,7 +91,7 @@ void add_batch_command(CLI::App& app) {
     std::vector<batch::Item> items = batch::make_items(a->files, extra);
     report::ensure_directory(a->out);
     Progress progress(*c);
-    if (batch::launched_by_mpirun()) {
+    if (launched_by_mpirun()) {
       if (!batch::run_on_ranks(items, a->out, extra, a->jobs, progress)) return;  // a worker rank: rank 0 reports
     } else {
       run_here(items, a->out, extra, a->jobs, progress);

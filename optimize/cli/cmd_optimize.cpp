@@ -5,6 +5,8 @@
 
 #include "cli/optimize_commands.hpp"
 #include "common/input_error.hpp"
+#include "cli/mpi_ranks.hpp"
+#include "cli/optimize_ranks.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
 #include "optimizer.hpp"
@@ -62,6 +64,11 @@ void add_optimize_command(CLI::App& app) {
           !(p_to > p_from) || p_levels < 2)
         throw CLI::ValidationError("--pareto", "expected FROM:TO:LEVELS with 0 < FROM < TO (N or kg) and LEVELS >= 2, got '" + a->pareto + "'");
     }
+    const bool ranks = launched_by_mpirun();
+    if (ranks && (!a->pareto.empty() || a->spread > 0))
+      throw CLI::ValidationError(!a->pareto.empty() ? "--pareto" : "--spread",
+                                 "under mpirun optimize spreads one search's starts over the ranks; run --pareto and "
+                                 "--spread without mpirun");
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
     Progress progress(*c);
     if (a->spread > 0) {
@@ -96,10 +103,16 @@ void add_optimize_command(CLI::App& app) {
     }
     // history.csv is kept current during the run, and DIR/cache.jsonl holds every analysed
     // point: an interrupted run leaves its evaluations, and the next run resumes from them.
-    opt::SizingCache cache(spec, a->out);
-    const opt::SizingRun run = opt::run_sizing(
-        spec, [&](const std::string& s) { progress(s); },
-        [&](const opt::SizingRun& r) { opt::write_history_csv(spec, r, a->out + "/history.csv"); }, {}, &cache);
+    const auto keep_history = [&](const opt::SizingRun& r) { opt::write_history_csv(spec, r, a->out + "/history.csv"); };
+    std::optional<opt::SizingRun> result;
+    if (ranks) {
+      result = run_sizing_on_ranks(spec, a->out, progress, keep_history);
+      if (!result) return;  // a rank > 0: its part is in rank 0's run
+    } else {
+      opt::SizingCache cache(spec, a->out);
+      result = opt::run_sizing(spec, [&](const std::string& s) { progress(s); }, keep_history, {}, &cache);
+    }
+    const opt::SizingRun& run = *result;
     progress.finish();
     opt::write_sizing_outputs(spec, run, a->out);
     std::cout << opt::sizing_report_markdown(spec, run);

@@ -1,0 +1,63 @@
+#include "cli/optimize_ranks.hpp"
+
+#include <memory>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/mpi_ranks.hpp"
+#include "sizing_cache.hpp"
+
+namespace zg::cli {
+
+namespace {
+std::string to_text(const opt::Calibration& c) {
+  return nlohmann::json{{"stall", c.stall}, {"f_n", c.f_n}, {"basis", c.basis}, {"stall_quantile", c.stall_quantile}}.dump();
+}
+opt::Calibration from_text(const std::string& s) {
+  const auto j = nlohmann::json::parse(s);
+  opt::Calibration c;
+  c.stall = j.at("stall"), c.f_n = j.at("f_n"), c.basis = j.at("basis"), c.stall_quantile = j.at("stall_quantile");
+  return c;
+}
+}  // namespace
+
+std::optional<opt::SizingRun> run_sizing_on_ranks(const opt::SizingSpec& spec, const std::string& out, Progress& progress,
+                                                  const std::function<void(const opt::SizingRun&)>& after) {
+  int ranks = 1, gathered = 0;
+  double first_round_s = 0;
+  std::unique_ptr<opt::SizingCache> cache;
+  {
+    MpiSession mpi;  // throws when built without MPI; finalized before rank 0's whole run
+    ranks = mpi.size();
+    // Rank 0 opens (and may reset) DIR/cache.jsonl before any other rank reads it.
+    if (mpi.rank() == 0) cache = std::make_unique<opt::SizingCache>(spec, out, 0);
+    mpi.barrier();
+    if (mpi.rank() > 0) cache = std::make_unique<opt::SizingCache>(spec, out, mpi.rank());
+    opt::RankSlice slice;
+    slice.rank = mpi.rank(), slice.ranks = mpi.size();
+    slice.share_calibration = [&](const opt::Calibration& c) { return from_text(mpi.broadcast(to_text(c))); };
+    const opt::Progress quiet;
+    const opt::SizingRun part =
+        opt::run_sizing(spec, mpi.rank() == 0 ? opt::Progress([&](const std::string& s) { progress(s); }) : quiet, {}, {},
+                        cache.get(), &slice);
+    first_round_s = part.time_s;
+    mpi.barrier();  // every rank's analyses are in its file
+    if (mpi.rank() != 0) return std::nullopt;
+  }
+  gathered = cache->absorb_rank_files();
+  progress.note(fmt::format("the first round's starts ran on {} ranks in {:.0f} s ({} analyses from the other ranks); "
+                            "rank 0 now runs the whole search from the caches",
+                            ranks, first_round_s, gathered));
+  opt::SizingRun run = opt::run_sizing(spec, [&](const std::string& s) { progress(s); }, after, {}, cache.get());
+  int first_round = 0;
+  for (const opt::StartRecord& st : run.starts) first_round += st.round == 0;
+  run.notes.push_back(fmt::format(
+      "under mpirun: the first round's {} starts ran on {} ranks ({:.0f} s); the whole run then took their analyses "
+      "from the caches on rank 0 (its evaluation times say so), where the confirmations ran; the run's time includes both",
+      first_round, ranks, first_round_s));
+  run.time_s += first_round_s;
+  return run;
+}
+
+}  // namespace zg::cli
