@@ -162,10 +162,7 @@ void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
 void put_in_start_order(Context& ctx) {
   SizingRun& run = ctx.run;
   const size_t n = run.history.size();
-  auto rank = [&](size_t i) {
-    const auto& [rec, seq] = ctx.asked_by[i];
-    return std::pair<long long, int>(rec == Lane::kNone ? -1 : static_cast<long long>(rec), seq);
-  };
+  auto rank = [&](size_t i) { return Context::order_of(ctx.asked_by[i]); };
   std::vector<size_t> order(n);  // order[new] = old
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
@@ -176,7 +173,8 @@ void put_in_start_order(Context& ctx) {
   std::vector<std::pair<size_t, int>> by;
   for (size_t k : order) h.push_back(std::move(run.history[k])), t.push_back(run.history_time[k]), by.push_back(ctx.asked_by[k]);
   run.history = std::move(h), run.history_time = std::move(t), ctx.asked_by = std::move(by);
-  for (auto& [key, i] : ctx.cache) i = where[i];
+  for (auto& [key, i] : ctx.own) i = where[i];
+  for (auto& [key, i] : ctx.exact) i = where[i];
   for (StartRecord& st : run.starts)
     if (st.best) st.best = where[*st.best];
   run.best.reset();  // the first of equals in the new order, as a one-lane run picks
@@ -308,7 +306,7 @@ void calibrate_at_base(Context& ctx) {
 SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std::function<void(const SizingRun&)>& after,
                      const RunFrom& from, SizingCache* cache, const RankSlice* slice) {
   SizingRun run;
-  Context ctx{spec, progress, after, run, Clock::now(), {}, false, {}, cache, {}, {}, {}};
+  Context ctx{spec, progress, after, run, Clock::now(), {}, {}, false, {}, cache, {}, {}, {}};
   if (cache && !cache->note().empty()) run.notes.push_back(cache->note());
   const int dim = static_cast<int>(spec.parameters.size());
   if (spec.combinations.empty()) {

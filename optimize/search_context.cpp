@@ -8,11 +8,12 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   std::unique_lock<std::mutex> lk(m);
   ++run.nlopt_calls;
   const auto k = key(lane.combo, x);
-  if (auto it = cache.find(k); it != cache.end()) {
-    ++run.cache_hits;
-    note_answer(lane, it->second);
-    return it->second;
-  }
+  for (const size_t by : {lane.record, Lane::kNone})
+    if (auto it = own.find({by, k}); it != own.end()) {
+      ++run.cache_hits;
+      note_answer(lane, it->second);
+      return it->second;
+    }
   // A run's own share first: which run meets the global budget depends on the lanes' timing.
   if (lane.evals >= lane.cap) {
     if (lane.record != Lane::kNone) run.starts[lane.record].stop = "its share of the evaluation budget used";
@@ -30,6 +31,14 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   if (global_stop) throw StartDone{};
   ++lane.evals;
   if (lane.record != Lane::kNone) ++run.starts[lane.record].evaluations;
+  const std::pair<size_t, int> asker{lane.record, lane.evals};
+  if (auto it = exact.find({lane.combo, x}); it != exact.end()) {  // another start's point, exactly
+    ++run.cache_hits;
+    own[{lane.record, k}] = it->second;
+    if (order_of(asker) < order_of(asked_by[it->second])) asked_by[it->second] = asker;
+    note_answer(lane, it->second);
+    return it->second;
+  }
   const CountCombination& c = spec.combinations[lane.combo];
   const std::string head =
       lane.record == Lane::kNone ? "base design" : fmt::format("start {} eval {}", lane.record + 1, lane.evals);
@@ -45,7 +54,9 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   say_eval("start");
   Evaluation e = cached ? std::move(*cached) : evaluate_candidate(*lane.spec, lane.combo, x, EvalMode::Search, say_eval);
   lk.lock();
-  if (auto it = cache.find(k); it != cache.end()) {  // another lane analysed it meanwhile
+  if (auto it = exact.find({lane.combo, x}); it != exact.end()) {  // another lane analysed it meanwhile
+    own[{lane.record, k}] = it->second;
+    if (order_of(asker) < order_of(asked_by[it->second])) asked_by[it->second] = asker;
     note_answer(lane, it->second);
     return it->second;
   }
@@ -53,9 +64,10 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   if (!calibration.none()) assess(spec, calibration, e);
   run.history.push_back(std::move(e));
   run.history_time.push_back(elapsed());
-  asked_by.emplace_back(lane.record, lane.evals);
+  asked_by.push_back(asker);
   const size_t i = run.history.size() - 1;
-  cache[k] = i;
+  own[{lane.record, k}] = i;
+  exact[{lane.combo, x}] = i;
   if (better(i, run.best)) {
     run.best = i;
     run.time_to_best_s = elapsed();

@@ -37,13 +37,24 @@ struct Context {
   const std::function<void(const SizingRun&)>& after;
   SizingRun& run;
   Clock::time_point t0;
-  std::map<std::vector<long long>, size_t> cache;  // rounded point -> history index
+  // Which analyses a start may reuse, so that what it is answered (and what counts against its
+  // share of the budget) never depends on other starts' timing (lanes, ranks):
+  //  - its own points and the base calibration's, by rounded point, free of charge;
+  //  - another start's only at exactly the same x (the same analysis, bit for bit), counted
+  //    against its share as if it had run it.
+  std::map<std::pair<size_t, std::vector<long long>>, size_t> own;  // (record, rounded point) -> history index
+  std::map<std::pair<int, std::vector<double>>, size_t> exact;     // (combo, x) -> history index
   bool global_stop = false;
   Calibration calibration;          // applied to every evaluation's constraints
   SizingCache* disk = nullptr;      // an earlier run's analyses, and where this run's go
   std::mutex m;                     // guards all of the above and run, while lanes run side by side
   std::mutex print_m;               // progress lines (also said from inside running analyses)
-  std::vector<std::pair<size_t, int>> asked_by;  // per history entry: (record, its n-th analysis)
+  // Per history entry: the first start, in start order, that asked for it (record, its n-th
+  // point): where a one-lane run has it.
+  std::vector<std::pair<size_t, int>> asked_by;
+  static std::pair<long long, int> order_of(const std::pair<size_t, int>& by) {
+    return {by.first == static_cast<size_t>(-1) ? -1 : static_cast<long long>(by.first), by.second};
+  }
   int lanes_running = 0;            // lanes of run_starts still running (their evaluations single-threaded)
 
   bool better(size_t a, const std::optional<size_t>& b) const {

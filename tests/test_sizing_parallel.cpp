@@ -1,8 +1,11 @@
 // Issue 11: NLopt runs side by side (search.parallel_starts) give the run a one-lane search
-// gives. Each run's path depends only on its start and on the analyses, and the analyses are
-// deterministic, so the history (in start order), every start's record and the winner must be
-// the same bit for bit, whatever the threads' timing. The spec analyses the fast stage (f_n
-// target), so that two analyze_gear runs (meshing, sliding studies, Newton) overlap.
+// gives. Each run's path depends only on its start and on the analyses (deterministic), and a
+// start is answered from another start's analyses only at exactly its point, counted against
+// its own share (search_context.hpp), so the history (in start order), every start's record
+// and the winner must be the same bit for bit, whatever the threads' timing. The spec's four
+// starts meet at a bound of the tooth fraction (two ask for 0.8 exactly): before that rule, the
+// start that came second there in one lane and first in two had a different share left, and
+// the two runs' winners differed (2360.14 N vs 2360.20 N).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -22,17 +25,17 @@ TEST(SizingParallel, TwoLanesGiveTheOneLaneRunBitForBit) {
     const fs::path p = dir / ("spec" + std::to_string(lanes) + ".yaml");
     std::ofstream s(p);
     s << "model: gear_spec\nbase: " << base << "\n"
-      << "parameters:\n  fast.concentrator.length_mm: [1, 4]\n"
-      << "targets: {min_clearance_mm: 0.5, natural_frequency_Hz: {value: 20, tolerance: 15}}\n"
-      << "objective: max_stall_force\n"
-      << "search: {starts: 2, max_evaluations: 6, input_steps: 8, fast_step_mm: 3, mesh: coarse, confirm: false, "
+      << "parameters:\n  input.tooth.pitch_fraction: [0.4, 0.8]\n"
+      << "targets: {min_clearance_mm: 0.5}\nobjective: max_stall_force\n"
+      << "search: {starts: 4, max_evaluations: 24, input_steps: 8, mesh: coarse, confirm: false, "
       << "parallel_starts: " << lanes << "}\n";
     s.close();
     return opt::load_sizing_spec(p.string());
   };
   const opt::SizingRun one = opt::run_sizing(spec_with(1)), two = opt::run_sizing(spec_with(2));
   ASSERT_EQ(one.history.size(), two.history.size());
-  ASSERT_GE(one.history.size(), 5u);  // two starts of three analyses (a point may be shared)
+  ASSERT_GE(one.history.size(), 20u);  // four starts of six analyses (a point may be shared)
+  EXPECT_GT(one.cache_hits, 0);
   for (size_t i = 0; i < one.history.size(); ++i) {
     const opt::Evaluation &a = one.history[i], &b = two.history[i];
     EXPECT_EQ(a.x, b.x) << "evaluation " << i;
