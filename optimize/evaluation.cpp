@@ -66,10 +66,12 @@ double magnet_volume(const gear::GearDesign& d) {
 
 int constraint_count(const SizingSpec& s) {
   return 2 + !!s.ratio + !!s.f_n + !!s.stall_min + !!s.m_a + !!s.m_eff + !!s.od_max + !!s.length_max + !!s.stroke_min +
-         !!s.demag_min_margin + !!s.cogging_tol + !!s.zeta;
+         !!s.demag_min_margin + !!s.demag_max_share + !!s.cogging_tol + !!s.zeta;
 }
 
-bool needs_fast_stage(const SizingSpec& s) { return s.f_n || s.cogging_tol || s.demag_min_margin || s.zeta; }
+bool needs_fast_stage(const SizingSpec& s) {
+  return s.f_n || s.cogging_tol || s.demag_min_margin || s.demag_max_share || s.zeta;
+}
 
 double stall_force_only(const gear::GearDesign& d, int steps) {
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
@@ -240,6 +242,17 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
                       "kA/m", 1e-3, computed ? g.demag_min_margin : 0, computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
     if (e.ok && !computed) e.assess_notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
     if (computed && !g.demag_worst.empty()) e.assess_notes.push_back("demagnetisation, worst point: " + g.demag_worst);
+  }
+  if (s.demag_max_share) {
+    double share = 0;
+    std::string where;
+    for (const auto& [stack, k] : g.demag_past_knee)
+      if (k.share > share || where.empty()) share = k.share, where = stack + ": " + k.where;
+    const bool computed = e.ok && !g.demag_past_knee.empty();
+    C.push_back(range(computed ? "demagnetisation: largest share of a magnet's volume past its knee"
+                               : "demagnetisation share past the knee (not computed: skipped)",
+                      "%", 100, computed ? share : 0, -kInf, computed ? *s.demag_max_share : kInf, 0.01));
+    if (computed && share > 0) e.assess_notes.push_back("demagnetisation, largest share past the knee: " + where);
   }
   if (s.zeta)
     C.push_back(range("eddy damping ratio zeta_a", "-", 1, g.zeta_a, *s.zeta - *s.zeta_tol, *s.zeta + *s.zeta_tol, *s.zeta));

@@ -29,7 +29,7 @@ std::string spec_key(const SizingSpec& s) {
   YAML::Emitter out;
   out << spec;
   return report::fnv1a_hex(std::string(out.c_str()) + "\n--base--\n" + report::file_bytes(s.base_file) +
-                           "\n--zgear sizing cache v3--\n");
+                           "\n--zgear sizing cache v4--\n");
 }
 
 // What assess() and the reports read of an evaluation; the design and its document are rebuilt
@@ -42,7 +42,11 @@ nlohmann::json to_json(const Evaluation& e) {
           {"demag_min_margin", std::isfinite(g.demag_min_margin) ? nlohmann::json(g.demag_min_margin) : nlohmann::json(nullptr)},
           {"demag_worst", g.demag_worst}, {"working_amplitude", g.working_amplitude}, {"k_a_effective", g.k_a_effective},
           {"fast_curve_shift", g.fast_curve.shift}, {"fast_curve_force", g.fast_curve.force}, {"scope", g.scope},
-          {"unknowns", g.unknowns}, {"zeta_a", g.zeta_a}};
+          {"unknowns", g.unknowns}, {"zeta_a", g.zeta_a}, {"demag_past_knee", [&] {
+             nlohmann::json o = nlohmann::json::object();
+             for (const auto& [stack, k] : g.demag_past_knee) o[stack] = {{"share", k.share}, {"where", k.where}};
+             return o;
+           }()}};
 }
 
 Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
@@ -61,6 +65,8 @@ Evaluation from_json(const SizingSpec& s, const nlohmann::json& j) {
   g.fast_curve.shift = j.at("fast_curve_shift").get<std::vector<double>>();
   g.fast_curve.force = j.at("fast_curve_force").get<std::vector<double>>();
   g.scope = j.at("scope"), g.unknowns = j.at("unknowns"), g.zeta_a = j.at("zeta_a");
+  for (const auto& [stack, k] : j.at("demag_past_knee").items())
+    g.demag_past_knee[stack] = {k.at("share").get<double>(), k.at("where").get<std::string>()};
   e.document = candidate_document(s, s.combinations.at(e.combo), e.values);
   if (e.ok) e.design = parse_candidate(s, e.document), g.masses = gear::gear_masses(e.design);
   e.from_cache = true;

@@ -153,7 +153,7 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
   if (!t) return;
   y.require_map(t, "targets");
   y.allow_keys(t, "targets", {"ratio", "natural_frequency_Hz", "stall_force_N", "fast_mass_kg", "effective_mass_kg",
-                              "envelope", "stroke_mm", "min_clearance_mm", "demagnetisation_margin_kA_per_m", "fast_cogging",
+                              "envelope", "stroke_mm", "min_clearance_mm", "demagnetisation_margin_kA_per_m", "demagnetisation_past_knee_percent", "fast_cogging",
                               "damping_ratio"});
   auto value_tol = [&](const char* name, std::optional<double>& v, std::optional<double>& tol, std::initializer_list<const char*> extra) {
     const YAML::Node n = t[name];
@@ -219,6 +219,14 @@ void read_targets(const model::YamlAccess& y, const YAML::Node& t, SizingSpec& s
     y.require_map(n, "targets.demagnetisation_margin_kA_per_m");
     y.allow_keys(n, "targets.demagnetisation_margin_kA_per_m", {"min"});
     s.demag_min_margin = 1e3 * y.number(n["min"], "targets.demagnetisation_margin_kA_per_m.min");
+  }
+  if (const YAML::Node n = t["demagnetisation_past_knee_percent"]) {
+    const std::string key = "targets.demagnetisation_past_knee_percent";
+    y.require_map(n, key);
+    y.allow_keys(n, key, {"max"});
+    const double p = y.number(n["max"], key + ".max");
+    if (!(p >= 0 && p <= 100)) y.fail(key + ".max", "expected 0 .. 100 (% of one magnet's volume)");
+    s.demag_max_share = p / 100;
   }
   if (const YAML::Node n = t["fast_cogging"]) {
     y.require_map(n, "targets.fast_cogging");

@@ -101,6 +101,9 @@ struct SizingSpec {
   std::optional<double> stroke_min;                           // m, input stroke each way
   double min_clearance = 1e-3;                                // m, running clearance of each gap
   std::optional<double> demag_min_margin;                     // A/m
+  // The largest share of one magnet's volume past its knee, over the stacks, positions and
+  // temperatures solved (0..1): how much a knee crossing costs, not only whether one happens.
+  std::optional<double> demag_max_share;
   std::optional<double> cogging_tol;                          // |k_eff / k_gearing - 1|
   // The eddy damping ratio zeta_a = c_a / (2 sqrt(k_a,eff m_a)) of the cell (c_a from every
   // conducting part, as analyze reports it): e.g. a sleeve's thickness sized to it.

@@ -164,3 +164,33 @@ TEST(OptimizeCli, BestYamlIsAnalyseReadyWithRelativeFiles) {
   EXPECT_EQ(fs::path(g.tooth.bh_file), fs::absolute(d / "designs" / "steel.csv").lexically_normal());
   EXPECT_EQ(g.teeth, 4);
 }
+
+// targets.demagnetisation_past_knee_percent: the constraint is the largest share of one
+// magnet's volume past its knee. gear-n4-compact at its 20 C passes 0.9 Hcj on a few % of a
+// magnet (tests/test_demag_by_temperature.cpp): {max: 0.01} is unmet, {max: 100} met, with the
+// same value; a bound beyond 0 .. 100 is refused naming the key.
+TEST(OptimizeCli, DemagnetisedShareIsAConstraint) {
+  const fs::path d = fresh("zgear_opt_demag_share");
+  std::vector<double> values;
+  for (const char* max : {"0.01", "100"}) {
+    write(d / "spec.yaml", quick_spec(std::string("min_clearance_mm: 0.5, demagnetisation_past_knee_percent: {max: ") + max + "}", 1));
+    const int st = run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / max).string(), d / "log.txt");
+    const auto j = read_json(d / max / "report.json");
+    const auto& e = j.contains("best") ? j["best"] : j["least_violating"];
+    for (const auto& c : e["constraints"])
+      if (c["name"].get<std::string>().rfind("demagnetisation: largest share", 0) == 0) {
+        values.push_back(c["value"].get<double>());
+        EXPECT_EQ(c["unit"], "%");
+        EXPECT_EQ(c["met"].get<bool>(), std::string(max) == "100") << max;
+      }
+    EXPECT_EQ(st, std::string(max) == "100" ? 0 : 1) << slurp(d / "log.txt");
+  }
+  ASSERT_EQ(values.size(), 2u);
+  EXPECT_EQ(values[0], values[1]);
+  EXPECT_GT(values[0], 0.01);
+  EXPECT_LT(values[0], 100);
+  write(d / "spec.yaml", quick_spec("demagnetisation_past_knee_percent: {max: 150}", 1));
+  EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "bad").string(), d / "log3.txt"), 2);
+  EXPECT_NE(slurp(d / "log3.txt").find("targets.demagnetisation_past_knee_percent.max"), std::string::npos);
+  fs::remove_all(d);
+}
