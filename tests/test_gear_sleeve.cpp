@@ -122,3 +122,35 @@ TEST(GearSleeve, DampingOverTheStrokeAveragesAndTendsToTheLocalValue) {
     }
   }
 }
+
+// --damping-structure (GearDesign::structure_in_field): the titanium tube, spacers, shaft and
+// housing become regions of their stages. Titanium is air to the field, so as for a sleeve the
+// stall force stays within the two meshes' convergence and c_a grows by exactly the titanium
+// parts' own shares (superposition), and the note that they are left out goes.
+TEST(GearSleeve, TheTitaniumStructureAddsItsOwnSharesAndLeavesTheFieldAlone) {
+  const gear::GearDesign plain = gear::load_gear_design(kN4);
+  gear::GearDesign with = plain;
+  with.structure_in_field = true;
+  const gear::GearFigures a = analyse(plain), b = analyse(with);
+  ASSERT_TRUE(a.damping_done && b.damping_done);
+  double ti_fast = 0, ti_input = 0;
+  int parts = 0;
+  for (const auto& s : b.damping_shares)
+    if (s.material == "Ti6Al4V") ti_fast += s.c_fast, ti_input += s.c_input, ++parts;
+  for (const char* r : {"tube", "shaft", "housing"}) EXPECT_NE(share(b, r), nullptr) << r;
+  EXPECT_EQ(share(a, "tube"), nullptr);
+  std::printf("stall %.3f / %.3f N; c_a %.4f -> %.4f N s/m, titanium (%d parts) %.4f (fast) %.4f (input)\n", a.stall_force,
+              b.stall_force, a.c_a, b.c_a, parts, ti_fast, ti_input);
+  EXPECT_GT(ti_fast, 0);
+  // Tolerances as for the copper sleeve above (the meshes' convergence on this design).
+  EXPECT_NEAR(b.stall_force, a.stall_force, 3e-4 * a.stall_force);
+  EXPECT_NEAR(b.c_a - ti_fast, a.c_a, 2e-3 * a.c_a);
+  EXPECT_NEAR(b.damping_matrix[0][0] - ti_input, a.damping_matrix[0][0], 2e-3 * a.damping_matrix[0][0]);
+  const auto left_out = [](const gear::GearFigures& g) {
+    for (const auto& n : g.notes)
+      if (n.find("not in the field model") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(left_out(a));
+  EXPECT_FALSE(left_out(b));
+}

@@ -48,6 +48,10 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   c->add_flag("--damping-over-stroke", a.damping_over_stroke,
               "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "
               "viscous coefficient dissipating the same energy per cycle; 3 solves per shift, 16 phases)");
+  c->add_flag("--damping-structure", a.damping_structure,
+              "also the conducting parts that are magnetically air (a titanium tube, shaft, housing, spacers) as regions "
+              "of the field model, so that their eddy currents count in c_a (their thin regions cost mesh: more unknowns, "
+              "longer runs; the forces do not change)");
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
   c->add_flag("--amplitude-curve", a.amplitude_curve,
               "also k_a effective and f_n against the fast stage's amplitude, 0.1 mm to the slip amplitude "
@@ -78,7 +82,7 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
        << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh)
-       << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "");
+       << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "") << (a.damping_structure ? "\ndamping_structure=1" : "");
   for (const auto& s : a.overrides) text << "\nset=" << s;
   return report::fnv1a_hex(text.str());
 }
@@ -88,6 +92,7 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   d = gear::load_gear_design_with(design_path, a.overrides);
   for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
   if (!a.mesh.empty()) d.mesh_quality = a.mesh;
+  d.structure_in_field = a.damping_structure;
   const gear::AnalysisOptions o = analysis_options(a, d);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);
   return gear::analyze_gear(d, o, [&](const std::string& s) { progress(s); });

@@ -69,18 +69,19 @@ void GearAnalysis::summarise_damping() {
     else if (std::find(thick.begin(), thick.end(), c.material) == thick.end()) thick.push_back(c.material);
     g_.damping_shares.push_back(s);
   }
-  // Magnetically air (titanium, copper, aluminium): not in the field model (gear_expand),
-  // so their currents are not computed.
+  // Magnetically air (titanium, copper, aluminium): not in the field model (gear_expand)
+  // unless --damping-structure puts them there, so their currents are not computed.
   std::vector<std::string> unseen;
   for (const GearMaterial* x : {&d_.tube, &d_.spacer, &d_.shaft, &d_.housing})
-    if (x->magnetically_air() && x->conductivity > 0 && !x->laminated &&
+    if (!d_.in_field(*x) && x->conductivity > 0 && !x->laminated &&
         std::find(unseen.begin(), unseen.end(), x->name) == unseen.end())
       unseen.push_back(x->name);
   if (!unseen.empty()) {
     std::string list;
     for (const auto& t : unseen) list += (list.empty() ? "" : ", ") + t;
     note("eddy damping: conducting parts that are magnetically air (" + list +
-         ": tube, spacers, shaft, housing) are not in the field model; their currents are not included");
+         ": tube, spacers, shaft, housing) are not in the field model; their currents are not included (analyze "
+         "--damping-structure includes them)");
   }
   const double m = g_.masses.fast, k = g_.k_a_effective > 0 ? g_.k_a_effective : g_.k_a;
   if (k > 0 && m > 0) g_.zeta_a = g_.c_a / (2 * std::sqrt(k * m));

@@ -96,6 +96,13 @@ struct GearDesign {
 
   MagnetStack fast;
   Sleeve stator_sleeve, fast_sleeve;     // stator.sleeve (in the bore), fast.sleeve (on the magnets)
+  // The tube, the shaft and the housing as regions of their stages even where they are
+  // magnetically air (titanium): their eddy currents then count in the damping, at the cost
+  // of the thin regions' mesh (analyze --damping-structure; not a design key).
+  bool structure_in_field = false;
+  bool in_field(const GearMaterial& m) const {
+    return !m.magnetically_air() || (structure_in_field && m.conductivity > 0 && !m.laminated);
+  }
   GearMaterial shaft;
   double shaft_r_outer = 0, shaft_length = 0;
 

@@ -228,30 +228,31 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   if (d_.stator_sleeve.present())
     continuous(stator, "stator_sleeve", d_.stator_sleeve.material, d_.stator_r_running(), d_.stator.r_inner,
                d_.stator_stack_length(), true);
-  if (d_.housing_length > 0) continuous(stator, "housing", d_.housing, d_.stator.r_outer, d_.housing_r_outer, d_.housing_length);
+  if (d_.housing_length > 0)
+    continuous(stator, "housing", d_.housing, d_.stator.r_outer, d_.housing_r_outer, d_.housing_length, d_.in_field(d_.housing));
   const double lam = d_.tooth_pitch(), t = d_.tooth_length;
   const int nt = scope_ == Scope::Cell ? d_.teeth : d_.periods * d_.teeth;
   for (int j = 0; j < nt; ++j) {  // tooth j centred at (j + 1/2) lambda_s, spacers between
     const double zc = (j + 0.5) * lam;
     input.push_back({"tooth" + std::to_string(j), &d_.tooth, d_.tooth_r_inner, d_.tooth_r_outer, zc - t / 2, zc + t / 2});
-    if (!d_.spacer.magnetically_air() && (scope_ == Scope::Cell || j + 1 < nt))
+    if (d_.in_field(d_.spacer) && (scope_ == Scope::Cell || j + 1 < nt))
       input.push_back({"spacer" + std::to_string(j), &d_.spacer, d_.tooth_r_inner, d_.tooth_r_outer, zc + t / 2, zc + lam - t / 2});
   }
   if (d_.tube_thickness > 0) {
     const double r0 = d_.tube_outer_side ? d_.tooth_r_outer : d_.tooth_r_inner - d_.tube_thickness;
-    continuous(input, "tube", d_.tube, r0, r0 + d_.tube_thickness, d_.tube_length);
+    continuous(input, "tube", d_.tube, r0, r0 + d_.tube_thickness, d_.tube_length, d_.in_field(d_.tube));
   }
   stack(fast, d_.fast, "fast");
   if (d_.fast_sleeve.present())
     continuous(fast, "fast_sleeve", d_.fast_sleeve.material, d_.fast.r_outer, d_.fast_r_running(), d_.fast_stack_length(), true);
-  if (d_.shaft_length > 0) continuous(fast, "shaft", d_.shaft, 0, d_.shaft_r_outer, d_.shaft_length);
+  if (d_.shaft_length > 0) continuous(fast, "shaft", d_.shaft, 0, d_.shaft_r_outer, d_.shaft_length, d_.in_field(d_.shaft));
 
   // --- mesh: the preset's sizes, bounded by the geometry's pitches and smallest features
   double pitch = std::min({lam, d_.stator_pole_pitch(), d_.fast_pole_pitch()});
   // The air gaps as meshed: between the stages' outermost parts (the sleeves and the tube
-  // are parts; the titanium tube is not in the model).
-  const double tube_in = d_.tube_thickness > 0 && !d_.tube_outer_side && !d_.tube.magnetically_air() ? d_.tube_thickness : 0;
-  const double tube_out = d_.tube_thickness > 0 && d_.tube_outer_side && !d_.tube.magnetically_air() ? d_.tube_thickness : 0;
+  // are parts; a titanium tube only with structure_in_field).
+  const double tube_in = d_.tube_thickness > 0 && !d_.tube_outer_side && d_.in_field(d_.tube) ? d_.tube_thickness : 0;
+  const double tube_out = d_.tube_thickness > 0 && d_.tube_outer_side && d_.in_field(d_.tube) ? d_.tube_thickness : 0;
   double feature = std::min(d_.tooth_r_inner - tube_in - d_.fast_r_running(), d_.stator_r_running() - d_.tooth_r_outer - tube_out);
   for (const auto* parts : {&stator, &input, &fast})
     for (const Part& p : *parts) feature = std::min({feature, p.r1 - p.r0, p.continuous ? 1e9 : p.z1 - p.z0});
