@@ -18,6 +18,7 @@
 #include "gear/gear_analysis.hpp"
 #include "gear/local_stiffness.hpp"
 #include "study/magnetostatic_study.hpp"
+#include "study/eddy_damping.hpp"
 #include "study/sliding_study.hpp"
 
 using namespace zg;
@@ -100,13 +101,20 @@ TEST(DeviceStaticTest, FiguresMatchDirectSolvesWithoutRemeshingNoise) {
 TEST(DeviceStaticTest, FastStageEffectiveStiffnessMatchesTheDevicesOwnQuadrature) {
   const gear::GearDesign d = n4();
   gear::AnalysisOptions o;
-  o.device = true, o.damping = false, o.temperature_sweep = false;
+  o.device = true, o.temperature_sweep = false;
   const gear::GearFigures g = gear::analyze_gear(d, o);
   ASSERT_TRUE(g.device_fast.done);
   const model::RegionsModel box = gear::expand_device_in_box(d);
   study::SlidingStudy st(box, options(), "fast");
   st.setup();
   const int i_fast = box.body_index("fast");
+  // The device's c_a as the analysis reports it (after its sweep's solves, warm) against the
+  // same damping on this fresh study: equal to the solver's tolerance, which the central
+  // difference amplifies (measured 2.2e-5).
+  ASSERT_TRUE(g.device_fast.damping_done);
+  const double c_direct = study::eddy_damping(st, {{"fast", g.fast_equilibrium}}, {"fast"}, g.damping_step).C(0, 0);
+  std::printf("device c_a %.6f N s/m, on a fresh study %.6f (%.1e apart)\n", g.device_c_a, c_direct, g.device_c_a / c_direct - 1);
+  EXPECT_NEAR(g.device_c_a, c_direct, 1e-4 * c_direct);
   const gear::DescribingStiffness direct = gear::describing_stiffness_by_solves(
       [&](double x) { return st.solve_at(x)[i_fast]; }, g.fast_equilibrium, g.device_fast.amplitude, 32, 0.0, 0);
   const double tol = g.device_fast.change + direct.change + g.k_a_effective_change * g.k_a_effective / direct.k;
@@ -147,4 +155,29 @@ TEST(DeviceStaticTest, PairedWithItsOwnCellMeshGivesTheUnpairedFigures) {
   EXPECT_NEAR(p.k_input, t.k_input, tol_slope * t.k_input);
   EXPECT_NEAR(p.k_input_test, t.k_input_test, tol_slope * t.k_input_test);
   EXPECT_NEAR(p.k_a_test, t.k_a_test, tol_slope * t.k_a_test);
+}
+
+// The fast stage's eddy damping on the full device converges under mesh refinement (coarse
+// against draft, the same difference step), and the stacks' ends it carries (device minus the
+// cell times its periods, each on its mesh) are the same on both meshes to that convergence.
+// Measured: 7.0e-4 apart, the ends -2.3695 / -2.3636 N s/m (1.6e-4 of c_a).
+TEST(DeviceStaticTest, FastStageDampingOnTheDeviceConvergesUnderRefinement) {
+  double c[2] = {0, 0}, cell[2] = {0, 0};
+  const char* meshes[2] = {"coarse", "draft"};
+  for (int k = 0; k < 2; ++k) {
+    gear::GearDesign d = n4();
+    d.mesh_quality = meshes[k];
+    const auto damping = [](const model::RegionsModel& m) {
+      study::SlidingStudy st(m, options(), "fast");
+      st.setup();
+      return study::eddy_damping(st, {{"fast", 0.0}}, {"fast"}, 0.1e-3).C(0, 0);
+    };
+    c[k] = damping(gear::expand_device_in_box(d));
+    const model::RegionsModel m = gear::expand_gear(d, gear::Scope::Cell);
+    cell[k] = damping(m) * d.periods * d.L / (m.boundary.z1 - m.boundary.z0);
+  }
+  std::printf("device c_a coarse %.4f / draft %.4f N s/m (%.1e apart); cell x periods %.4f / %.4f; ends %+.4f / %+.4f\n",
+              c[0], c[1], c[0] / c[1] - 1, cell[0], cell[1], c[0] - cell[0], c[1] - cell[1]);
+  EXPECT_NEAR(c[0], c[1], 2e-3 * c[1]);
+  EXPECT_NEAR(c[0] - cell[0], c[1] - cell[1], 5e-4 * c[1]);
 }

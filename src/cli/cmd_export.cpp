@@ -106,10 +106,12 @@ void add_export_command(CLI::App& app) {
     double c_a = a->c_a;
     if (std::isnan(a->zeta) && std::isnan(a->c_a)) {
       if (!g.damping_done) throw std::runtime_error(a->design + ": eddy damping was not computed: give --zeta or --c-a");
-      c_a = g.c_a_valid;
-      damping_source = fmt::format("computed eddy-current c_a {:.2f} N s/m (parts within their skin depth at {:.1f} Hz; "
-                                   "all conducting parts in the field model: {:.2f} N s/m; no bushing friction)",
-                                   g.c_a_valid, g.damping_frequency, g.c_a);
+      const bool dev_c = g.device_fast.damping_done;  // the scope's: the full device's when it was solved
+      c_a = dev_c ? g.device_c_a_valid : g.c_a_valid;
+      damping_source = fmt::format("computed eddy-current c_a {:.2f} N s/m of the {} (parts within their skin depth at "
+                                   "{:.1f} Hz; all conducting parts in the field model: {:.2f} N s/m; no bushing friction)",
+                                   c_a, dev_c ? "full device" : "cell x periods", g.damping_frequency,
+                                   dev_c ? g.device_c_a : g.c_a);
     } else if (!std::isnan(a->c_a)) {
       damping_source = "given (--c-a)";
     }

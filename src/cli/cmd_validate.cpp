@@ -99,11 +99,16 @@ void add_validate_command(CLI::App& app) {
                                        "{:+.1f} N/mm)",
                                        g.natural_frequency_effective, g.device_fast.difference * 1e-3)
                          : std::string())},
-        {"damping_ratio", g.damping_done && g.zeta_a > 0 ? g.zeta_a : nan, "cell x periods",
+        {"damping_ratio",
+         g.device_zeta_a > 0 ? g.device_zeta_a : g.damping_done && g.zeta_a > 0 ? g.zeta_a : nan,
+         g.device_zeta_a > 0 ? "device" : "cell x periods",
          fmt::format("eddy currents only: c_a / (2 sqrt(k_a,eff m_a)), c_a {:.2f} N s/m from every conducting part in "
-                     "the field model ({:.2f} N s/m from those thinner than their skin depth; titanium parts and "
-                     "bushing friction not modelled): not like for like with the measured total",
-                     g.c_a, g.c_a_valid)},
+                     "the field model{} ({:.2f} N s/m from those thinner than their skin depth; {}bushing friction "
+                     "not modelled): not like for like with the measured total",
+                     g.device_zeta_a > 0 ? g.device_c_a : g.c_a,
+                     g.device_zeta_a > 0 ? fmt::format(" of the full device (the cell x periods: {:.2f})", g.c_a) : std::string(),
+                     g.device_zeta_a > 0 ? g.device_c_a_valid : g.c_a_valid,
+                     d.structure_in_field ? "" : "titanium parts (--damping-structure) and ")},
         {"fast_mass_kg", g.masses.fast, "design", "fast stage's parts"},
         {"total_mass_kg", g.masses.total, "design", "all parts and the structural allowance"},
         {"stall_force_slope_N_per_C",

@@ -255,6 +255,7 @@ void DeviceFastStiffnessSweep::solve_part(int part) {
     for (int k = 0; k < half; ++k) solve(k);
   else
     for (int k = n - 1; k >= half; --k) solve(k);
+  if (part == 0 && damping_step_ > 0) damping_ = study::eddy_damping(st, {{"fast", x_eq_}}, {"fast"}, damping_step_);
   margin_[part] = st.worst_magnet_margin();
 }
 
@@ -276,6 +277,8 @@ DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::
   r.worst_margin.merge(margin_[1]);
   r.k_effective = k_cell + ds.k;
   r.change = r.k_effective != 0 ? std::abs(ds.change * ds.k / r.k_effective) : 0.0;
+  r.damping = damping_;
+  r.damping_done = damping_.C.rows() == 1;
   r.done = true;
   return r;
 }

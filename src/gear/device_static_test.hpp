@@ -18,6 +18,7 @@
 
 #include "gear/force_curve.hpp"
 #include "gear/gear_design.hpp"
+#include "study/eddy_damping.hpp"
 #include "study/sliding_study.hpp"
 
 namespace zg::gear {
@@ -103,6 +104,10 @@ struct DeviceFastStiffness {
   double change = 0;                      // |k(16) - k(8)| / k(16): the quadrature check
   int positions = 0;
   study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets over these solves
+  // With with_damping: the eddy damping of the fast stage on the whole device at x_eq, the
+  // input held (C is 1x1, N s/m, the stacks' ends included), and its conductors' shares.
+  study::EddyDamping damping;
+  bool damping_done = false;
   bool done = false;
 };
 
@@ -110,6 +115,9 @@ class DeviceFastStiffnessSweep {
  public:
   DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq, double X, bool paired = false);
   const std::vector<double>& shifts() const { return x_; }  // the fast-stage shifts solved
+  // Also the fast stage's eddy damping at x_eq on the device (central differences of +-step,
+  // 5 solves, after part 0's: the study is warm there).
+  void with_damping(double step) { damping_step_ = step; }
   void solve_part(int part);                                 // 0 or 1
   // From the cell's k_a effective at the same amplitude and the cell's force at x_eq + x
   // (paired: the pair's cell force instead, solved beside the device).
@@ -124,6 +132,8 @@ class DeviceFastStiffnessSweep {
   PairedCell pair_;
   std::vector<double> p_;      // the pair's cell force there (device scale)
   study::SlidingStudy::MagnetMargin margin_[2];
+  double damping_step_ = 0;
+  study::EddyDamping damping_;
 };
 
 }  // namespace zg::gear

@@ -67,6 +67,7 @@ GearFigures GearAnalysis::run() {
     if (device_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
       device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(), so_, g_.fast_equilibrium, g_.working_amplitude,
                                                                 device_paired());
+    if (device_fast_ && opt_.damping) device_fast_->with_damping(damping_step());
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;
     // A lean analysis leaves the second thread nothing but a share of k_a effective's solves.

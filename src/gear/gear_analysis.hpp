@@ -111,6 +111,10 @@ struct GearFigures {
   // c_a_effective_change: against the quadrature on every other phase.
   std::vector<double> c_a_stroke_shift, c_a_stroke;  // m (from x_eq), N s/m
   double c_a_effective = 0, zeta_a_effective = 0, c_a_effective_change = 0;
+  // With the device (and damping): c_a of the fast stage on the full device at its
+  // equilibrium (the stacks' ends included; device_fast.damping holds the shares), its parts
+  // thinner than their skin depth, and zeta_a with the device's k_a effective. 0: not computed.
+  double device_c_a = 0, device_c_a_valid = 0, device_zeta_a = 0;
   // Full finite device (real stack lengths and ends, in a periodic box), when asked: the
   // paper's static test on it (gear/device_static_test.hpp), and from its curves the device's
   // stall force and k_in (copied below; device_solves: its Newton steps).

@@ -149,6 +149,9 @@ class GearAnalysis {
   void fast_over_temperature(study::SlidingStudy& st, double x);
 
   // Damping, device, summaries (gear_analysis_summary.cpp).
+  // Half the central differences' span of the damping: a sixteenth of the shorter sample
+  // spacing (second order; the step's error below 1e-4 there).
+  double damping_step() const { return std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24); }
   void damping_at_equilibrium();
   void damping_over_stroke();
   void summarise_damping();

@@ -9,7 +9,7 @@ namespace zg::gear::detail {
 // shorter sample spacing apart (second order; the step's error is below 1e-4 there).
 void GearAnalysis::damping_at_equilibrium() {
   say("eddy-current damping at the equilibrium");
-  const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
+  const double step = damping_step();
   const int before = in_->positions();
   damping_ = study::eddy_damping(*in_, {{"input", g_.input_equilibrium}, {"fast", g_.fast_equilibrium}},
                                  {"input", "fast"}, step);
@@ -25,7 +25,7 @@ void GearAnalysis::damping_over_stroke() {
   const double X = g_.working_amplitude;
   if (!(X > 0)) return;
   say("eddy damping over the fast stage's stroke");
-  const double step = std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24);
+  const double step = damping_step();
   const bool even = odd_ && g_.fast_equilibrium == 0 && g_.input_equilibrium == 0;
   constexpr int M = 16;
   std::map<double, double> c_at;  // by shift from x_eq
@@ -85,6 +85,13 @@ void GearAnalysis::summarise_damping() {
   }
   const double m = g_.masses.fast, k = g_.k_a_effective > 0 ? g_.k_a_effective : g_.k_a;
   if (k > 0 && m > 0) g_.zeta_a = g_.c_a / (2 * std::sqrt(k * m));
+  if (g_.device_fast.damping_done) {  // the whole device: its own scale, its stacks' ends
+    g_.device_c_a = g_.device_fast.damping.C(0, 0);
+    for (const auto& c : g_.device_fast.damping.conductors)
+      if (c.thickness <= study::skin_depth(c.conductivity, c.mu_r, g_.damping_frequency)) g_.device_c_a_valid += c.C(0, 0);
+    const double kd = g_.device_fast.k_effective;
+    if (kd > 0 && m > 0) g_.device_zeta_a = g_.device_c_a / (2 * std::sqrt(kd * m));
+  }
   if (k > 0 && m > 0) g_.zeta_a_effective = g_.c_a_effective / (2 * std::sqrt(k * m));
   if (!thick.empty()) {
     std::string list;

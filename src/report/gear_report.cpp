@@ -173,6 +173,16 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
         {"difference_step_mm", g.damping_step * 1e3},
         {"by_region", parts},
         {"scope", "cell x periods (no end effects), at the equilibrium"},
+        {"device",
+         g.device_fast.damping_done
+             ? nlohmann::json{{"c_a_N_s_per_m", g.device_c_a},
+                              {"c_a_valid_parts_N_s_per_m", g.device_c_a_valid},
+                              {"zeta_a", g.device_zeta_a > 0 ? nlohmann::json(g.device_zeta_a) : nlohmann::json(nullptr)},
+                              {"end_effects_N_s_per_m", g.device_c_a - g.c_a},
+                              {"definition",
+                               "the fast stage's c_a on the full device at its equilibrium, input held (the stacks' "
+                               "ends included); zeta_a with the device's k_a effective"}}
+             : nlohmann::json(nullptr)},
         {"over_stroke",
          g.c_a_stroke.empty()
              ? nlohmann::json(nullptr)
@@ -321,6 +331,10 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
         fmt::format("{:.2f} N s/m / {:.4f} (input stage {:.1f} N s/m, coupling {:.2f} N s/m; parts within their skin "
                     "depth at {:.1f} Hz: c_a {:.2f} N s/m)",
                     g.c_a, g.zeta_a, g.damping_matrix[0][0], g.damping_matrix[0][1], g.damping_frequency, g.c_a_valid));
+  if (g.device_fast.damping_done)
+    row("eddy damping on the full device: c_a / zeta_a",
+        fmt::format("{:.2f} N s/m / {:.4f} (the stacks' ends {:+.2f} N s/m against the cell x periods)", g.device_c_a,
+                    g.device_zeta_a, g.device_c_a - g.c_a));
   if (!g.c_a_stroke.empty())
     row("eddy damping over the stroke: c_a effective / zeta_a effective",
         fmt::format("{:.2f} N s/m / {:.4f} at {:.2f} mm amplitude (c_a from {:.2f} to {:.2f} N s/m along it; quadrature check {:.1e})",
