@@ -153,4 +153,13 @@ TEST(GearSleeve, TheTitaniumStructureAddsItsOwnSharesAndLeavesTheFieldAlone) {
   };
   EXPECT_TRUE(left_out(a));
   EXPECT_FALSE(left_out(b));
+  // A concentrator the period end cuts in two is one conductor for its skin-depth check: each
+  // piece carries the whole part's thickness, that of the uncut ones (it passed as two thin
+  // halves before, inflating c_a of the parts within their skin depth).
+  // (This design's anti-periodic half cell cuts stator_conc0 / stator_conc3 and fast_conc0 /
+  // fast_conc1 at its ends; stator_conc1 is whole.)
+  for (const char* piece : {"stator_conc0_a", "stator_conc3", "fast_conc0_a", "fast_conc1"}) {
+    ASSERT_NE(share(a, piece), nullptr) << piece;
+    EXPECT_NEAR(share(a, piece)->thickness, share(a, "stator_conc1")->thickness, 1e-12) << piece;
+  }
 }

@@ -155,6 +155,7 @@ class GearAnalysis {
   void damping_at_equilibrium();
   void damping_over_stroke();
   void summarise_damping();
+  double whole_part_thickness(const std::string& region, double piece_thickness) const;
   void plan_device();
   GearDesign device_design() const;
   bool device_paired() const;

@@ -50,6 +50,26 @@ void GearAnalysis::damping_over_stroke() {
   damping_positions_ += in_->positions() - before;
 }
 
+// A part the cell's end cuts in two (a concentrator at z = 0: its other piece lies at the
+// far end, NAME_a / NAME_b in a periodic cell, another junction's name in an anti-periodic
+// half cell) is one conductor: its skin-depth check takes the whole part's axial length, not
+// a piece's (a 1 mm concentrator would otherwise pass as two 0.5 mm ones). A part running
+// through the whole cell (a tube) is as long as the stack: its radial side counts.
+double GearAnalysis::whole_part_thickness(const std::string& region, double piece_thickness) const {
+  const double z0 = cell_.boundary.z0, z1 = cell_.boundary.z1, eps = 1e-9;
+  const auto it = std::find_if(cell_.regions.begin(), cell_.regions.end(), [&](const auto& g) { return g.name == region; });
+  if (it == cell_.regions.end()) return piece_thickness;
+  const model::Region& g = *it;
+  const bool at_start = std::abs(g.z0 - z0) < eps, at_end = std::abs(g.z1 - z1) < eps;
+  if (at_start && at_end) return g.r1 - g.r0;
+  if (!at_start && !at_end) return piece_thickness;
+  for (const auto& h : cell_.regions)
+    if (&h != &g && h.material == g.material && std::abs(h.r0 - g.r0) < eps && std::abs(h.r1 - g.r1) < eps &&
+        (at_start ? std::abs(h.z1 - z1) < eps : std::abs(h.z0 - z0) < eps))
+      return std::min(g.r1 - g.r0, (g.z1 - g.z0) + (h.z1 - h.z0));
+  return piece_thickness;
+}
+
 void GearAnalysis::summarise_damping() {
   if (damping_.C.rows() != 2) return;
   g_.damping_done = true;
@@ -64,7 +84,7 @@ void GearAnalysis::summarise_damping() {
     s.region = c.region, s.body = c.body, s.material = c.material, s.conductivity = c.conductivity;
     s.c_input = per_device_ * c.C(0, 0), s.c_fast = per_device_ * c.C(1, 1);
     s.skin_depth = study::skin_depth(c.conductivity, c.mu_r, g_.damping_frequency);
-    s.thickness = c.thickness;
+    s.thickness = whole_part_thickness(c.region, c.thickness);
     if (s.thickness <= s.skin_depth) g_.c_a_valid += s.c_fast;
     else if (std::find(thick.begin(), thick.end(), c.material) == thick.end()) thick.push_back(c.material);
     g_.damping_shares.push_back(s);
