@@ -44,7 +44,10 @@ TEST(BatchMpi, TwoRanksGiveTheOneJobSummary) {
   const std::string args = "batch " + files + " --no-temperature --out ";
   ASSERT_EQ(run_zgear(args + (d.path / "one").string(), d.path / "one.log"), 1);  // the broken item
   // As root (CI) OpenMPI wants both variables; more ranks than cores need --oversubscribe.
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 300 " + std::string(ZGEAR_MPIEXEC) +
+  // Under AddressSanitizer (.ci/sanitize) the ranks' leak check is off: OpenMPI's own
+  // allocations (its dlopen'd components, unnamed in the stacks, so no suppression can name
+  // them) are reported at finalize. The one-process runs of this test keep the check.
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 300 " + std::string(ZGEAR_MPIEXEC) +
                              " --oversubscribe -n 2 " + std::string(ZGEAR_EXE) + " " + args + (d.path / "two").string();
   const auto run = [&](const std::string& log) {
     const int st = std::system((mpirun + " > " + (d.path / log).string() + " 2>&1").c_str());
