@@ -45,6 +45,7 @@ std::string MpiSession::broadcast(const std::string& s) const { return s; }
 void MpiSession::send(const std::string&, int, int) const {}
 std::string MpiSession::receive(int, int, int*) const { return {}; }
 bool MpiSession::waiting(int) const { return false; }
+void MpiSession::abort(int code) const { std::exit(code); }
 
 #else
 
@@ -99,6 +100,11 @@ std::string MpiSession::receive(int from, int tag, int* source) const {
   MPI_Recv(s.data(), n, MPI_CHAR, st.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   if (source) *source = st.MPI_SOURCE;
   return s;
+}
+
+void MpiSession::abort(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);  // MPI_Abort does not return; this keeps [[noreturn]] honest
 }
 
 bool MpiSession::waiting(int tag) const {

@@ -33,6 +33,9 @@ class MpiSession {
   void send(const std::string& text, int to, int tag) const;
   std::string receive(int from, int tag, int* source) const;  // from < 0: any rank
   bool waiting(int tag) const;                                // a message with `tag` has arrived
+  // Ends every rank of the job at once (a rank that failed while the others wait for it in a
+  // collective: finalizing would wait for them forever).
+  [[noreturn]] void abort(int code) const;
 
  private:
   int rank_ = 0, size_ = 1;

@@ -1,5 +1,6 @@
 #include "cli/optimize_ranks.hpp"
 
+#include <iostream>
 #include <memory>
 
 #include <fmt/core.h>
@@ -38,10 +39,15 @@ std::optional<opt::SizingRun> run_sizing_on_ranks(const opt::SizingSpec& spec, c
     slice.rank = mpi.rank(), slice.ranks = mpi.size();
     slice.share_calibration = [&](const opt::Calibration& c) { return from_text(mpi.broadcast(to_text(c))); };
     const opt::Progress quiet;
-    const opt::SizingRun part =
-        opt::run_sizing(spec, mpi.rank() == 0 ? opt::Progress([&](const std::string& s) { progress(s); }) : quiet, {}, {},
-                        cache.get(), &slice);
-    first_round_s = part.time_s;
+    try {
+      const opt::SizingRun part =
+          opt::run_sizing(spec, mpi.rank() == 0 ? opt::Progress([&](const std::string& s) { progress(s); }) : quiet, {}, {},
+                          cache.get(), &slice);
+      first_round_s = part.time_s;
+    } catch (const std::exception& e) {  // the others may wait for this rank in a collective
+      std::cerr << "zgear optimize: rank " << mpi.rank() << " of " << mpi.size() << " failed: " << e.what() << "\n";
+      mpi.abort(1);
+    }
     mpi.barrier();  // every rank's analyses are in its file
     if (mpi.rank() != 0) return std::nullopt;
   }
