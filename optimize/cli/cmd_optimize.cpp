@@ -34,7 +34,9 @@ void add_optimize_command(CLI::App& app) {
       "confirmed by it (recalibrated and searched on when that fails). Writes DIR/best.yaml (only if\n"
       "feasible and confirmed), report.json, report.md, history.csv, history.png, cache.jsonl (a re-run\n"
       "resumes from it). Exit 1 when no design is feasible or the winner fails its confirmation.\n"
-      "--pareto: the mass-vs-stall-force (or vs effective-mass) front instead; --spread: the tolerance spread of one design.");
+      "--pareto: the mass-vs-stall-force (or vs effective-mass) front instead; --spread: the tolerance spread of one design.\n"
+      "Under mpirun -n N: the first round's starts run one per rank (DIR on a file system all ranks share), then\n"
+      "rank 0 runs the whole search from their caches: the one-rank result.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--pareto", a->pareto,
