@@ -4,6 +4,8 @@
 // and the report's c_a is the matrix's fast-fast entry on the device's scale.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "gear/gear_analysis.hpp"
@@ -62,4 +64,34 @@ TEST(GearDamping, MatrixAndLaminatedTeeth) {
   EXPECT_EQ(share(a, "stator", true), share(b, "stator", true));
   EXPECT_EQ(share(a, "fast", true), share(b, "fast", true));
   EXPECT_NEAR(b.c_a, a.c_a - share(a, "input", true), 1e-9 * a.c_a);
+}
+
+// The damping matrix along the input curve (AnalysisOptions::damping_along_input): the cell
+// repeats every tooth pitch, so the matrix one pitch on is the first again; and gear-n4's cell
+// is mirror-symmetric about the input's equilibrium (at 0) with the fast stage at 0, where both
+// velocities flip with z, so C(x_eq + a) = C(x_eq - a) = C(x_eq + pitch - a) for every entry.
+// Both only to the band's position jitter: measured on this coarse mesh 5.7e-4 (pitch; 1.2e-3
+// with analyze's default sampling) and 7e-4 (mirror) of C(input) + C(fast). Each matrix
+// positive semidefinite.
+TEST(GearDamping, AlongTheInputCurveThePitchAndTheMirrorRepeatIt) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "coarse";
+  gear::AnalysisOptions o;
+  o.temperature_sweep = false, o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0;
+  o.damping_along_input = 4;
+  const gear::GearFigures g = gear::analyze_gear(d, o);
+  ASSERT_EQ(g.damping_along_input.size(), 5u);
+  ASSERT_LT(std::abs(g.input_equilibrium), 1e-6);
+  const auto& c = g.damping_along_input;
+  const double scale = c[0][0] + c[0][3];
+  std::printf("pitch check %.1e; C(input) %.3f %.3f %.3f %.3f %.3f N s/m\n", g.damping_along_input_check, c[0][0], c[1][0],
+              c[2][0], c[3][0], c[4][0]);
+  EXPECT_LT(g.damping_along_input_check, 3e-3);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(c[1][i], c[3][i], 3e-3 * scale) << i;
+  for (const auto& m : c) {
+    EXPECT_NEAR(m[1], m[2], 1e-12 * scale);  // symmetric (a sum of Gram matrices) to rounding
+    EXPECT_GE(m[0], 0);
+    EXPECT_GE(m[3], 0);
+    EXPECT_GE(m[0] * m[3] - m[1] * m[1], -1e-9 * scale * scale);
+  }
 }

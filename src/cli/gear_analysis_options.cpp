@@ -48,6 +48,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   c->add_flag("--damping-over-stroke", a.damping_over_stroke,
               "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "
               "viscous coefficient dissipating the same energy per cycle; 3 solves per shift, 16 phases)");
+  c->add_option("--damping-along-input", a.damping_along_input,
+                "N: also the 2x2 damping matrix of (input, fast) at N input shifts over one tooth pitch from the "
+                "input's equilibrium, the fast stage locked as the input curve has it, and one pitch on as the check "
+                "(9 solves per shift)")
+      ->check(CLI::Range(2, 64));
   c->add_flag("--damping-structure", a.damping_structure,
               "also the conducting parts that are magnetically air (a titanium tube, shaft, housing, spacers) as regions "
               "of the field model, so that their eddy currents count in c_a (their thin regions cost mesh: more unknowns, "
@@ -71,6 +76,7 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.threads = a.threads;
   o.device_mesh = a.device_mesh;
   o.damping_over_stroke = a.damping_over_stroke;
+  o.damping_along_input = a.damping_along_input;
   if (a.refined) o = gear::refined_options(o);
   return o;
 }
@@ -82,7 +88,8 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
        << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh)
-       << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "") << (a.damping_structure ? "\ndamping_structure=1" : "");
+       << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "") << (a.damping_structure ? "\ndamping_structure=1" : "")
+       << (a.damping_along_input > 0 ? "\ndamping_along_input=" + std::to_string(a.damping_along_input) : "");
   for (const auto& s : a.overrides) text << "\nset=" << s;
   return report::fnv1a_hex(text.str());
 }

@@ -13,7 +13,8 @@ struct GearAnalysisArgs {
   std::string mesh;  // preset overriding the design's, or empty
   std::string device_mesh;  // the device's own preset (paired with that preset's cell), or empty
   bool damping_over_stroke = false;
-  bool damping_structure = false;  // the titanium tube, shaft, housing in the field model
+  bool damping_structure = false;
+  int damping_along_input = 0;  // shifts over one tooth pitch (0: off)  // the titanium tube, shaft, housing in the field model
   int input_steps = 0;          // 0: from the counts (see AnalysisOptions)
   double fast_step_mm = 0, amplitude_mm = 0;  // 0: from the counts / the design's operating case
   bool no_temperature = false;

@@ -87,6 +87,8 @@ GearFigures GearAnalysis::run() {
           if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
           if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
           if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
+          if (opt_.damping && opt_.damping_along_input > 0)
+            timed("eddy damping along the input curve", [&] { damping_along_input(); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
           if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });

@@ -5,6 +5,7 @@
 // force over temperature.
 #pragma once
 #include <functional>
+#include <array>
 #include <limits>
 #include <map>
 #include <string>
@@ -115,6 +116,12 @@ struct GearFigures {
   // equilibrium (the stacks' ends included; device_fast.damping holds the shares), its parts
   // thinner than their skin depth, and zeta_a with the device's k_a effective. 0: not computed.
   double device_c_a = 0, device_c_a_valid = 0, device_zeta_a = 0;
+  // With AnalysisOptions::damping_along_input: the input shifts (m) and the damping matrix of
+  // (input, fast) there on the device's scale (N s/m, row-major), and the pitch check: the
+  // largest change of an entry one tooth pitch on, against C(input) + C(fast) at the first.
+  std::vector<double> damping_input_shift;
+  std::vector<std::array<double, 4>> damping_along_input;
+  double damping_along_input_check = 0;
   // Full finite device (real stack lengths and ends, in a periodic box), when asked: the
   // paper's static test on it (gear/device_static_test.hpp), and from its curves the device's
   // stall force and k_in (copied below; device_solves: its Newton steps).
@@ -169,6 +176,10 @@ struct AnalysisOptions {
   // Also c_a along the fast stage's stroke and c_a effective at the working amplitude (16
   // phases; 3 solves at each distinct shift, 5 shifts on a mirror-symmetric cell).
   bool damping_over_stroke = false;
+  // Also the 2x2 damping matrix along the input curve: at this many input shifts over one
+  // tooth pitch from the input's equilibrium, the fast stage locked as the curve has it, and
+  // one pitch on as the check (the cell repeats every tooth pitch). 0: not computed.
+  int damping_along_input = 0;
   // The local k_a (a stencil at the stable point) and the fast stall (a parabola at the
   // curve's peak): 8 fast-stage solves. Off, k_a, f_n local, the stiffness ratio and the force
   // ratio of the peaks stay 0 (sizing on the effective k_a reads none of them).

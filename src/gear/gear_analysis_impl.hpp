@@ -154,6 +154,7 @@ class GearAnalysis {
   double damping_step() const { return std::min(ls_ / 24, h_fast_ > 0 ? h_fast_ / 16 : ls_ / 24); }
   void damping_at_equilibrium();
   void damping_over_stroke();
+  void damping_along_input();
   void summarise_damping();
   double whole_part_thickness(const std::string& region, double piece_thickness) const;
   void plan_device();

@@ -70,6 +70,28 @@ double GearAnalysis::whole_part_thickness(const std::string& region, double piec
   return piece_thickness;
 }
 
+// --- The damping matrix along the input curve: at n shifts over one tooth pitch from the
+// input's equilibrium (the fast stage locked at its cell position, as the curve has it), and
+// one pitch on, where the cell is the same again: how far the two differ is the check.
+void GearAnalysis::damping_along_input() {
+  const int n = opt_.damping_along_input;
+  if (n <= 0) return;
+  say(fmt::format("eddy damping along the input curve ({} shifts)", n + 1));
+  const int before = in_->positions();
+  for (int k = 0; k <= n; ++k) {
+    const double s = g_.input_equilibrium + k * ls_ / n;
+    const study::EddyDamping e = study::eddy_damping(*in_, {{"input", s}, {"fast", 0.0}}, {"input", "fast"}, damping_step());
+    g_.damping_input_shift.push_back(s);
+    g_.damping_along_input.push_back(
+        {per_device_ * e.C(0, 0), per_device_ * e.C(0, 1), per_device_ * e.C(1, 0), per_device_ * e.C(1, 1)});
+  }
+  const auto &first = g_.damping_along_input.front(), &last = g_.damping_along_input.back();
+  const double scale = std::abs(first[0]) + std::abs(first[3]);
+  for (int i = 0; i < 4; ++i)
+    g_.damping_along_input_check = std::max(g_.damping_along_input_check, scale > 0 ? std::abs(last[i] - first[i]) / scale : 0.0);
+  damping_positions_ += in_->positions() - before;
+}
+
 void GearAnalysis::summarise_damping() {
   if (damping_.C.rows() != 2) return;
   g_.damping_done = true;

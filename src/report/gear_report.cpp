@@ -183,6 +183,22 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                                "the fast stage's c_a on the full device at its equilibrium, input held (the stacks' "
                                "ends included); zeta_a with the device's k_a effective"}}
              : nlohmann::json(nullptr)},
+        {"along_input",
+         g.damping_along_input.empty()
+             ? nlohmann::json(nullptr)
+             : nlohmann::json{{"input_shift_mm", scaled(g.damping_input_shift, 1e3)},
+                              {"matrix_N_s_per_m",
+                               [&] {
+                                 nlohmann::json a = nlohmann::json::array();
+                                 for (const auto& c : g.damping_along_input) a.push_back({{c[0], c[1]}, {c[2], c[3]}});
+                                 return a;
+                               }()},
+                              {"pitch_check", g.damping_along_input_check},
+                              {"definition",
+                               "the damping matrix of (input, fast) at input shifts over one tooth pitch from the input's "
+                               "equilibrium, the fast stage locked at its cell position (as the input curve); the last "
+                               "shift is one pitch on, where the cell repeats: pitch_check is the largest change of an "
+                               "entry there against C(input) + C(fast) at the first"}}},
         {"over_stroke",
          g.c_a_stroke.empty()
              ? nlohmann::json(nullptr)
@@ -335,6 +351,17 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
     row("eddy damping on the full device: c_a / zeta_a",
         fmt::format("{:.2f} N s/m / {:.4f} (the stacks' ends {:+.2f} N s/m against the cell x periods)", g.device_c_a,
                     g.device_zeta_a, g.device_c_a - g.c_a));
+  if (!g.damping_along_input.empty()) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (const auto& c : g.damping_along_input)
+      for (int i = 0; i < 3; ++i) {
+        const double v = c[i == 0 ? 0 : i == 1 ? 1 : 3];
+        lo[i] = std::min(lo[i], v), hi[i] = std::max(hi[i], v);
+      }
+    row("eddy damping along the input curve (one tooth pitch): C(input) / coupling / C(fast)",
+        fmt::format("{:.2f} .. {:.2f} / {:.2f} .. {:.2f} / {:.2f} .. {:.2f} N s/m ({} shifts; one pitch on: {:.1e})", lo[0],
+                    hi[0], lo[1], hi[1], lo[2], hi[2], g.damping_along_input.size(), g.damping_along_input_check));
+  }
   if (!g.c_a_stroke.empty())
     row("eddy damping over the stroke: c_a effective / zeta_a effective",
         fmt::format("{:.2f} N s/m / {:.4f} at {:.2f} mm amplitude (c_a from {:.2f} to {:.2f} N s/m along it; quadrature check {:.1e})",
