@@ -42,7 +42,11 @@ targets:
   envelope: {outer_diameter_mm: 82, length_mm: 493}
   stroke_mm: {min: 5}
   min_clearance_mm: 1
-  demagnetisation_margin_kA_per_m: {min: 0}   # at 15 C here
+  # At 15 C here, to the knee at 0.9 Hcj (N48H's default fraction): the base design itself sits
+  # at -42 kA/m on its worst 0.5 % of a stator magnet at the search's coarse mesh (+7 at draft),
+  # and with it this spec is infeasible (measured, README "Sizing"). The same criterion in terms
+  # of lost volume: demagnetisation_past_knee_percent: {max: 0.5}.
+  demagnetisation_margin_kA_per_m: {min: 0}
 objective: min_total_mass
 # The shaft, the tube and the housing follow the stacks (each keeps the base's length beyond
 # what it holds: the housing the fast stage's travel), so a shorter gear is a lighter one; the
