@@ -32,12 +32,17 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   ++lane.evals;
   if (lane.record != Lane::kNone) ++run.starts[lane.record].evaluations;
   const std::pair<size_t, int> asker{lane.record, lane.evals};
-  if (auto it = exact.find({lane.combo, x}); it != exact.end()) {  // another start's point, exactly
+  // Another start's analysis of exactly this point: this start's now too, and the history
+  // keeps the first asker in start order (where a one-lane run has it).
+  const auto take_exact = [&](size_t i) {
+    own[{lane.record, k}] = i;
+    if (order_of(asker) < order_of(asked_by[i])) asked_by[i] = asker;
+    note_answer(lane, i);
+    return i;
+  };
+  if (auto it = exact.find({lane.combo, x}); it != exact.end()) {
     ++run.cache_hits;
-    own[{lane.record, k}] = it->second;
-    if (order_of(asker) < order_of(asked_by[it->second])) asked_by[it->second] = asker;
-    note_answer(lane, it->second);
-    return it->second;
+    return take_exact(it->second);
   }
   const CountCombination& c = spec.combinations[lane.combo];
   const std::string head =
@@ -54,12 +59,7 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   say_eval("start");
   Evaluation e = cached ? std::move(*cached) : evaluate_candidate(*lane.spec, lane.combo, x, EvalMode::Search, say_eval);
   lk.lock();
-  if (auto it = exact.find({lane.combo, x}); it != exact.end()) {  // another lane analysed it meanwhile
-    own[{lane.record, k}] = it->second;
-    if (order_of(asker) < order_of(asked_by[it->second])) asked_by[it->second] = asker;
-    note_answer(lane, it->second);
-    return it->second;
-  }
+  if (auto it = exact.find({lane.combo, x}); it != exact.end()) return take_exact(it->second);  // another lane, meanwhile
   if (disk && !e.from_cache) disk->add(e);
   if (!calibration.none()) assess(spec, calibration, e);
   run.history.push_back(std::move(e));
