@@ -11,6 +11,8 @@
 //        [corner factor (the preset's)]
 // Run single-threaded as zgear runs (it sets these itself):
 //   OMP_THREAD_LIMIT=1 OMP_WAIT_POLICY=passive OPENBLAS_NUM_THREADS=1 ./bench_gear_sweep ...
+// With ZG_TRACE set in the environment, each position's relative residual history (and its
+// factorisations, local corrections and line-search cuts) is printed as it is solved.
 // The linear solver's column is what solver::cholmod_crossover is set from on gear cells.
 #include <chrono>
 #include <cstdio>
@@ -51,7 +53,14 @@ int main(int argc, char** argv) {
     study::SlidingStudy st(cell, so, stage);
     const auto t0 = std::chrono::steady_clock::now();
     st.setup();
-    for (int k = 0; k < n; ++k) st.solve_at(period * k / n);
+    const bool trace = std::getenv("ZG_TRACE") != nullptr;
+    for (int k = 0; k < n; ++k) {
+      st.solve_at(period * k / n);
+      if (!trace) continue;
+      std::printf("  %s %.2f mm:", stage, period * k / n * 1e3);
+      for (double r : st.last_report().residual_history) std::printf(" %.1e", r);
+      std::printf("  (fac %d, loc %d, cuts %d)\n", st.last_report().factorizations, st.last_report().local_corrections, st.last_report().line_search_cuts);
+    }
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& s = st.times();
     const double ms = 1e3 / n;

@@ -52,12 +52,28 @@ std::vector<size_t> solved_indices(const CurveSampling& s, const Pass& p) {
   return idx;
 }
 
+// The samples' force tolerance on st while in scope (the study's own again after).
+class SampleTolerance {
+ public:
+  SampleTolerance(study::SlidingStudy& st, const CurveSampling& s) : st_(st), before_(st.force_tolerance()) {
+    st_.set_force_tolerance(std::max(before_, s.sample_force_tolerance()));
+  }
+  ~SampleTolerance() { st_.set_force_tolerance(before_); }
+  SampleTolerance(const SampleTolerance&) = delete;
+  SampleTolerance& operator=(const SampleTolerance&) = delete;
+
+ private:
+  study::SlidingStudy& st_;
+  double before_;
+};
+
 // Solves the pass's samples idx[first..last) on st, in that order; `start` gives a
 // sample's warm start (or none).
 void solve_samples(study::SlidingStudy& st, const CurveSampling& s, const char* label, Pass& p,
                    const std::vector<size_t>& idx, size_t first, size_t last,
                    const std::function<void(size_t)>& start) {
   const bool keep = s.max_doublings > 0 || s.keep_solutions;
+  const SampleTolerance tolerance(st, s);
   for (size_t i = first; i < last; ++i) {
     const size_t k = idx[i];
     if (s.say) s.say(fmt::format("{} curve{} {}/{}", s.what, label, k + 1, p.x.size()));

@@ -25,6 +25,11 @@ struct CurveSampling {
   int n = 0;                     // first positions (made even when odd)
   int max_doublings = 0;
   double tolerance = 2e-3;       // interpolation error, fraction of the peak
+  // Each sample's forces are settled to this fraction of their largest (Newton's force
+  // tolerance) when it is looser than the study's: a twentieth of the interpolation
+  // tolerance, so the samples' own error stays well inside the curve's.
+  double sample_tolerance_share = 1.0 / 20;
+  double sample_force_tolerance() const { return sample_tolerance_share * tolerance; }
   bool odd = false;              // mirror-symmetric cell
   bool keep_solutions = false;   // each sample's shared unknowns, for later warm starts
   std::string what;              // "input", "fast": for progress lines

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/Splines>
 
+#include "gear/curve_sampling.hpp"
 #include "gear/local_stiffness.hpp"
 #include "gear/mirror_symmetry.hpp"
 
@@ -147,6 +148,10 @@ int DeviceStaticTestSweep::positions() const { return odd_ ? split_ : static_cas
 void DeviceStaticTestSweep::solve_part(int part) {
   study::SlidingStudy st(box_, so_, "input");
   st.setup();
+  // The device's samples are read as a curve (the cell's interpolant plus a spline of the
+  // difference): settled as the cell curve's samples are.
+  const double sample_tol = std::max(st.force_tolerance(), CurveSampling{}.sample_force_tolerance());
+  st.set_force_tolerance(sample_tol);
   const int i_in = box_.body_index("input"), i_fast = box_.body_index("fast");
   // Part 0 ascends from the equilibrium, part 1 descends below it; with odd forces both
   // take positive shifts: part 0 the nearer half ascending, part 1 the farther half descending
@@ -163,6 +168,7 @@ void DeviceStaticTestSweep::solve_part(int part) {
   if (pair_.on) {
     pc = std::make_unique<study::SlidingStudy>(pair_.model, so_, "input");
     pc->setup();
+    pc->set_force_tolerance(sample_tol);
     pair_odd = find_mirror_plane(pair_.model).has_value();
   }
   const int c_in = pair_.model.body_index("input"), c_fast = pair_.model.body_index("fast");
@@ -251,6 +257,8 @@ void DeviceFastStiffnessSweep::solve_part(int part) {
     if (pc) p_[k] = pair_.scale * pc->solve_at(x_eq_ + x_[k])[c_fast];
   };
   // Part 0 the lower half ascending, part 1 the upper half descending from the far end.
+  // (Measured and not taken: the damping's solves first, then the lower half descending
+  // from the equilibrium: no faster, 18.7 -> 19.3 s on the prototype.)
   if (part == 0)
     for (int k = 0; k < half; ++k) solve(k);
   else

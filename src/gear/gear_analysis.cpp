@@ -46,7 +46,11 @@ GearFigures GearAnalysis::run() {
   // fast stage over temperature and the device's two k_in solves, B the stencil, the fast
   // stall, the displacement ratio, the eddy damping and the device's three stall solves
   // (measured on the prototype, draft with the device: 49 s with all five device solves on
-  // B, 38 s split so; each device solve is a study of its own).
+  // B, 38 s split so; each device solve is a study of its own). The device's static test
+  // (two studies, ~9.5 s each) goes on A, its fast-stage stiffness (the first part with the
+  // damping's solves, ~18 s, and the second, ~8 s) on B: 47.1 -> 44 s on the prototype
+  // against both devices' parts split across the threads. Each part is a study of its own,
+  // so which thread runs it does not change a figure.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 4;
   fast_on_input_thread_ = n_fast - cut;
@@ -79,7 +83,7 @@ GearFigures GearAnalysis::run() {
           b1 = fb_.st->positions();
           timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
           if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
-          if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
+          if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
         },
         [&] {
           if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
@@ -89,7 +93,7 @@ GearFigures GearAnalysis::run() {
           if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
           if (opt_.damping && opt_.damping_along_input > 0)
             timed("eddy damping along the input curve", [&] { damping_along_input(); });
-          if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
+          if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
           if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });
     g_.fast_stiffness_positions += b1 - b0;

@@ -54,6 +54,11 @@ class SlidingStudy {
   // New material data for the same regions (e.g. magnets at another temperature): the
   // meshes, band topologies and their analyses stay valid.
   void set_materials(std::vector<model::Material> materials);
+  // Newton's force tolerance (solver::NewtonOptions::force_tol) for the next positions: a
+  // curve sampled to a stated interpolation error needs its samples' forces less tightly
+  // settled than a stencil's small differences do (gear/curve_sampling.hpp).
+  void set_force_tolerance(double tol) { opt_.newton.force_tol = tol; }
+  double force_tolerance() const { return opt_.newton.force_tol; }
   void reset_magnet_margin() { worst_margin_ = MagnetMargin{}; }
 
   const model::RegionsModel& model() const { return model_; }
