@@ -36,10 +36,16 @@ void add_validate_command(CLI::App& app) {
       "prototype-measured.yaml: stall force, k_a, k_in, gear ratio from stiffnesses, natural\n"
       "frequency, masses, stall-force temperature slope): prints computed vs measured with the\n"
       "deviation and the tolerance and writes DIR/validation.json (and the analysis reports).\n"
-      "Exit 0 whatever the agreement, unless --strict (then 1 when a figure is out of tolerance).");
+      "The damping is predicted with the titanium structure in the field model (--no-damping-structure:\n"
+      "without it, faster). Exit 0 whatever the agreement, unless --strict (then 1 when a figure is out\n"
+      "of tolerance).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--measured", a->measured, "measured figures (default: the shipped prototype's)");
+  // The prototype's damping is predicted for the reconstruction as built: its titanium tube,
+  // shaft, housing and spacers conduct, so they are in the field model unless dropped
+  // (prototype, draft, with the device: 85 s instead of 44 s).
+  a->analysis.damping_structure = true;
   add_gear_analysis_options(c, a->analysis);
   c->add_flag("--strict", a->strict, "exit 1 if any figure is outside its tolerance");
   c->callback([a] {

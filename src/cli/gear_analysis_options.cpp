@@ -53,10 +53,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                 "input's equilibrium, the fast stage locked as the input curve has it, and one pitch on as the check "
                 "(9 solves per shift)")
       ->check(CLI::Range(2, 64));
-  c->add_flag("--damping-structure", a.damping_structure,
-              "also the conducting parts that are magnetically air (a titanium tube, shaft, housing, spacers) as regions "
-              "of the field model, so that their eddy currents count in c_a (their thin regions cost mesh: more unknowns, "
-              "longer runs; the forces do not change)");
+  c->add_flag("--damping-structure,!--no-damping-structure", a.damping_structure,
+              std::string("also the conducting parts that are magnetically air (a titanium tube, shaft, housing, spacers) "
+                          "as regions of the field model, so that their eddy currents count in c_a (their thin regions "
+                          "cost mesh: more unknowns, longer runs; the forces do not change); default: ") +
+                  (a.damping_structure ? "on (--no-damping-structure drops them)" : "off"));
   c->add_flag("--no-temperature", a.no_temperature, "skip the stall force over temperature");
   c->add_flag("--amplitude-curve", a.amplitude_curve,
               "also k_a effective and f_n against the fast stage's amplitude, 0.1 mm to the slip amplitude "

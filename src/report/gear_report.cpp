@@ -172,6 +172,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
         {"skin_depth_frequency_Hz", g.damping_frequency},
         {"difference_step_mm", g.damping_step * 1e3},
         {"by_region", parts},
+        {"structure_in_field", d.structure_in_field},  // the titanium tube, shaft, housing, spacers counted
         {"scope", "cell x periods (no end effects), at the equilibrium"},
         {"device",
          g.device_fast.damping_done
