@@ -39,27 +39,28 @@ GearFigures GearAnalysis::run() {
   });
   // Two fast-stage studies of the same strips share the fast stage's work; which study
   // solves what is fixed here, so the figures do not depend on the threads. Thread A: the
-  // input curve, the stall (also over temperature), then the last quarter of the fast
+  // input curve, the stall (also over temperature), then the last sixth of the fast
   // curve (study B); thread B: the rest of the fast curve (study A). (Measured on the
   // prototype, draft: a fast position costs ~2.2 input positions, and the input's work
-  // is ~60 % of the fast curve's.) Then, with the curve known: A takes k_a effective, the
+  // is ~60 % of the fast curve's; with the curve samples' looser force tolerance the last
+  // quarter left A 2.7 s behind B, the last sixth 19.3 -> 18.6 s for the prototype's cell.) Then, with the curve known: A takes k_a effective, the
   // fast stage over temperature and the device's two k_in solves, B the stencil, the fast
   // stall, the displacement ratio, the eddy damping and the device's three stall solves
   // (measured on the prototype, draft with the device: 49 s with all five device solves on
   // B, 38 s split so; each device solve is a study of its own). The device's static test
   // (two studies, ~9.5 s each) goes on A, its fast-stage stiffness (the first part with the
   // damping's solves, ~18 s, and the second, ~8 s) on B: 47.1 -> 44 s on the prototype
-  // against both devices' parts split across the threads. Each part is a study of its own,
+  // against both devices' parts split across the threads (45.6 s measured). Each part is a study of its own,
   // so which thread runs it does not change a figure.
   SplitCurve fast(fast_sampling());
-  const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 4;
+  const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 6;
   fast_on_input_thread_ = n_fast - cut;
   in_parallel(
       [&] {
         timed("input curve", [&] { sample_input_curve(); });
         timed("stall", [&] { find_stall(); });
         timed("input over temperature", [&] { input_over_temperature(); });
-        timed("fast curve, last quarter", [&] { fast.solve(*fb_.st, cut, n_fast); });
+        timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
       },
       [&] { timed("fast curve", [&] { fast.solve(*fa_.st, 0, cut); }); });
   fast_curve_positions_ = fa_.st->positions() + fb_.st->positions();
