@@ -11,3 +11,5 @@ target_compile_definitions(bench_optimize PRIVATE ZGEAR_SOURCE_DIR_BENCH="${CMAK
 add_dependencies(bench_optimize zgear)
 target_link_libraries(bench_sizing_algorithms PRIVATE zgear_optimize)
 target_compile_definitions(bench_sizing_algorithms PRIVATE ZGEAR_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
+target_link_libraries(bench_sizing_evaluation PRIVATE zgear_optimize)
+target_compile_definitions(bench_sizing_evaluation PRIVATE ZGEAR_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
