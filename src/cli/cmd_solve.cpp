@@ -13,6 +13,7 @@
 #include "common/input_error.hpp"
 #include "report/atomic_file.hpp"
 #include "report/solve_report.hpp"
+#include "report/damping_report.hpp"
 #include "study/eddy_damping.hpp"
 #include "study/magnetostatic_study.hpp"
 #include "study/sliding_study.hpp"
@@ -93,25 +94,8 @@ void add_solve_command(CLI::App& app) {
       sliding->setup();
       const double h = args->damping_step_mm > 0 ? args->damping_step_mm * 1e-3 : period / 400;
       const study::EddyDamping ed = study::eddy_damping(*sliding, {{args->damping, 0.0}}, {args->damping}, h);
-      nlohmann::json j = report::solve_result_json(s), regions = nlohmann::json::array();
-      for (const auto& cd : ed.conductors) {
-        nlohmann::json x = {{"region", cd.region},        {"body", cd.body},
-                            {"material", cd.material},    {"conductivity_MS_per_m", cd.conductivity * 1e-6},
-                            {"c_N_s_per_m", cd.C(0, 0)},  {"thickness_mm", cd.thickness * 1e3}};
-        if (args->damping_frequency > 0) {
-          const double d = study::skin_depth(cd.conductivity, cd.mu_r, args->damping_frequency);
-          x["skin_depth_mm"] = d * 1e3;
-          x["low_frequency_valid"] = cd.thickness <= d;
-        }
-        regions.push_back(x);
-      }
-      j["damping"][args->damping] = {
-          {"c_N_s_per_m", ed.C(0, 0)},
-          {"by_region", regions},
-          {"difference_step_mm", h * 1e3},
-          {"definition", "motional eddy currents at low magnetic Reynolds number: sigma * integral (D A)^2 dV over "
-                         "the conducting, non-laminated regions, D A the derivative of A_phi in each conductor's "
-                         "frame as the body moves (central differences of sliding solves)"}};
+      nlohmann::json j = report::solve_result_json(s);
+      j["damping"][args->damping] = report::body_damping_json(ed, args->damping_frequency);
       report::write_atomically(args->out + "/result.json", [&](std::ostream& o) { o << j.dump(2) << '\n'; });
       std::cout << fmt::format("eddy damping of {}: {:.6g} N s/m\n", args->damping, ed.C(0, 0));
     }

@@ -1,6 +1,7 @@
 // `zgear sweep MODEL.yaml --move BODY --from A --to B --steps N --out DIR`: force-shift curves.
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -14,7 +15,9 @@
 #include "common/input_error.hpp"
 #include "model/regions_model.hpp"
 #include "report/atomic_file.hpp"
+#include "report/damping_report.hpp"
 #include "report/line_plot.hpp"
+#include "study/eddy_damping.hpp"
 #include "study/sliding_study.hpp"
 
 namespace zg::cli {
@@ -22,8 +25,9 @@ namespace zg::cli {
 void add_sweep_command(CLI::App& app) {
   struct Args {
     std::string model, out, body;
-    double from = 0, to = 0, mesh_size_mm = 0;
+    double from = 0, to = 0, mesh_size_mm = 0, damping_step_mm = 0, damping_frequency = 0;
     int steps = 20, order = 0;
+    bool damping = false;
     std::vector<std::string> overrides;
   };
   auto a = std::make_shared<Args>();
@@ -34,7 +38,9 @@ void add_sweep_command(CLI::App& app) {
       "through a band in each gap: each stage keeps its mesh at every position (no re-meshing\n"
       "noise), symbolic factorisations are reused and Newton warm-starts. Other models are\n"
       "re-meshed at every position, and the output says so. Writes DIR/sweep.csv (shift_mm,\n"
-      "F_<body>_N), DIR/sweep.json (method, unknowns, analyses, solves, time) and DIR/sweep.png.");
+      "F_<body>_N), DIR/sweep.json (method, unknowns, analyses, solves, time) and DIR/sweep.png;\n"
+      "with --damping also the moving body's eddy damping at every position (DIR/sweep_damping.csv,\n"
+      "sweep.json's damping).");
   c->add_option("model", a->model, "regions model, or gear design (model: tubular_gear; its periodic cell is used, or its device with scope: device)")->required();
   c->add_option("--move", a->body, "the body to move")->required();
   c->add_option("--from", a->from, "first shift (mm)")->required();
@@ -43,6 +49,13 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--mesh-size", a->mesh_size_mm, "global mesh size (mm)")->check(CLI::Range(1e-3, 1e6));
   c->add_option("--order", a->order, "element order 1 or 2")->check(CLI::Range(1, 2));
+  c->add_flag("--damping", a->damping,
+              "also the moving body's eddy-current damping coefficient at every position (N s/m, the others held; "
+              "per conducting region; 3 sliding solves per position; periodic models with a sliding band only)");
+  c->add_option("--damping-step", a->damping_step_mm, "its central differences' half step (mm; default period / 400)")
+      ->check(CLI::Range(1e-6, 1e3));
+  c->add_option("--damping-frequency", a->damping_frequency, "give each conductor's skin depth at this frequency (Hz)")
+      ->check(CLI::Range(1e-6, 1e9));
   add_set_option(c, a->overrides);
   c->callback([a, c] {
     check_output_directory(a->out);
@@ -56,6 +69,16 @@ void add_sweep_command(CLI::App& app) {
     opt.mesh_size = a->mesh_size_mm * 1e-3;
     opt.order = a->order;
     opt.force_check = false;
+    // The damping's sliding study, checked before any work (a periodic model with a clean
+    // band around the body).
+    std::unique_ptr<study::SlidingStudy> sliding;
+    if (a->damping) {
+      try {
+        sliding = std::make_unique<study::SlidingStudy>(m, opt, a->body);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(a->model, "--damping", std::string("cannot move '") + a->body + "' through a sliding band: " + e.what());
+      }
+    }
     Progress progress(*c);
     const auto res = study::sweep(m, opt, a->body, a->from * 1e-3, a->to * 1e-3, a->steps,
                                   [&](int k, int n) { progress(fmt::format("position {}/{}", k, n)); });
@@ -89,11 +112,40 @@ void add_sweep_command(CLI::App& app) {
                         {"newton_iterations", res.newton_iterations}, {"time_s", res.time_s},
                         {"positions_per_s", res.shifts.size() / std::max(res.time_s, 1e-9)}};
     report::write_atomically(a->out + "/sweep.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+    // The damping after the forces' outputs (which stay if it fails).
+    if (sliding) {
+      sliding->setup();
+      const double h = a->damping_step_mm > 0 ? a->damping_step_mm * 1e-3 : (m.boundary.z1 - m.boundary.z0) / 400;
+      std::vector<study::EddyDamping> per_position;
+      for (size_t k = 0; k < res.shifts.size(); ++k) {
+        progress(fmt::format("eddy damping, position {}/{}", k + 1, res.shifts.size()));
+        per_position.push_back(study::eddy_damping(*sliding, {{a->body, res.shifts[k]}}, {a->body}, h));
+      }
+      progress.finish();
+      report::write_atomically(a->out + "/sweep_damping.csv", [&](std::ostream& o) {
+        o << "shift_mm,c_body_" << a->body << "_N_s_per_m";
+        for (const auto& cd : per_position.front().conductors) o << ",c_region_" << cd.region << "_N_s_per_m";
+        o << "\n";
+        for (size_t k = 0; k < res.shifts.size(); ++k) {
+          o << fmt::format("{:.6f},{:.9g}", res.shifts[k] * 1e3, per_position[k].C(0, 0));
+          for (const auto& cd : per_position[k].conductors) o << fmt::format(",{:.9g}", cd.C(0, 0));
+          o << "\n";
+        }
+      });
+      nlohmann::json d = nlohmann::json::array();
+      for (size_t k = 0; k < res.shifts.size(); ++k) {
+        nlohmann::json x = report::body_damping_json(per_position[k], a->damping_frequency);
+        x["shift_mm"] = res.shifts[k] * 1e3;
+        d.push_back(x);
+      }
+      j["damping"] = {{"body", a->body}, {"positions", d}};
+      report::write_atomically(a->out + "/sweep.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+    }
     std::cout << fmt::format("{} positions by {}{}: {} unknowns, {} symbolic analyses, {} Newton iterations, {:.2f} s ({:.1f} positions/s)\n",
                              res.shifts.size(), res.method,
                              res.fallback_reason.empty() ? "" : " (" + res.fallback_reason + ")", res.unknowns,
                              res.analyses, res.newton_iterations, res.time_s, res.shifts.size() / std::max(res.time_s, 1e-9));
-    std::cout << "wrote " << a->out << "/sweep.csv, sweep.json, sweep.png\n";
+    std::cout << "wrote " << a->out << "/sweep.csv, sweep.json, sweep.png" << (sliding ? ", sweep_damping.csv" : "") << "\n";
   });
 }
 
