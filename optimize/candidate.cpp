@@ -75,6 +75,10 @@ YAML::Node candidate_document(const SizingSpec& s, const CountCombination& c, co
   doc["stator"]["poles"] = c.stator_poles;
   doc["fast"]["poles"] = c.fast_poles;
   if (c.periods > 0) doc["periods"] = c.periods;
+  for (const auto& [key, value] : c.choices) {
+    YAML::Node n = child(doc, key);
+    n = value;
+  }
   double fraction = base_fraction;
   bool tooth_given = false;  // input.tooth.length_mm itself is a free parameter
   for (size_t i = 0; i < values.size(); ++i) {

@@ -36,8 +36,11 @@ nlohmann::json evaluation_json(const SizingSpec& s, const Evaluation& e) {
   nlohmann::json p;
   for (size_t i = 0; i < e.values.size(); ++i) p[s.parameters[i].key] = e.values[i];
   const CountCombination& c = s.combinations[e.combo];
+  nlohmann::json choices = nlohmann::json::object();
+  for (const auto& [k, v] : c.choices) choices[k] = v;
   nlohmann::json j{{"counts", {{"teeth", c.teeth}, {"stator_poles", c.stator_poles}, {"fast_poles", c.fast_poles},
                               {"periods", c.periods > 0 ? c.periods : s.base_design.periods}}},
+                   {"choices", choices},
                    {"parameters", p},
                    {"analysis_ok", e.ok},
                    {"feasible", e.feasible},
@@ -94,6 +97,7 @@ std::string parameter_list(const SizingSpec& s, const Evaluation& e) {
   const CountCombination& c = s.combinations[e.combo];
   std::string t = fmt::format("- counts: {} teeth, {} stator poles, {} fast poles (n = {:.4g}), {} periods\n", c.teeth,
                               c.stator_poles, c.fast_poles, c.ratio(), c.periods > 0 ? c.periods : s.base_design.periods);
+  for (const auto& [k, v] : c.choices) t += fmt::format("- {} = {} (a choice)\n", k, v);
   for (size_t i = 0; i < e.values.size(); ++i) t += fmt::format("- {} = {:.4g}\n", s.parameters[i].key, e.values[i]);
   return t;
 }
@@ -108,8 +112,9 @@ std::string starts_table(const SizingSpec& s, const SizingRun& r) {
     for (size_t i = 0; i < v.size(); ++i) from += fmt::format("{}{:.4g}", i ? ", " : "", v[i]);
     const std::string best =
         st.best ? fmt::format("{:.4g} {}", r.history[*st.best].objective_value, r.history[*st.best].objective_unit) : "none";
-    t += fmt::format("| {} | {} | {}/{}/{} | {} | {} | {} | {} |\n", st.round, st.round == 0 && st.start == 0 ? "base" :
-                     st.round == 0 ? std::to_string(st.start + 1) : "winner", c.teeth, c.stator_poles, c.fast_poles, from,
+    const std::string chosen = c.choices.empty() ? "" : " (" + c.choices_text() + ")";
+    t += fmt::format("| {} | {} | {}/{}/{}{} | {} | {} | {} | {} |\n", st.round, st.round == 0 && st.start == 0 ? "base" :
+                     st.round == 0 ? std::to_string(st.start + 1) : "winner", c.teeth, c.stator_poles, c.fast_poles, chosen, from,
                      st.evaluations, best, st.stop);
   }
   // Convergence across starts: the best two starts' objectives (round 0, distinct starts).
@@ -147,9 +152,13 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
   // The search's verdict is on the lean analysis; the confirmation repeats it with the full one.
   j["confirmed"] = r.confirmed ? nlohmann::json(r.confirmed->feasible) : nlohmann::json(nullptr);
   j["count_combinations"] = nlohmann::json::array();
-  for (const auto& c : s.combinations)
+  for (const auto& c : s.combinations) {
+    nlohmann::json choices = nlohmann::json::object();
+    for (const auto& [k, v] : c.choices) choices[k] = v;
     j["count_combinations"].push_back({{"teeth", c.teeth}, {"stator_poles", c.stator_poles}, {"fast_poles", c.fast_poles},
-                                       {"periods", c.periods > 0 ? c.periods : s.base_design.periods}, {"ratio", c.ratio()}});
+                                       {"periods", c.periods > 0 ? c.periods : s.base_design.periods}, {"ratio", c.ratio()},
+                                       {"choices", choices}});
+  }
   j["count_combinations_note"] = s.combinations_note;
   j["hot_temperature_C"] = s.T_hot_C;
   j["evaluations"] = r.history.size();
@@ -239,7 +248,10 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
 void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::string& path) {
   // A unit or what a pure number counts in every column name.
   report::write_atomically(path, [&](std::ostream& o) {
+    // The choices' column only when the spec has `choices:` (the column set stays for the others).
+    const bool choices = !s.combinations.empty() && !s.combinations.front().choices.empty();
     o << "evaluation_index,time_s,teeth_count,stator_poles_count,fast_poles_count,periods_count";
+    if (choices) o << ",choices_text";
     for (const auto& p : s.parameters) o << "," << p.key << (p.integer ? "_count" : "");
     o << ",feasible_0_or_1,max_violation_relative,objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
       << ",best_feasible_objective_" << (r.history.empty() ? "1" : r.history[0].objective_unit)
@@ -253,6 +265,7 @@ void write_history_csv(const SizingSpec& s, const SizingRun& r, const std::strin
       const auto& c = s.combinations[e.combo];
       o << fmt::format("{},{:.3f},{},{},{},{}", i + 1, r.history_time[i], c.teeth, c.stator_poles, c.fast_poles,
                        c.periods > 0 ? c.periods : s.base_design.periods);
+      if (choices) o << "," << c.choices_text();
       for (double v : e.values) o << fmt::format(",{:.6g}", v);
       std::string why = e.reason;
       for (char& ch : why) if (ch == ',' || ch == '\n' || ch == '"') ch = ' ';

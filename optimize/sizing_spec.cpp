@@ -108,7 +108,7 @@ void read_counts(const model::YamlAccess& y, const YAML::Node& c, SizingSpec& s)
   auto admit = [&](int t, int ps) {
     const int p0 = ps / 2;
     if (ps % 2 || t == p0 || std::abs(t - p0) == p0) return false;
-    const CountCombination k{t, ps, 2 * std::abs(t - p0)};
+    const CountCombination k{t, ps, 2 * std::abs(t - p0), 0, {}};
     if (s.ratio && std::abs(k.ratio() - *s.ratio) > *s.ratio_tol) return false;
     s.combinations.push_back(k);
     return true;
@@ -145,6 +145,34 @@ void read_counts(const model::YamlAccess& y, const YAML::Node& c, SizingSpec& s)
       s.combinations = all;
       s.combinations_note += ", times periods " + std::to_string(static_cast<int>(q0)) + ".." + std::to_string(static_cast<int>(q1));
     }
+  }
+  if (s.combinations.size() > 12) s.combinations.resize(12), s.combinations_note += " (first 12 kept)";
+}
+
+// Discrete choices of text keys (materials, a sleeve's material): every count combination once
+// per combination of the choices, in the order given.
+void read_choices(const model::YamlAccess& y, const YAML::Node& c, SizingSpec& s) {
+  if (!c) return;
+  y.require_map(c, "choices");
+  y.unique_keys(c, "choices");
+  for (const auto& kv : c) {
+    const std::string key = kv.first.Scalar(), where = "choices." + key;
+    const YAML::Node v = node_at(s.base, key);
+    if (!v || !v.IsScalar()) y.fail(where, "'" + key + "' is not a value of the base design " + s.base_file);
+    for (const auto& f : s.parameters)
+      if (f.key == key) y.fail(where, "'" + key + "' is also a free parameter: give it in one place");
+    if (!kv.second.IsSequence() || kv.second.size() == 0) y.fail(where, "expected a list of values, e.g. [copper, aluminium]");
+    std::vector<std::string> values;
+    for (const auto& e : kv.second) {
+      const std::string t = y.text(e, where);
+      if (std::find(values.begin(), values.end(), t) != values.end()) y.fail(where, "'" + t + "' is listed twice");
+      values.push_back(t);
+    }
+    std::vector<CountCombination> all;
+    for (const auto& k : s.combinations)
+      for (const auto& t : values) all.push_back(k), all.back().choices.emplace_back(key, t);
+    s.combinations = all;
+    s.combinations_note += ", times " + key + " " + std::to_string(values.size()) + " ways";
   }
   if (s.combinations.size() > 12) s.combinations.resize(12), s.combinations_note += " (first 12 kept)";
 }
@@ -278,11 +306,18 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
 
 }  // namespace
 
+std::string CountCombination::choices_text() const {
+  std::string t;
+  for (const auto& [k, v] : choices) t += (t.empty() ? "" : "; ") + k + "=" + v;
+  return t;
+}
+
 SizingSpec load_sizing_spec(const std::string& path) {
   model::YamlAccess y(path);
   const YAML::Node root = y.load();
   y.allow_keys(root, "",
-               {"model", "description", "base", "parameters", "counts", "targets", "objective", "lengths", "tolerances", "search"});
+               {"model", "description", "base", "parameters", "counts", "choices", "targets", "objective", "lengths", "tolerances",
+                "search"});
   if (y.text(root["model"], "model") != "gear_spec") y.fail("model", "expected 'gear_spec'");
   SizingSpec s;
   s.file = path;
@@ -303,6 +338,7 @@ SizingSpec load_sizing_spec(const std::string& path) {
   read_targets(y, root["targets"], s);
   read_parameters(y, root["parameters"], s);
   read_counts(y, root["counts"], s);
+  read_choices(y, root["choices"], s);
   if (root["objective"]) {
     const std::string o = y.text(root["objective"], "objective");
     if (o == "min_total_mass") s.objective = Objective::MinTotalMass;

@@ -38,7 +38,10 @@ struct ToleranceItem {
 struct CountCombination {
   int teeth = 0, stator_poles = 0, fast_poles = 0;
   int periods = 0;  // common lengths in the device (0: the base design's)
+  // Discrete choices of text keys (`choices:`, e.g. stator.sleeve.material: copper): key, value.
+  std::vector<std::pair<std::string, std::string>> choices;
   double ratio() const { return gear::kinematic_ratio(teeth, stator_poles); }
+  std::string choices_text() const;  // "key=value; key=value", empty without choices
 };
 
 enum class Objective { MinTotalMass, MaxStallForce, MinMagnetVolume };

@@ -20,7 +20,7 @@ SizingSpec spec_for(const SizingSpec& spec, const YAML::Node& doc) {
   SizingSpec s = spec;
   s.base = YAML::Clone(doc);
   s.base_design = parse_candidate(spec, doc);
-  s.combinations = {{s.base_design.teeth, s.base_design.stator.poles, s.base_design.fast.poles, 0}};
+  s.combinations = {{s.base_design.teeth, s.base_design.stator.poles, s.base_design.fast.poles, 0, {}}};
   s.parameters.clear();
   s.derive_lengths = false;
   return s;

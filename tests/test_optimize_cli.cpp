@@ -86,6 +86,18 @@ TEST(OptimizeCli, BadSpecNamesFileAndKeyWritesNothing) {
   EXPECT_NE(log2.find("key 'parameters.common_length_mm': bounds [0.04, 0.06] lie orders of magnitude"), std::string::npos) << log2;
   EXPECT_NE(log2.find("a unit mistake?"), std::string::npos) << log2;
   EXPECT_FALSE(fs::exists(d / "out"));
+  // `choices:` of a key the base design does not have, of no values, of a value twice.
+  const std::vector<std::pair<std::string, std::string>> bad_choices = {
+      {"choices:\n  stator.sleeve.material: [copper]\n", "key 'choices.stator.sleeve.material': 'stator.sleeve.material' is not a value of the base design"},
+      {"choices:\n  stator.magnet: []\n", "key 'choices.stator.magnet': expected a list of values"},
+      {"choices:\n  stator.magnet: [N48H, N48H]\n", "key 'choices.stator.magnet': 'N48H' is listed twice"}};
+  for (size_t i = 0; i < bad_choices.size(); ++i) {
+    write(d / "spec.yaml", quick_spec("", 2) + bad_choices[i].first);
+    const fs::path log_i = d / ("log-choices-" + std::to_string(i) + ".txt");
+    EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), log_i), 2);
+    EXPECT_NE(slurp(log_i).find(bad_choices[i].second), std::string::npos) << slurp(log_i);
+    EXPECT_FALSE(fs::exists(d / "out"));
+  }
 }
 
 TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {

@@ -14,6 +14,7 @@
 
 #include <fmt/core.h>
 
+#include "cli_runner.hpp"
 #include "evaluation.hpp"
 #include "optimizer.hpp"
 
@@ -173,4 +174,63 @@ TEST(OptimizeKnownOptimum, SleeveThicknessSizedToADampingRatio) {
   // ~0.0006 mm here.
   EXPECT_NEAR(best.values[0], t_star, 0.002);
   fs::remove_all(dir);
+}
+
+// Issue 12: a sleeve's material as well as its thickness (`choices:`). The same n = 4 gear and
+// bore sleeve, the material copper or aluminium (6061-T6), zeta* the engine's own zeta_a for
+// an aluminium sleeve of t* = 0.3 mm. Each material's branch is the 1-D problem above, so the
+// aluminium branch's optimum is t* by construction; a thin sleeve's damping grows as sigma t
+// and its mass as rho t, so the copper branch needs ~t* sigma_Al / sigma_Cu and weighs
+// rho_Cu sigma_Al / (rho_Al sigma_Cu) = 1.43 times the aluminium sleeve: aluminium wins.
+TEST(OptimizeKnownOptimum, SleeveMaterialAndThicknessSizedToADampingRatio) {
+  zg::testing::TempDir dir("zgear_opt_sleeve_choice");
+  {
+    YAML::Node d = YAML::LoadFile(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+    d["stator"]["sleeve"] = YAML::Load("{material: aluminium, thickness_mm: 0.2}");
+    std::ofstream(dir.path / "base.yaml") << d;
+  }
+  const double lo = 0.05, hi = 0.6, t_star = 0.3;
+  const auto write_spec = [&](double zeta_lo) {
+    const double tol = 0.5;  // a wide band above zeta*: only its lower end can bind
+    std::ofstream s(dir.path / "spec.yaml");
+    s << "model: gear_spec\nbase: " << (dir.path / "base.yaml").string() << "\n"
+      << "parameters:\n  stator.sleeve.thickness_mm: [" << lo << ", " << hi << "]\n"
+      << "choices:\n  stator.sleeve.material: [aluminium, copper]\n"
+      << "targets: {min_clearance_mm: 0.1, damping_ratio: {value: " << fmt::format("{:.9f}", zeta_lo + tol)
+      << ", tolerance: " << tol << "}}\n"
+      << "objective: min_total_mass\n"
+      << "search: {starts: 1, max_evaluations: 32, xtol_rel: 0.002, initial_step: 0.2, input_steps: 8, mesh: coarse, confirm: false}\n";
+  };
+  write_spec(0.01);
+  opt::SizingSpec spec = opt::load_sizing_spec((dir.path / "spec.yaml").string());
+  ASSERT_EQ(spec.combinations.size(), 2u);
+  ASSERT_EQ(spec.combinations[0].choices_text(), "stator.sleeve.material=aluminium");
+  ASSERT_EQ(spec.combinations[1].choices_text(), "stator.sleeve.material=copper");
+  const opt::Evaluation at = opt::evaluate_candidate(spec, 0, {(t_star - lo) / (hi - lo)}, opt::EvalMode::Search);
+  ASSERT_TRUE(at.ok) << at.reason;
+  EXPECT_EQ(at.design.stator_sleeve.material.name, "aluminium");
+  const double zeta_star = at.figures.zeta_a;
+  ASSERT_GT(zeta_star, 0);
+  write_spec(zeta_star);
+  spec = opt::load_sizing_spec((dir.path / "spec.yaml").string());
+  const opt::SizingRun run = opt::run_sizing(spec);
+  ASSERT_TRUE(run.best.has_value()) << run.stop_reason;
+  const opt::Evaluation& best = run.history[*run.best];
+  // The copper branch's best feasible point.
+  const opt::Evaluation* cu = nullptr;
+  for (const auto& e : run.history)
+    if (e.combo == 1 && e.feasible && (!cu || e.objective_value < cu->objective_value)) cu = &e;
+  ASSERT_NE(cu, nullptr);
+  std::cout << "winner " << spec.combinations[best.combo].choices_text() << " " << best.values[0] << " mm (t* " << t_star
+            << "), zeta_a " << best.figures.zeta_a << " (zeta* " << zeta_star << "); copper " << cu->values[0] << " mm, "
+            << cu->m_total << " kg against " << best.m_total << " kg, after " << run.history.size() << " evaluations\n";
+  // Measured: aluminium 0.30007 mm, zeta_a 0.13746 (zeta* 0.137456); copper 0.1304 mm (0.435
+  // of it), 3.2241 kg against 3.2151 kg; 16 evaluations.
+  EXPECT_EQ(best.combo, 0);  // aluminium
+  EXPECT_GE(best.figures.zeta_a, zeta_star);
+  EXPECT_NEAR(best.values[0], t_star, 0.002);  // the 1-D test's tolerance (xtol_rel 0.002)
+  EXPECT_GT(cu->m_total, best.m_total);
+  // The copper sleeve that damps as much is thinner by about sigma_Al / sigma_Cu = 0.43
+  // (thin-sleeve law; the field across the sleeve is not uniform, so not exactly).
+  EXPECT_NEAR(cu->values[0] / best.values[0], 25.0 / 58.0, 0.05);
 }
