@@ -41,9 +41,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                  "ratio, and how far the cell is from it (default: the design's scope)")
       ->check(CLI::IsMember({"cell", "device"}));
   c->add_option("--device-mesh", a.device_mesh,
-                "with the device: solve it on this preset beside that preset's cell at the same shifts, the end "
-                "effects (their difference) added to the analysis's cell (coarse: ~3x cheaper device, figures "
-                "within ~1e-3 of a same-mesh device, the device's k_a effective within ~3e-3; README)")
+                "with the device: solve both its parts (static test, fast-stage stiffness) on this preset beside that "
+                "preset's cell at the same shifts, the end effects (their difference) added to the analysis's cell; the "
+                "cell's own preset: no pair (default: the static test on coarse, paired, within ~1e-3 of a normal device at "
+                "a third of the cost; the fast-stage stiffness on the cell's mesh, whose k_a effective a coarse pair moves "
+                "by ~3e-3; README)")
       ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--damping-over-stroke", a.damping_over_stroke,
               "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "

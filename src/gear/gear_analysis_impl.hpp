@@ -158,8 +158,11 @@ class GearAnalysis {
   void summarise_damping();
   double whole_part_thickness(const std::string& region, double piece_thickness) const;
   void plan_device();
-  GearDesign device_design() const;
-  bool device_paired() const;
+  // The device's design and whether it is paired (solved on another preset beside that
+  // preset's cell): for its static test (static_test = true) or its fast-stage stiffness.
+  std::string device_mesh(bool static_test) const;
+  GearDesign device_design(bool static_test) const;
+  bool device_paired(bool static_test) const;
   void device_part(int part);
   void device_fast_part(int part);
   void device_figures();

@@ -157,20 +157,32 @@ void GearAnalysis::plan_device() {
   c.input = &g_.input_curve, c.fast = &g_.fast_force_vs_input, c.period = ls_;
   c.equilibrium = g_.input_equilibrium, c.stall_shift = g_.stall_shift, c.ratio = g_.ratio_kinematic;
   const double h = opt_.static_test_half_range > 0 ? opt_.static_test_half_range : 4.5e-3;
-  device_ = std::make_unique<DeviceStaticTestSweep>(device_design(), so_, c, h, device_paired());
-  if (device_paired())
-    note(fmt::format("device: solved on the {} mesh beside the {} cell at the same shifts; its figures are this ({}) cell's "
-                     "plus that pair's difference (the end effects)",
-                     opt_.device_mesh, opt_.device_mesh, d_.mesh_quality));
+  device_ = std::make_unique<DeviceStaticTestSweep>(device_design(true), so_, c, h, device_paired(true));
+  if (device_paired(true))
+    note(fmt::format("device: its static test solved on the {} mesh beside the {} cell at the same shifts; its figures are "
+                     "this ({}) cell's plus that pair's difference (the end effects){}",
+                     device_mesh(true), device_mesh(true), d_.mesh_quality,
+                     opt_.device_mesh.empty() ? " (the default; --device-mesh sets it)" : ""));
 }
 
-// The device's design: the cell's, on the device's own mesh preset when one is asked for.
-GearDesign GearAnalysis::device_design() const {
+// The device's mesh preset: the one asked for (--device-mesh) for both parts; else the static
+// test on `coarse` paired with the coarse cell, the fast-stage stiffness on the cell's own.
+// Measured (README, "A cheaper device, paired"; against the same analysis at `normal` with a
+// `normal` device): the coarse pair keeps the static test's stall force, k_in, k_in,test and
+// k_a,test within 9e-4 on the prototype and the n = 4 gear (the draft device itself: 1.8e-3)
+// at a third of the cost, but moves the n = 4 device's k_a effective by 2.6e-3: past the
+// 0.2 % the defaults hold, so the fast-stage stiffness is not paired unless asked.
+std::string GearAnalysis::device_mesh(bool static_test) const {
+  if (!opt_.device_mesh.empty()) return opt_.device_mesh;
+  if (static_test && d_.mesh_quality != "coarse") return "coarse";
+  return d_.mesh_quality;
+}
+GearDesign GearAnalysis::device_design(bool static_test) const {
   GearDesign d = d_;
-  if (device_paired()) d.mesh_quality = opt_.device_mesh;
+  d.mesh_quality = device_mesh(static_test);
   return d;
 }
-bool GearAnalysis::device_paired() const { return !opt_.device_mesh.empty() && opt_.device_mesh != d_.mesh_quality; }
+bool GearAnalysis::device_paired(bool static_test) const { return device_mesh(static_test) != d_.mesh_quality; }
 
 void GearAnalysis::device_part(int part) {
   const auto td = Clock::now();

@@ -109,7 +109,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"input_equilibrium_mm", t.equilibrium * 1e3},
                    {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
                    {"mesh", t.mesh},
-                   {"end_effects_from", t.paired ? "the device minus the " + t.mesh + " cell at the same shifts (--device-mesh)"
+                   {"end_effects_from", t.paired ? "the device minus the " + t.mesh + " cell at the same shifts (static test; --device-mesh sets the preset)"
                                                  : std::string("the device minus this analysis's cell curve")},
                    {"static_test",
                     {{"half_range_mm", t.half_range * 1e3},
