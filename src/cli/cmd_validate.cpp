@@ -44,7 +44,7 @@ void add_validate_command(CLI::App& app) {
   c->add_option("--measured", a->measured, "measured figures (default: the shipped prototype's)");
   // The prototype's damping is predicted for the reconstruction as built: its titanium tube,
   // shaft, housing and spacers conduct, so they are in the field model unless dropped
-  // (prototype, draft, with the device: 85 s instead of 44 s).
+  // (prototype, draft, with the device: 70 s instead of 39 s).
   a->analysis.damping_structure = true;
   add_gear_analysis_options(c, a->analysis);
   c->add_flag("--strict", a->strict, "exit 1 if any figure is outside its tolerance");
