@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/damping_options.hpp"
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
@@ -48,10 +49,7 @@ void add_solve_command(CLI::App& app) {
   c->add_option("--damping", args->damping,
                 "also the eddy-current damping coefficient of BODY moving with the others held (N s/m, per "
                 "conducting region; periodic models: through a sliding band)");
-  c->add_option("--damping-step", args->damping_step_mm, "its central differences' half step (mm; default period / 400)")
-      ->check(CLI::Range(1e-4, 1e3));
-  c->add_option("--damping-frequency", args->damping_frequency, "give each conductor's skin depth at this frequency (Hz)")
-      ->check(CLI::Range(0.0, 1e6));
+  add_damping_difference_options(c, args->damping_step_mm, args->damping_frequency);
   add_set_option(c, args->overrides);
   c->callback([args, c] {
     check_output_directory(args->out);

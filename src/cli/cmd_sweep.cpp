@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/damping_options.hpp"
 #include "cli/gear_analysis_options.hpp"
 #include "cli/output_check.hpp"
 #include "cli/progress.hpp"
@@ -52,10 +53,7 @@ void add_sweep_command(CLI::App& app) {
   c->add_flag("--damping", a->damping,
               "also the moving body's eddy-current damping coefficient at every position (N s/m, the others held; "
               "per conducting region; 3 sliding solves per position; periodic models with a sliding band only)");
-  c->add_option("--damping-step", a->damping_step_mm, "its central differences' half step (mm; default period / 400)")
-      ->check(CLI::Range(1e-6, 1e3));
-  c->add_option("--damping-frequency", a->damping_frequency, "give each conductor's skin depth at this frequency (Hz)")
-      ->check(CLI::Range(1e-6, 1e9));
+  add_damping_difference_options(c, a->damping_step_mm, a->damping_frequency);
   add_set_option(c, a->overrides);
   c->callback([a, c] {
     check_output_directory(a->out);
