@@ -257,14 +257,17 @@ void DeviceFastStiffnessSweep::solve_part(int part) {
     if (pc) p_[k] = pair_.scale * pc->solve_at(x_eq_ + x_[k])[c_fast];
   };
   // Part 0 the lower half ascending, part 1 the upper half descending from the far end.
-  // (Measured and not taken: the damping's solves first, then the lower half descending
-  // from the equilibrium: no faster, 18.7 -> 19.3 s on the prototype.)
   if (part == 0)
     for (int k = 0; k < half; ++k) solve(k);
   else
     for (int k = n - 1; k >= half; --k) solve(k);
-  if (part == 0 && damping_step_ > 0) damping_ = study::eddy_damping(st, {{"fast", x_eq_}}, {"fast"}, damping_step_);
   margin_[part] = st.worst_magnet_margin();
+}
+
+study::EddyDamping device_fast_damping(const GearDesign& d, const study::StudyOptions& so, double x_eq, double step) {
+  study::SlidingStudy st(expand_device_in_box(d), so, "fast");
+  st.setup();
+  return study::eddy_damping(st, {{"fast", x_eq}}, {"fast"}, step);
 }
 
 DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::function<double(double)>& cell_force) const {
@@ -285,8 +288,6 @@ DeviceFastStiffness DeviceFastStiffnessSweep::figures(double k_cell, const std::
   r.worst_margin.merge(margin_[1]);
   r.k_effective = k_cell + ds.k;
   r.change = r.k_effective != 0 ? std::abs(ds.change * ds.k / r.k_effective) : 0.0;
-  r.damping = damping_;
-  r.damping_done = damping_.C.rows() == 1;
   r.done = true;
   return r;
 }

@@ -104,8 +104,9 @@ struct DeviceFastStiffness {
   double change = 0;                      // |k(16) - k(8)| / k(16): the quadrature check
   int positions = 0;
   study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets over these solves
-  // With with_damping: the eddy damping of the fast stage on the whole device at x_eq, the
-  // input held (C is 1x1, N s/m, the stacks' ends included), and its conductors' shares.
+  // The eddy damping of the fast stage on the whole device at x_eq, the input held (C is 1x1,
+  // N s/m, the stacks' ends included), and its conductors' shares (device_fast_damping, set
+  // by the analysis when it computes it).
   study::EddyDamping damping;
   bool damping_done = false;
   bool done = false;
@@ -115,9 +116,6 @@ class DeviceFastStiffnessSweep {
  public:
   DeviceFastStiffnessSweep(const GearDesign& d, const study::StudyOptions& so, double x_eq, double X, bool paired = false);
   const std::vector<double>& shifts() const { return x_; }  // the fast-stage shifts solved
-  // Also the fast stage's eddy damping at x_eq on the device (central differences of +-step,
-  // 5 solves, after part 0's: the study is warm there).
-  void with_damping(double step) { damping_step_ = step; }
   void solve_part(int part);                                 // 0 or 1
   // From the cell's k_a effective at the same amplitude and the cell's force at x_eq + x
   // (paired: the pair's cell force instead, solved beside the device).
@@ -132,8 +130,13 @@ class DeviceFastStiffnessSweep {
   PairedCell pair_;
   std::vector<double> p_;      // the pair's cell force there (device scale)
   study::SlidingStudy::MagnetMargin margin_[2];
-  double damping_step_ = 0;
-  study::EddyDamping damping_;
 };
+
+// The fast stage's eddy damping on the whole device `d` (its own mesh preset) at x_eq, the
+// input held: central differences of +-step on a sliding study of its own (3 solves). The
+// analysis solves it on the static test's mesh (coarse by default): on the n = 4 gear coarse
+// and draft devices give c_a 7e-4 apart (tests/test_device_static_test.cpp), and the draft
+// device's 199 k unknowns cost the prototype ~10 s more.
+study::EddyDamping device_fast_damping(const GearDesign& d, const study::StudyOptions& so, double x_eq, double step);
 
 }  // namespace zg::gear

@@ -48,10 +48,9 @@ GearFigures GearAnalysis::run() {
   // stall, the displacement ratio, the eddy damping and the device's three stall solves
   // (measured on the prototype, draft with the device: 49 s with all five device solves on
   // B, 38 s split so; each device solve is a study of its own). The device's static test
-  // (two studies on the coarse pair, ~5.5 s each) and the second part of its fast-stage
-  // stiffness (~8 s) go on A, the first part (with the damping's solves, ~18 s) on B:
-  // 43.4 -> 37 s on the prototype against both static parts on A and both fast parts on B.
-  // Each part is a study of its own, so which thread runs it does not change a figure.
+  // (two studies on the coarse pair, ~5.5 s each) and its eddy damping (a study of its own
+  // on the same mesh) go on A, its fast-stage stiffness (two parts, ~9 s each) on B. Each
+  // part is a study of its own, so which thread runs it does not change a figure.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 6;
   fast_on_input_thread_ = n_fast - cut;
@@ -72,7 +71,6 @@ GearFigures GearAnalysis::run() {
     if (device_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
       device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
                                                                 g_.working_amplitude, device_paired(false));
-    if (device_fast_ && opt_.damping) device_fast_->with_damping(damping_step());
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;
     // A lean analysis leaves the second thread nothing but a share of k_a effective's solves.
@@ -85,7 +83,7 @@ GearFigures GearAnalysis::run() {
           timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
           if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
-          if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
+          if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
         },
         [&] {
           if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
@@ -96,6 +94,7 @@ GearFigures GearAnalysis::run() {
           if (opt_.damping && opt_.damping_along_input > 0)
             timed("eddy damping along the input curve", [&] { damping_along_input(); });
           if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
+          if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });
     g_.fast_stiffness_positions += b1 - b0;
     if (opt_.amplitude_curve) {

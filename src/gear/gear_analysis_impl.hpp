@@ -165,6 +165,7 @@ class GearAnalysis {
   bool device_paired(bool static_test) const;
   void device_part(int part);
   void device_fast_part(int part);
+  void device_damping();  // the fast stage's eddy damping on the device (static test's mesh)
   void device_figures();
   void derive_ratios();
   void summarise_demagnetisation();
@@ -200,6 +201,7 @@ class GearAnalysis {
   study::EddyDamping damping_;  // at the equilibrium, the cell's
   std::unique_ptr<DeviceStaticTestSweep> device_;
   std::unique_ptr<DeviceFastStiffnessSweep> device_fast_;  // k_a effective on the device
+  study::EddyDamping device_damping_;  // the fast stage's on the device (device_damping)
   GearFigures g_;
 };
 

@@ -202,6 +202,14 @@ void GearAnalysis::device_fast_part(int part) {
   g_.device_time_s += seconds_since(td);
 }
 
+void GearAnalysis::device_damping() {
+  const auto td = Clock::now();
+  say("device: eddy damping at the fast stage's equilibrium");
+  device_damping_ = device_fast_damping(device_design(true), so_, g_.fast_equilibrium, damping_step());
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  g_.device_time_s += seconds_since(td);
+}
+
 void GearAnalysis::device_figures() {
   g_.device = device_->figures();
   const DeviceStaticTest& t = g_.device;
@@ -212,6 +220,8 @@ void GearAnalysis::device_figures() {
   g_.device_unknowns = t.unknowns, g_.device_solves = t.newton_iterations;
   if (device_fast_ && g_.k_a_effective > 0) {
     g_.device_fast = device_fast_->figures(g_.k_a_effective, [&](double x) { return fast_force(fb_, x); });
+    g_.device_fast.damping = device_damping_;
+    g_.device_fast.damping_done = device_damping_.C.rows() == 1;
     if (g_.device_fast.k_effective > 0 && g_.masses.fast > 0)
       g_.device_natural_frequency_effective = std::sqrt(g_.device_fast.k_effective / g_.masses.fast) / (2 * kPi);
   }

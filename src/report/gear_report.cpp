@@ -180,6 +180,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                               {"c_a_valid_parts_N_s_per_m", g.device_c_a_valid},
                               {"zeta_a", g.device_zeta_a > 0 ? nlohmann::json(g.device_zeta_a) : nlohmann::json(nullptr)},
                               {"end_effects_N_s_per_m", g.device_c_a - g.c_a},
+                              {"mesh", g.device.mesh},  // the static test's preset (coarse by default)
                               {"definition",
                                "the fast stage's c_a on the full device at its equilibrium, input held (the stacks' "
                                "ends included); zeta_a with the device's k_a effective"}}
