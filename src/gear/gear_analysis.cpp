@@ -39,18 +39,17 @@ GearFigures GearAnalysis::run() {
   });
   // Two fast-stage studies of the same strips share the fast stage's work; which study
   // solves what is fixed here, so the figures do not depend on the threads. Thread A: the
-  // input curve, the stall (also over temperature), then the last sixth of the fast
-  // curve (study B); thread B: the rest of the fast curve (study A). (Measured on the
-  // prototype, draft: a fast position costs ~2.2 input positions, and the input's work
-  // is ~60 % of the fast curve's; with the curve samples' looser force tolerance the last
-  // quarter left A 2.7 s behind B, the last sixth 19.3 -> 18.6 s for the prototype's cell.) Then, with the curve known: A takes k_a effective, the
-  // fast stage over temperature and the device's two k_in solves, B the stencil, the fast
-  // stall, the displacement ratio, the eddy damping and the device's three stall solves
-  // (measured on the prototype, draft with the device: 49 s with all five device solves on
-  // B, 38 s split so; each device solve is a study of its own). The device's static test
-  // (two studies on the coarse pair, ~5.5 s each) and its eddy damping (a study of its own
-  // on the same mesh) go on A, its fast-stage stiffness (two parts, ~9 s each) on B. Each
-  // part is a study of its own, so which thread runs it does not change a figure.
+  // input curve, the stall (also over temperature), then the last sixth of the fast curve
+  // (study B); thread B: the rest of the fast curve (study A). (Measured on the prototype,
+  // draft: a fast position costs ~2.2 input positions; with the curve samples' force
+  // tolerance the last quarter left A 2.7 s behind B, the last sixth: cell 19.3 -> 18.6 s.)
+  // Then, with the curve known: A takes k_a effective, the fast stage over temperature, the
+  // device's static test (two studies on the coarse pair, ~5.5 s each) and its eddy damping
+  // (a study of its own on the same mesh, ~4 s); B the stencil, the fast stall, the
+  // displacement ratio, the cell's eddy damping and the device's fast-stage stiffness (two
+  // studies, ~9 s each). Each device part is a study of its own, so which thread runs it does
+  // not change a figure (prototype with the device: 50.3 s at the start of the twelfth
+  // session, 38 s so).
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 6;
   fast_on_input_thread_ = n_fast - cut;
