@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "damping_fixtures.hpp"
 #include "model/regions_model.hpp"
 #include "study/eddy_damping.hpp"
 
@@ -20,17 +21,7 @@ using zg::testing::run_zgear;
 using zg::testing::slurp;
 
 namespace {
-const char* kCell = R"(model: regions
-materials:
-  pm: {type: magnet, Br_T: 1.3, mu_rec: 1.0, conductivity_S_per_m: 0.67e6}
-  cu: {type: linear, mu_r: 1, conductivity_S_per_m: 5.8e7}
-regions:
-  - {name: pm0, body: magnets, material: pm, magnetization: +z, r: [10, 20], z: [0.5, 9.5]}
-  - {name: pm1, body: magnets, material: pm, magnetization: -z, r: [10, 20], z: [10.5, 19.5]}
-  - {name: tube, body: tube, material: cu, r: [21, 22], z: [0, 20]}
-boundary: {type: periodic, z: [0, 20], r_max: 40}
-mesh: {size: 0.5, min_size: 0.0625, order: 2}
-)";
+const std::string kCell = zg::testing::two_rings_and_copper_tube();
 }  // namespace
 
 TEST(SolveDampingCli, ReportsTheStudysDampingPerRegion) {

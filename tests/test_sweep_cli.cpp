@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "damping_fixtures.hpp"
 
 namespace fs = std::filesystem;
 
@@ -98,21 +99,8 @@ TEST(SweepCli, GearDesignIsSweptThroughItsCell) {
 // A body that cannot slide (an open model) is refused with exit 2 and no output.
 TEST(SweepCli, DampingAtEveryPositionHasTheModelsSymmetries) {
   zg::testing::TempDir d("zgear_sweep_damping");
-  const std::string cell = R"(model: regions
-materials:
-  pm: {type: magnet, Br_T: 1.3, mu_rec: 1.0, conductivity_S_per_m: 0.67e6}
-  cu: {type: linear, mu_r: 1, conductivity_S_per_m: 5.8e7}
-regions:
-  - {name: pm0, body: magnets, material: pm, magnetization: +z, r: [10, 20], z: [0.5, 9.5]}
-  - {name: pm1, body: magnets, material: pm, magnetization: -z, r: [10, 20], z: [10.5, 19.5]}
-  - {name: tube, body: tube, material: cu, r: [21, 22], z: [TUBE]}
-boundary: {type: periodic, z: [0, 20], r_max: 40}
-mesh: {size: 0.5, min_size: 0.0625, order: 2}
-)";
   const auto write_model = [&](const std::string& name, const std::string& tube) {
-    std::string text = cell;
-    text.replace(text.find("TUBE"), 4, tube);
-    std::ofstream(d.path / name) << text;
+    std::ofstream(d.path / name) << zg::testing::two_rings_and_copper_tube(tube);
     return (d.path / name).string();
   };
   // Columns: shift_mm, c_body_tube, then per region.

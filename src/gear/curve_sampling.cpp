@@ -56,7 +56,7 @@ std::vector<size_t> solved_indices(const CurveSampling& s, const Pass& p) {
 class SampleTolerance {
  public:
   SampleTolerance(study::SlidingStudy& st, const CurveSampling& s) : st_(st), before_(st.force_tolerance()) {
-    st_.set_force_tolerance(std::max(before_, s.sample_force_tolerance()));
+    st_.set_force_tolerance(s.sample_force_tolerance(before_));
   }
   ~SampleTolerance() { st_.set_force_tolerance(before_); }
   SampleTolerance(const SampleTolerance&) = delete;

@@ -7,6 +7,7 @@
 // F(0) = F(P/2) = 0 (the odd projection).
 #pragma once
 #include <Eigen/Dense>
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,7 +30,10 @@ struct CurveSampling {
   // tolerance) when it is looser than the study's: a twentieth of the interpolation
   // tolerance, so the samples' own error stays well inside the curve's.
   double sample_tolerance_share = 1.0 / 20;
-  double sample_force_tolerance() const { return sample_tolerance_share * tolerance; }
+  // The samples' force tolerance on a study whose own is `study_tolerance` (never tighter).
+  double sample_force_tolerance(double study_tolerance) const {
+    return std::max(study_tolerance, sample_tolerance_share * tolerance);
+  }
   bool odd = false;              // mirror-symmetric cell
   bool keep_solutions = false;   // each sample's shared unknowns, for later warm starts
   std::string what;              // "input", "fast": for progress lines

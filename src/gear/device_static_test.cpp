@@ -150,7 +150,7 @@ void DeviceStaticTestSweep::solve_part(int part) {
   st.setup();
   // The device's samples are read as a curve (the cell's interpolant plus a spline of the
   // difference): settled as the cell curve's samples are.
-  const double sample_tol = std::max(st.force_tolerance(), CurveSampling{}.sample_force_tolerance());
+  const double sample_tol = CurveSampling{}.sample_force_tolerance(st.force_tolerance());
   st.set_force_tolerance(sample_tol);
   const int i_in = box_.body_index("input"), i_fast = box_.body_index("fast");
   // Part 0 ascends from the equilibrium, part 1 descends below it; with odd forces both
