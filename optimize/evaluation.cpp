@@ -205,6 +205,16 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
   return e;
 }
 
+Calibration measured_calibration(const SizingSpec& s, const Evaluation& w, const Evaluation& c, Calibration base,
+                                 std::string basis) {
+  if (w.stall_hot > 0 && c.stall_hot > 0) base.stall = c.stall_hot / w.stall_hot;
+  if (w.f_n > 0 && c.f_n > 0) base.f_n = c.f_n / w.f_n;
+  const double mw = w.figures.demag_min_margin, mc = c.figures.demag_min_margin;
+  if (s.demag_min_margin && std::isfinite(mw) && std::isfinite(mc)) base.demag_margin = mc - mw;
+  base.basis = std::move(basis);
+  return base;
+}
+
 void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   e.calibration = cal;
   e.constraints.clear();
@@ -239,7 +249,11 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   if (s.demag_min_margin) {
     const bool computed = e.ok && std::isfinite(g.demag_min_margin);
     C.push_back(range(computed ? "demagnetisation margin" : "demagnetisation margin (not computed by analyze_gear: skipped)",
-                      "kA/m", 1e-3, computed ? g.demag_min_margin : 0, computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
+                      "kA/m", 1e-3, computed ? g.demag_min_margin + cal.demag_margin : 0,
+                      computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
+    if (computed && cal.demag_margin != 0)
+      e.assess_notes.push_back(fmt::format("demagnetisation margin {:.1f} kA/m as analysed, {:+.1f} kA/m by calibration",
+                                           g.demag_min_margin * 1e-3, cal.demag_margin * 1e-3));
     if (e.ok && !computed) e.assess_notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
     if (computed && !g.demag_worst.empty()) e.assess_notes.push_back("demagnetisation, worst point: " + g.demag_worst);
   }

@@ -31,12 +31,18 @@ struct Constraint {
 // confirmation. 1: none measured yet.
 struct Calibration {
   double stall = 1, f_n = 1;
+  // Added to the search's demagnetisation margin (A/m): the confirming analysis's margin minus
+  // the search's at the same design. An offset, not a factor: the margin crosses zero. It is
+  // the worst 0.5 % of a magnet near a corner, which the search's coarse mesh puts tens of
+  // kA/m off (the prototype: -42 kA/m at coarse, +7 at draft).
+  double demag_margin = 0;
   std::string basis;  // what they were measured on
   // The stall force's quantile at targets.stall_force_N.quantile over the nominal (1 - z
   // sigma_rel; 1: none): applied to every assessment, the confirmation's too.
   double stall_quantile = 1;
-  bool none() const { return stall == 1 && f_n == 1 && stall_quantile == 1; }
+  bool none() const { return stall == 1 && f_n == 1 && demag_margin == 0 && stall_quantile == 1; }
 };
+
 
 struct Evaluation {
   int combo = 0;
@@ -47,7 +53,7 @@ struct Evaluation {
   double objective_value = 0;     // in objective_unit
   std::string objective_unit;
   std::vector<Constraint> constraints;
-  Calibration calibration;        // applied to stall_hot and f_n in the constraints
+  Calibration calibration;        // applied to stall_hot, f_n and the demagnetisation margin in the constraints
   bool feasible = false;
   double max_violation = 0;
   double time_s = 0;
@@ -61,6 +67,12 @@ struct Evaluation {
   std::vector<std::string> assess_notes;  // from the last assessment
   bool from_cache = false;                // read back from an earlier run's cache
 };
+
+// The search's figures (w) carried to the confirming analysis's (c) at one design: the
+// ratios of the stall force and f_n, the demagnetisation margin's difference (when the spec
+// constrains it and both computed it). `base`: the quantile factor and anything not measured.
+Calibration measured_calibration(const SizingSpec& s, const Evaluation& w, const Evaluation& c, Calibration base,
+                                 std::string basis);
 
 // Search: the lean analysis on the search mesh; Confirm: the full analysis (the device's scope
 // when the spec says); Calibrate: the confirmation's analysis of what the calibration reads

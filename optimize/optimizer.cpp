@@ -264,6 +264,18 @@ void quantile_factor(Context& ctx) {
       100 * spec.stall_quantile, ctx.calibration.stall_quantile, z, 100 * sigma, t.items.size()));
 }
 
+// A demagnetisation margin constrained on a search mesh other than the confirmation's: the
+// margin (the worst 0.5 % of a magnet, at its corners) moves by tens of kA/m between meshes,
+// so the search is calibrated at the base even on the cell's scope.
+bool demag_margin_meshes_differ(const SizingSpec& spec) {
+  if (!spec.demag_min_margin) return false;
+  const std::string confirm_mesh = !spec.search.confirm_mesh.empty() ? spec.search.confirm_mesh
+                                   : spec.base["mesh_quality"] && spec.base["mesh_quality"].IsScalar()
+                                       ? spec.base["mesh_quality"].as<std::string>()
+                                       : gear::GearDesign{}.mesh_quality;
+  return confirm_mesh != spec.search.mesh;
+}
+
 // The base design analysed both ways (its search evaluation, then the full analysis): the
 // ratios of the full analysis's stall force and f_n to the search's calibrate the search. An
 // earlier run's calibration (the cache) is taken as it is.
@@ -289,12 +301,12 @@ void calibrate_at_base(Context& ctx) {
     run.notes.push_back("the base design's calibration failed (" + (cf.ok ? w.reason : cf.reason) + "): the search is uncalibrated");
     return;
   }
-  Calibration cal;
-  cal.stall_quantile = ctx.calibration.stall_quantile;
-  if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
-  if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
-  cal.basis = fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
-                          spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh);
+  Calibration q;
+  q.stall_quantile = ctx.calibration.stall_quantile;
+  const Calibration cal = measured_calibration(
+      spec, w, cf, q,
+      fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
+                  spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh));
   run.calibrations.push_back(cal);
   run.base_analysis = std::move(cf);
   recalibrate(ctx, cal);
@@ -339,8 +351,8 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   if (from.calibration) {
     run.calibrations.push_back(*from.calibration);
     recalibrate(ctx, *from.calibration);
-  } else if (spec.search.confirm && spec.search.calibrate_at_base &&
-             (spec.search.confirm_scope == "device" || spec.f_n_device) && !worker) {
+  } else if (spec.search.confirm && spec.search.calibrate_at_base && !worker &&
+             (spec.search.confirm_scope == "device" || spec.f_n_device || demag_margin_meshes_differ(spec))) {
     calibrate_at_base(ctx);
   }
   if (slice) {
@@ -371,7 +383,8 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   }
   run_starts(ctx, records, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
-  // (stall force and f_n, the two the confirmation computes differently) and the search goes
+  // (stall force, f_n and the demagnetisation margin, which the confirmation computes
+  // differently) and the search goes
   // on from it with what is left of the budget.
   for (int round = 1; run.best && spec.search.confirm && round <= spec.search.confirm_rounds; ++round) {
     confirm(ctx);
@@ -383,11 +396,11 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
       break;
     }
     const Evaluation& w = run.history[*run.best];
-    Calibration cal = ctx.calibration;  // the quantile factor carries over
-    if (w.stall_hot > 0 && cf.stall_hot > 0) cal.stall = cf.stall_hot / w.stall_hot;
-    if (w.f_n > 0 && cf.f_n > 0) cal.f_n = cf.f_n / w.f_n;
-    cal.basis = fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design",
-                            run.confirmations.size(), cf.figures.scope, spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh);
+    // The quantile factor carries over.
+    const Calibration cal = measured_calibration(
+        spec, w, cf, ctx.calibration,
+        fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design", run.confirmations.size(),
+                    cf.figures.scope, spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh));
     run.calibrations.push_back(cal);
     const std::vector<double> x0 = w.x;
     const int combo = w.combo;
@@ -401,7 +414,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     for (const Evaluation& c : run.confirmations) seen = seen || (c.x == run.history[*run.best].x && c.combo == run.history[*run.best].combo);
     if (seen) {
       run.notes.push_back("the calibrated search returned a design already confirmed infeasible: what fails is not "
-                          "covered by the calibration (stall force and f_n)");
+                          "covered by the calibration (stall force, f_n, demagnetisation margin)");
       break;
     }
   }

@@ -114,6 +114,7 @@ bool SizingCache::read(const std::string& path, int& taken, int& bad, std::vecto
       if (j.contains("calibration")) {
         Calibration c;
         c.stall = j["calibration"].at("stall"), c.f_n = j["calibration"].at("f_n"), c.basis = j["calibration"].at("basis");
+        c.demag_margin = j["calibration"].value("demag_margin", 0.0);  // absent: a cache from before the offset
         // (the quantile factor is recomputed by the run: it is not read back)
         if (!calibration_) calibration_ = c;
       } else if (entries_.emplace(std::pair{j.at("combo").get<int>(), j.at("x").get<std::vector<double>>()}, line).second) {
@@ -169,7 +170,8 @@ void SizingCache::add(const Evaluation& e) {
 
 void SizingCache::add_base_calibration(const Calibration& c) {
   calibration_ = c;
-  append(nlohmann::json{{"calibration", {{"stall", c.stall}, {"f_n", c.f_n}, {"basis", c.basis}}}}.dump());
+  append(nlohmann::json{{"calibration", {{"stall", c.stall}, {"f_n", c.f_n}, {"demag_margin", c.demag_margin}, {"basis", c.basis}}}}
+             .dump());
 }
 
 }  // namespace zg::opt

@@ -52,7 +52,9 @@ nlohmann::json evaluation_json(const SizingSpec& s, const Evaluation& e) {
                    {"from_cache", e.from_cache}};
   if (!e.ok) j["failure"] = e.reason;
   if (e.ok) {
-    j["calibration"] = {{"stall_force_factor", e.calibration.stall}, {"natural_frequency_factor", e.calibration.f_n}};
+    j["calibration"] = {{"stall_force_factor", e.calibration.stall},
+                        {"natural_frequency_factor", e.calibration.f_n},
+                        {"demagnetisation_margin_offset_kA_per_m", e.calibration.demag_margin * 1e-3}};
     j["figures"] = {{"stall_force_hot_N", e.stall_hot},         {"natural_frequency_Hz", e.f_n},
                     {"stall_force_hot_calibrated_N", e.stall_hot * e.calibration.stall},
                     {"natural_frequency_calibrated_Hz", e.f_n * e.calibration.f_n},
@@ -135,7 +137,9 @@ std::string calibration_lines(const SizingRun& r) {
   std::string t;
   for (size_t i = 0; i < r.calibrations.size(); ++i) {
     const Calibration& c = r.calibrations[i];
-    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}, measured on {}{}\n", i + 1, c.stall, c.f_n, c.basis,
+    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}{}, measured on {}{}\n", i + 1, c.stall, c.f_n,
+                     c.demag_margin != 0 ? fmt::format(", demagnetisation margin {:+.1f} kA/m", c.demag_margin * 1e-3) : "",
+                     c.basis,
                      c.stall_quantile != 1 ? fmt::format("; the stall force's quantile factor x {:.4f}", c.stall_quantile) : "");
   }
   return t;
@@ -177,7 +181,10 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
   for (const Evaluation& c : r.confirmations) j["confirmations"].push_back(evaluation_json(s, c));
   j["calibrations"] = nlohmann::json::array();
   for (const Calibration& c : r.calibrations)
-    j["calibrations"].push_back({{"stall_force_factor", c.stall}, {"natural_frequency_factor", c.f_n}, {"basis", c.basis}});
+    j["calibrations"].push_back({{"stall_force_factor", c.stall},
+                                 {"natural_frequency_factor", c.f_n},
+                                 {"demagnetisation_margin_offset_kA_per_m", c.demag_margin * 1e-3},
+                                 {"basis", c.basis}});
   j["starts_detail"] = nlohmann::json::array();
   for (const StartRecord& st : r.starts) {
     nlohmann::json x0;
@@ -206,7 +213,12 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
     m += fmt::format("First feasible (search) after {:.1f} s; best found after {:.1f} s.\n\n", r.time_to_feasible_s,
                      r.time_to_best_s);
     m += parameter_list(s, b) + "\n### Search evaluation (" + s.search.mesh + " mesh, periodic cell" +
-         (b.calibration.none() ? std::string("") : fmt::format("; stall force x {:.4f}, f_n x {:.4f} by calibration", b.calibration.stall, b.calibration.f_n)) +
+         (b.calibration.none() ? std::string("")
+                               : fmt::format("; stall force x {:.4f}, f_n x {:.4f}{} by calibration", b.calibration.stall,
+                                             b.calibration.f_n,
+                                             b.calibration.demag_margin != 0
+                                                 ? fmt::format(", demagnetisation margin {:+.1f} kA/m", b.calibration.demag_margin * 1e-3)
+                                                 : "")) +
          ")\n\n" + constraint_table(b);
     m += "\n" + binding_summary(b);
     m += fmt::format("\nObjective: {:.4g} {}. Total mass {:.3f} kg vs the 9.3 kg prototype: {:+.3f} kg ({:+.1f} %).\n",

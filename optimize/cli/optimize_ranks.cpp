@@ -13,12 +13,18 @@ namespace zg::cli {
 
 namespace {
 std::string to_text(const opt::Calibration& c) {
-  return nlohmann::json{{"stall", c.stall}, {"f_n", c.f_n}, {"basis", c.basis}, {"stall_quantile", c.stall_quantile}}.dump();
+  return nlohmann::json{{"stall", c.stall},
+                        {"f_n", c.f_n},
+                        {"demag_margin", c.demag_margin},
+                        {"basis", c.basis},
+                        {"stall_quantile", c.stall_quantile}}
+      .dump();
 }
 opt::Calibration from_text(const std::string& s) {
   const auto j = nlohmann::json::parse(s);
   opt::Calibration c;
-  c.stall = j.at("stall"), c.f_n = j.at("f_n"), c.basis = j.at("basis"), c.stall_quantile = j.at("stall_quantile");
+  c.stall = j.at("stall"), c.f_n = j.at("f_n"), c.demag_margin = j.at("demag_margin"), c.basis = j.at("basis");
+  c.stall_quantile = j.at("stall_quantile");
   return c;
 }
 }  // namespace
