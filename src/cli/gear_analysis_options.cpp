@@ -47,6 +47,11 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                 "a third of the cost; the fast-stage stiffness on the cell's mesh, whose k_a effective a coarse pair moves "
                 "by ~3e-3; README)")
       ->check(CLI::IsMember(gear::mesh_presets()));
+  c->add_option("--fast-curve-mesh", a.fast_curve_mesh,
+                "the fast curve's mesh (its samples, 3 mm apart on the prototype, resolve the curve to ~4e-2 of its "
+                "peak: a hundred times the coarse mesh's force error); the fast stage's figures stay direct solves on "
+                "the cell's mesh; the cell's own preset: the curve on it too (default: coarse when the cell is finer)")
+      ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--damping-over-stroke", a.damping_over_stroke,
               "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "
               "viscous coefficient dissipating the same energy per cycle; 3 solves per shift, 16 phases)");
@@ -78,6 +83,7 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
   o.threads = a.threads;
   o.device_mesh = a.device_mesh;
+  o.fast_curve_mesh = a.fast_curve_mesh;
   o.damping_over_stroke = a.damping_over_stroke;
   o.damping_along_input = a.damping_along_input;
   if (a.refined) o = gear::refined_options(o);
@@ -91,6 +97,7 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
        << "\nfast_step_mm=" << fmt::format("{:.17g}", a.fast_step_mm) << "\namplitude_mm=" << fmt::format("{:.17g}", a.amplitude_mm)
        << "\nno_temperature=" << a.no_temperature << "\namplitude_curve=" << a.amplitude_curve << "\nscope=" << a.scope
        << "\nrefined=" << a.refined << (a.device_mesh.empty() ? "" : "\ndevice_mesh=" + a.device_mesh)
+       << (a.fast_curve_mesh.empty() ? "" : "\nfast_curve_mesh=" + a.fast_curve_mesh)
        << (a.damping_over_stroke ? "\ndamping_over_stroke=1" : "") << (a.damping_structure ? "\ndamping_structure=1" : "")
        << (a.damping_along_input > 0 ? "\ndamping_along_input=" + std::to_string(a.damping_along_input) : "");
   for (const auto& s : a.overrides) text << "\nset=" << s;

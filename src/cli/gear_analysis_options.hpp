@@ -12,6 +12,7 @@ namespace zg::cli {
 struct GearAnalysisArgs {
   std::string mesh;  // preset overriding the design's, or empty
   std::string device_mesh;  // the device's own preset (paired with that preset's cell), or empty
+  std::string fast_curve_mesh;  // the fast curve's preset, or empty (coarse when the cell is finer)
   bool damping_over_stroke = false;
   bool damping_structure = false;
   int damping_along_input = 0;  // shifts over one tooth pitch (0: off)  // the titanium tube, shaft, housing in the field model

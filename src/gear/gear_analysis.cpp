@@ -33,65 +33,95 @@ GearFigures GearAnalysis::run() {
   const auto t0 = Clock::now();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
   fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
-  in_parallel([&] { in_->setup(); }, [&] {
-    fa_.st->setup();
-    fb_.st = fa_.st->twin();
-  });
-  // Two fast-stage studies of the same strips share the fast stage's work; which study
-  // solves what is fixed here, so the figures do not depend on the threads. Thread A: the
-  // input curve, the stall (also over temperature), then the last sixth of the fast curve
-  // (study B); thread B: the rest of the fast curve (study A). (Measured on the prototype,
-  // draft: a fast position costs ~2.2 input positions; with the curve samples' force
-  // tolerance the last quarter left A 2.7 s behind B, the last sixth: cell 19.3 -> 18.6 s.)
-  // Then, with the curve known: A takes k_a effective, the fast stage over temperature, the
-  // device's static test (two studies on the coarse pair, ~5.5 s each) and its eddy damping
-  // (a study of its own on the same mesh, ~4 s); B the stencil, the fast stall, the
-  // displacement ratio, the cell's eddy damping and the device's fast-stage stiffness (two
-  // studies, ~9 s each). Each device part is a study of its own, so which thread runs it does
-  // not change a figure (prototype with the device: 50.3 s at the start of the twelfth
-  // session, 38 s so).
+  g_.fast_curve_mesh = fast_curve_preset();
+  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  if (curve_apart_) {
+    GearDesign dc = d_;
+    dc.mesh_quality = g_.fast_curve_mesh;
+    curve_st_ = std::make_unique<study::SlidingStudy>(expand_gear(dc, Scope::Cell), so_, "fast");
+  }
+  in_parallel(
+      [&] {
+        in_->setup();
+        if (curve_st_) curve_st_->setup();
+      },
+      [&] {
+        fa_.st->setup();
+        fb_.st = fa_.st->twin();
+      });
+  // Which study solves what is fixed here, so the figures do not depend on the threads.
+  // Thread A: the input curve, the stall (also over temperature). Thread B: the fast curve.
+  // On a mesh of its own (the default when the cell is finer than coarse) the curve costs B
+  // ~a third of A's steps, so B goes on with the fast-stage steps that need only the curve
+  // (fast_steps_beside_the_input); on the cell's mesh two studies share it, A taking the last
+  // sixth after its steps (measured on the prototype, draft: a fast position costs ~2.2 input
+  // positions; the last quarter left A 2.7 s behind B, the last sixth: cell 19.3 -> 18.6 s).
+  // Then, with the curve known: A takes k_a effective (the rest of it), the fast stage over
+  // temperature, the device's static test (two studies on the coarse pair, ~5.5 s each) and
+  // its eddy damping (a study of its own on the same mesh, ~4 s); B the stencil and the fast
+  // stall (unless done beside the input), the displacement ratio, the cell's eddy damping and
+  // the device's fast-stage stiffness (two studies, ~9 s each). Each device part is a study of
+  // its own, so which thread runs it does not change a figure.
   SplitCurve fast(fast_sampling());
-  const int n_fast = fast.to_solve(), cut = n_fast - n_fast / 6;
+  const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_input_thread_ = n_fast - cut;
   in_parallel(
       [&] {
         timed("input curve", [&] { sample_input_curve(); });
         timed("stall", [&] { find_stall(); });
         timed("input over temperature", [&] { input_over_temperature(); });
-        timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
+        if (cut < n_fast) timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
       },
-      [&] { timed("fast curve", [&] { fast.solve(*fa_.st, 0, cut); }); });
-  fast_curve_positions_ = fa_.st->positions() + fb_.st->positions();
+      [&] {
+        timed("fast curve", [&] { fast.solve(curve_apart_ ? *curve_st_ : *fa_.st, 0, cut); });
+        if (!curve_apart_) return;
+        fast_curve_figures(fast.finish());
+        fast_steps_beside_the_input();
+      });
+  fast_curve_positions_ = curve_apart_ ? curve_st_->positions() : fa_.st->positions() + fb_.st->positions();
+  if (curve_apart_)
+    note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
+                     "local and effective, fast stall) on the cell's; the curve's positions do not enter the "
+                     "demagnetisation margins",
+                     g_.fast_curve_mesh, d_.mesh_quality));
   if (opt_.device) plan_device();
-  fast_curve_figures(fast.finish());
+  if (!curve_apart_) fast_curve_figures(fast.finish());
   if (fast_stable_) {
-    timed("fast equilibrium", [&] { fast_equilibrium(); });
-    g_.working_amplitude = working_amplitude();
+    if (!fast_steps_done_) {
+      timed("fast equilibrium", [&] { fast_equilibrium(); });
+      g_.working_amplitude = working_amplitude();
+    }
     if (device_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
       device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
                                                                 g_.working_amplitude, device_paired(false));
     const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
     int b1 = b0;
+    // With the curve apart and no device, the fast stage over temperature goes to the second
+    // thread (study A), which has only the input study's displacement ratio and damping left.
+    const bool fast_T_on_b = curve_apart_ && !device_;
     // A lean analysis leaves the second thread nothing but a share of k_a effective's solves.
     const bool lean = !opt_.fast_local_stiffness && !opt_.displacement_ratio && !opt_.damping && !device_;
-    if (lean) timed("fast effective stiffness, both studies", [&] { presolve_describing_points_on_both_studies(); });
+    if (lean && !fast_steps_done_)
+      timed("fast effective stiffness, both studies", [&] { presolve_describing_points_on_both_studies(); });
     in_parallel(
         [&] {
           timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
           b1 = fb_.st->positions();
-          timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
+          if (!fast_T_on_b) timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
           if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
           if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
           if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
         },
         [&] {
-          if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
-          g_.fast_stiffness_positions = fa_.st->positions() - a0;
+          if (opt_.fast_local_stiffness && !fast_steps_done_)
+            timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
+          g_.fast_stiffness_positions += fa_.st->positions() - a0;
           if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
           if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
           if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
           if (opt_.damping && opt_.damping_along_input > 0)
             timed("eddy damping along the input curve", [&] { damping_along_input(); });
+          if (fast_T_on_b) timed("fast over temperature", [&] { fast_over_temperature(*fa_.st, x_fast_peak_curve_); });
           if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
           if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
         });

@@ -73,6 +73,8 @@ struct GearFigures {
   // The fast curve is not refined: its stiffnesses come from direct solves (below), and it
   // serves the gearing harmonic, the peak's neighbourhood, cogging and the plots.
   double input_curve_error = 0, fast_curve_error = 0;
+  // The mesh preset the fast curve was solved on (AnalysisOptions::fast_curve_mesh).
+  std::string fast_curve_mesh;
   double input_slope_change = 0;
   // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
   // five-point stencil minus its central difference (N/m), the describing function's
@@ -202,6 +204,13 @@ struct AnalysisOptions {
   // device on it beside that preset's cell at the same shifts, and the device's figures are
   // this analysis's cell plus the pair's difference (the end effects; device_static_test.hpp).
   std::string device_mesh;
+  // The fast curve's mesh preset: "" coarse when the cell's preset is finer (the curve's
+  // sampling error, ~4e-2 of its peak on the prototype at 3 mm steps, is a hundred times the
+  // coarse mesh's force error, 6e-4), else the cell's. The figures that need the cell's mesh
+  // (k_a local and effective, the fast stall, the stable point) are direct solves on it,
+  // started where the curve puts them; the curve's positions then do not enter the
+  // demagnetisation margins (they are another mesh's).
+  std::string fast_curve_mesh;
 };
 
 // The Newton tolerances every gear-analysis solve uses: forces are what the figures need,

@@ -43,7 +43,8 @@ CurveSampling GearAnalysis::fast_sampling() {
   nf_ = nf;
   h_fast_ = lf_ / nf;  // the curve's sample spacing
   CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
-  cs.keep_solutions = true;
+  // Warm starts for the direct solves, when they share the curve's mesh.
+  cs.keep_solutions = !curve_apart_;
   return cs;
 }
 
@@ -84,7 +85,10 @@ void GearAnalysis::fast_curve_figures(SampledCurve sc) {
   fast_stable_ = true;
 }
 
-// The interpolant's stable point, moved onto F = 0 by one secant step with its slope.
+// The interpolant's stable point, moved onto F = 0 by secant steps with its slope until a step
+// is below 1e-4 of the curve's sample spacing (at most four solves). One step left the stable
+// point wherever the curve's error put it to second order: on gear-n4-compact at a 5 mm fast
+// step, 5.6 um apart between the curve on coarse and on draft; the stencil there reads k_a.
 void GearAnalysis::fast_equilibrium() {
   say("fast-stage stiffness at the stable point");
   const Equilibrium& e = fast_eq_guess_;
@@ -95,8 +99,13 @@ void GearAnalysis::fast_equilibrium() {
   } else if (odd_ && std::abs(a - 0.5 * lf_) < 0.5 * h) {
     g_.fast_equilibrium = 0.5 * lf_;  // odd about half a period too: F(lf/2) = -F(-lf/2) = -F(lf/2)
   } else {
-    const double f_e = fast_force_jump(fa_, e.x);
-    g_.fast_equilibrium = e.slope < 0 ? e.x - f_e / e.slope : e.x;
+    double x = e.x;
+    for (int k = 0; k < 4 && e.slope < 0; ++k) {
+      const double dx = -(k == 0 ? fast_force_jump(fa_, x) : fast_force(fa_, x)) / e.slope;
+      x += dx;
+      if (std::abs(dx) <= 1e-4 * h) break;
+    }
+    g_.fast_equilibrium = x;
   }
 }
 
@@ -158,8 +167,7 @@ int GearAnalysis::describing_points_first_round() const {
 // solves the points nearer the equilibrium, study B the outer ones, each as an ascending sweep;
 // fast_effective_stiffness then reads A's forces from its memo. The same study solves the
 // same points whatever the threads, so the figure does not depend on them.
-void GearAnalysis::presolve_describing_points_on_both_studies() {
-  if (!(g_.working_amplitude > 0)) return;
+std::vector<double> GearAnalysis::describing_points_by_distance() const {
   const int M = describing_points_first_round();
   std::vector<double> xs;
   for (int j = -M / 4; j <= M / 4; ++j) {
@@ -170,14 +178,48 @@ void GearAnalysis::presolve_describing_points_on_both_studies() {
   std::sort(xs.begin(), xs.end(), [&](double a, double b) {
     return std::abs(a - g_.fast_equilibrium) < std::abs(b - g_.fast_equilibrium);
   });
+  return xs;
+}
+
+// Points [first, last) of xs as an ascending sweep on one study (its first a jump).
+void GearAnalysis::presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last) {
+  for (size_t i = first; i < last && i < xs.size(); ++i) i == first ? fast_force_jump(side, xs[i]) : fast_force(side, xs[i]);
+}
+
+void GearAnalysis::presolve_describing_points_on_both_studies() {
+  if (!(g_.working_amplitude > 0)) return;
+  const std::vector<double> xs = describing_points_by_distance();
   const size_t half = xs.size() / 2;
-  in_parallel(
-      [&] {
-        for (size_t i = 0; i < half; ++i) i == 0 ? fast_force_jump(fa_, xs[i]) : fast_force(fa_, xs[i]);
-      },
-      [&] {
-        for (size_t i = half; i < xs.size(); ++i) i == half ? fast_force_jump(fb_, xs[i]) : fast_force(fb_, xs[i]);
-      });
+  in_parallel([&] { presolve_describing_points(fa_, xs, 0, half); },
+              [&] { presolve_describing_points(fb_, xs, half, xs.size()); });
+}
+
+// With the fast curve on a mesh of its own (cheaper than the cell's), the second thread
+// finishes it long before the input's steps are done, and goes on with what needs only the
+// curve, on study A: the stable point, the local k_a and the fast stall, and the nearest
+// quarter of k_a effective's first quadrature round (fast_effective_stiffness solves the rest
+// on study B). Measured on the prototype (draft, the curve on coarse): the input's steps 10.3
+// s, the curve 5.0 s and the stencil and stall 3.0 s, so a quarter (~2.2 s) evens the two
+// threads; the nearer half left the input's thread waiting 1.9 s. Fixed here, whatever the
+// threads: the figures do not depend on them.
+void GearAnalysis::fast_steps_beside_the_input() {
+  if (!fast_stable_) return;
+  timed("fast equilibrium", [&] { fast_equilibrium(); });
+  g_.working_amplitude = working_amplitude();
+  const int a0 = fa_.st->positions();
+  if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
+  if (g_.working_amplitude > 0)
+    timed("fast effective stiffness, nearest quarter", [&] {
+      const std::vector<double> xs = describing_points_by_distance();
+      presolve_describing_points(fa_, xs, 0, xs.size() / 4);
+    });
+  g_.fast_stiffness_positions = fa_.st->positions() - a0;
+  fast_steps_done_ = true;
+}
+
+std::string GearAnalysis::fast_curve_preset() const {
+  if (!opt_.fast_curve_mesh.empty()) return opt_.fast_curve_mesh;
+  return d_.mesh_quality != "coarse" ? "coarse" : d_.mesh_quality;
 }
 
 // The fast stage's working amplitude and, once, a note saying where it comes from.

@@ -143,7 +143,15 @@ class GearAnalysis {
   void fast_local_stiffness_and_stall();
   void fast_effective_stiffness();
   int describing_points_first_round() const;
+  // The first round's positive-side points (on a mirror-symmetric cell), nearest the stable
+  // point first; the nearer half is what study A presolves.
+  std::vector<double> describing_points_by_distance() const;
+  void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   void presolve_describing_points_on_both_studies();
+  // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset, and
+  // the steps that need only the curve, run on the second thread beside the input's.
+  std::string fast_curve_preset() const;
+  void fast_steps_beside_the_input();
   double working_amplitude();
   void amplitude_figures();
   void fast_over_temperature(study::SlidingStudy& st, double x);
@@ -194,6 +202,9 @@ class GearAnalysis {
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
+  std::unique_ptr<study::SlidingStudy> curve_st_;  // the fast curve's, when on a mesh of its own
+  bool curve_apart_ = false;
+  bool fast_steps_done_ = false;  // the stable point, k_a local and the fast stall, beside the input
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces

@@ -332,10 +332,12 @@ void GearAnalysis::collect_statistics() {
       input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
       fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_input_thread_, g_.fast_stiffness_positions, amplitude_positions_,
       displacement_positions_, damping_positions_,
-      in_->positions() + fa_.st->positions() + fb_.st->positions() - input_curve_positions_ - stall_positions_ -
+      in_->positions() + fa_.st->positions() + fb_.st->positions() + (curve_st_ ? curve_st_->positions() : 0) -
+          input_curve_positions_ - stall_positions_ -
           fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ -
           damping_positions_));
-  const std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
+  std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
+  if (curve_st_) all.push_back(curve_st_.get());
   g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
   for (const auto* st : all) {
     g_.unknowns = std::max(g_.unknowns, st->unknowns());

@@ -225,6 +225,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"fast_positions", g.fast_curve.shift.size()},
                          {"input_interpolation_error", g.input_curve_error},
                          {"fast_interpolation_error", g.fast_curve_error},
+                         {"fast_curve_mesh", g.fast_curve_mesh},
                          {"input_slope_change", g.input_slope_change},
                          {"fast_stiffness_positions", g.fast_stiffness_positions},
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},

@@ -1,0 +1,53 @@
+// Issue 9: the fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh; coarse by
+// default when the cell is finer). The curve only places the fast stage's direct solves
+// (the stable point, the stencil, the stall's parabola, the describing quadrature), which
+// stay on the cell's mesh; so the figures they give must be the same whichever mesh the
+// curve was sampled on, to the solves' own settling (Newton's force tolerance, 1e-5, on
+// differences of 0.1-1 mm), while the curve's own figures (the gearing harmonic) move by the
+// coarse mesh's force error (6e-4 on the prototype against a refined mesh).
+// gear-n4-compact at draft (its own fast step, resolving the ripple), two temperatures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+
+using namespace zg;
+
+TEST(FastCurveMesh, DirectSolvedFiguresDoNotDependOnTheCurvesMesh) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "draft";
+  gear::AnalysisOptions o;
+  o.input_steps = 16;
+  o.max_doublings = 0;
+  o.temperature_points = 2;
+  o.damping = false;
+  const gear::GearFigures apart = gear::analyze_gear(d, o);  // the default: the curve on coarse
+  o.fast_curve_mesh = "draft";
+  const gear::GearFigures same = gear::analyze_gear(d, o);
+  EXPECT_EQ(apart.fast_curve_mesh, "coarse");
+  EXPECT_EQ(same.fast_curve_mesh, "draft");
+  const auto rel = [](double a, double b) { return std::abs(a / b - 1); };
+  std::printf("k_a %.6f / %.6f N/mm, k_a eff %.6f / %.6f N/mm, fast stall %.4f / %.4f N, k_a gearing %.5f / %.5f "
+              "N/mm, fast equilibrium %.6f / %.6f mm, positions %d / %d\n",
+              apart.k_a * 1e-3, same.k_a * 1e-3, apart.k_a_effective * 1e-3, same.k_a_effective * 1e-3,
+              apart.fast_stall_force, same.fast_stall_force, apart.k_a_gearing * 1e-3, same.k_a_gearing * 1e-3,
+              apart.fast_equilibrium * 1e3, same.fast_equilibrium * 1e3, apart.positions, same.positions);
+  ASSERT_GT(apart.k_a, 0);
+  ASSERT_GT(apart.k_a_effective, 0);
+  // The stable point, converged to 1e-4 of the curve's spacing either way.
+  EXPECT_NEAR(apart.fast_equilibrium, same.fast_equilibrium, 2e-4 * 2 * d.L / d.fast.poles / apart.fast_curve.shift.size());
+  EXPECT_LT(rel(apart.k_a, same.k_a), 1e-4);
+  EXPECT_LT(rel(apart.k_a_effective, same.k_a_effective), 1e-4);
+  EXPECT_LT(rel(apart.fast_stall_force, same.fast_stall_force), 1e-4);
+  EXPECT_LT(rel(apart.natural_frequency_effective, same.natural_frequency_effective), 1e-4);
+  // The input stage's figures are not touched at all.
+  EXPECT_EQ(apart.stall_force, same.stall_force);
+  EXPECT_EQ(apart.k_input, same.k_input);
+  // The curve's own figure: the coarse mesh's force error, not more.
+  EXPECT_LT(rel(apart.k_a_gearing, same.k_a_gearing), 2e-3);
+  EXPECT_GT(rel(apart.k_a_gearing, same.k_a_gearing), 0);  // it was solved on another mesh
+}
