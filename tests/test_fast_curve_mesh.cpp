@@ -40,7 +40,13 @@ TEST(FastCurveMesh, DirectSolvedFiguresDoNotDependOnTheCurvesMesh) {
   ASSERT_GT(apart.k_a_effective, 0);
   // The stable point, converged to 1e-4 of the curve's spacing either way.
   EXPECT_NEAR(apart.fast_equilibrium, same.fast_equilibrium, 2e-4 * 2 * d.L / d.fast.poles / apart.fast_curve.shift.size());
-  EXPECT_LT(rel(apart.k_a, same.k_a), 1e-4);
+  // The stencil's differences over h/16 settle to Newton's force tolerance (1e-5 of the largest
+  // force, the fast stall) at each point: k_a to ~1.5 x that over its step (the five-point
+  // weights' sum, 18/12), here ~1.4e-4 of k_a; twice that bound.
+  const double h_stencil = 2 * d.L / d.fast.poles / apart.fast_curve.shift.size() / 16;
+  const double k_settling = 1.5 * 1e-5 * same.fast_stall_force / h_stencil / same.k_a;
+  std::printf("stencil step %.4f mm: k_a settles to %.2e\n", h_stencil * 1e3, k_settling);
+  EXPECT_LT(rel(apart.k_a, same.k_a), 2 * k_settling);
   EXPECT_LT(rel(apart.k_a_effective, same.k_a_effective), 1e-4);
   EXPECT_LT(rel(apart.fast_stall_force, same.fast_stall_force), 1e-4);
   EXPECT_LT(rel(apart.natural_frequency_effective, same.natural_frequency_effective), 1e-4);

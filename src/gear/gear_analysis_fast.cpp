@@ -85,10 +85,13 @@ void GearAnalysis::fast_curve_figures(SampledCurve sc) {
   fast_stable_ = true;
 }
 
-// The interpolant's stable point, moved onto F = 0 by secant steps with its slope until a step
-// is below 1e-4 of the curve's sample spacing (at most four solves). One step left the stable
-// point wherever the curve's error put it to second order: on gear-n4-compact at a 5 mm fast
-// step, 5.6 um apart between the curve on coarse and on draft; the stencil there reads k_a.
+// The interpolant's stable point moved onto F = 0: a first step with the interpolant's slope,
+// then secant steps on the solves' own slope until a step is below 1e-4 of the curve's sample
+// spacing (at most four solves, never beyond half a spacing from the start). One step left the
+// point wherever the curve's error put it to second order (gear-n4-compact: 5.6 um apart
+// between the curve on coarse and on draft; now 1 nm). A curve that does not resolve the
+// ripple gives the gearing harmonic's stable point, which the cogging may put far from any
+// zero of F: one step then, as the note on it says.
 void GearAnalysis::fast_equilibrium() {
   say("fast-stage stiffness at the stable point");
   const Equilibrium& e = fast_eq_guess_;
@@ -99,11 +102,14 @@ void GearAnalysis::fast_equilibrium() {
   } else if (odd_ && std::abs(a - 0.5 * lf_) < 0.5 * h) {
     g_.fast_equilibrium = 0.5 * lf_;  // odd about half a period too: F(lf/2) = -F(-lf/2) = -F(lf/2)
   } else {
-    double x = e.x;
-    for (int k = 0; k < 4 && e.slope < 0; ++k) {
-      const double dx = -(k == 0 ? fast_force_jump(fa_, x) : fast_force(fa_, x)) / e.slope;
-      x += dx;
-      if (std::abs(dx) <= 1e-4 * h) break;
+    double x0 = e.x, f0 = fast_force_jump(fa_, x0), slope = e.slope;
+    double x = slope < 0 ? x0 - f0 / slope : x0;
+    for (int k = 1; k < 4 && fast_resolves_ripple_ && std::abs(x - x0) > 1e-4 * h; ++k) {
+      const double f = fast_force(fa_, x);
+      slope = (f - f0) / (x - x0);
+      if (!(slope < 0)) break;  // not a stable zero's neighbourhood: keep the last point
+      x0 = x, f0 = f;
+      x = std::clamp(x - f / slope, e.x - 0.5 * h, e.x + 0.5 * h);
     }
     g_.fast_equilibrium = x;
   }

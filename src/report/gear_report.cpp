@@ -235,7 +235,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"definition",
                           "interpolation error: interpolant of every other sample against the skipped samples, "
                           "fraction of the peak (the input curve is refined until it is within tolerance; the fast "
-                          "curve is not: it serves the gearing harmonic, cogging and plots); input slope change: "
+                          "curve is not: it serves the gearing harmonic, cogging and plots, and is solved on fast_curve_mesh); input "
+                          "slope change: "
                           "largest change of the interpolant's slope between the two, fraction of the largest slope; "
                           "k_a from a five-point stencil at the stable point (uncertainty: its difference from the "
                           "central difference); k_a effective from the describing function's trapezoid quadrature "
