@@ -212,6 +212,7 @@ Calibration measured_calibration(const SizingSpec& s, const Evaluation& w, const
   const double mw = w.figures.demag_min_margin, mc = c.figures.demag_min_margin;
   if (s.demag_min_margin && std::isfinite(mw) && std::isfinite(mc)) base.demag_margin = mc - mw;
   base.basis = std::move(basis);
+  base.x = w.x, base.combo = w.combo;
   return base;
 }
 

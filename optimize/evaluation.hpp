@@ -28,7 +28,10 @@ struct Constraint {
 // Factors that carry the search's figures (periodic cell, search mesh) to the confirming
 // analysis's (the full device when the spec asks, the confirmation mesh): measured at a
 // confirmed design, applied to the search's later evaluations, re-checked by the next
-// confirmation. 1: none measured yet.
+// confirmation. 1: none measured yet. Each holds where it was measured: a candidate is
+// assessed with the calibration measured nearest to it (search::Context::calibration_for),
+// since the factors differ between designs (the prototype spec: the base's stall factor 0.4 %
+// and its margin offset 12.6 kA/m off at a winner 0.3 of the box away).
 struct Calibration {
   double stall = 1, f_n = 1;
   // Added to the search's demagnetisation margin (A/m): the confirming analysis's margin minus
@@ -40,6 +43,10 @@ struct Calibration {
   // The stall force's quantile at targets.stall_force_N.quantile over the nominal (1 - z
   // sigma_rel; 1: none): applied to every assessment, the confirmation's too.
   double stall_quantile = 1;
+  // Where it was measured: normalised parameters and count combination (empty: not placed, e.g.
+  // the quantile factor alone; it then applies everywhere).
+  std::vector<double> x;
+  int combo = -1;
   bool none() const { return stall == 1 && f_n == 1 && demag_margin == 0 && stall_quantile == 1; }
 };
 

@@ -210,13 +210,15 @@ void run_starts(Context& ctx, const std::vector<size_t>& records, int cap, int l
   if (lanes > 1) put_in_start_order(ctx);
 }
 
-// Re-assesses every evaluation under a new calibration and picks the best again.
+// Re-assesses every evaluation under the calibrations measured so far (each under the one
+// measured nearest to it, Context::calibration_for) and picks the best again; `cal`, the
+// newest, is what a calibration without a place falls back to.
 void recalibrate(Context& ctx, const Calibration& cal) {
   ctx.calibration = cal;
   SizingRun& run = ctx.run;
   run.best.reset();
   for (size_t i = 0; i < run.history.size(); ++i) {
-    if (run.history[i].ok) assess(ctx.spec, cal, run.history[i]);
+    if (run.history[i].ok) assess(ctx.spec, ctx.calibration_for(run.history[i]), run.history[i]);
     if (ctx.better(i, run.best)) run.best = i;
   }
 }
@@ -290,6 +292,7 @@ void calibrate_at_base(Context& ctx) {
   if (ctx.disk && ctx.disk->base_calibration()) {
     run.calibrations.push_back(*ctx.disk->base_calibration());
     run.calibrations.back().stall_quantile = ctx.calibration.stall_quantile;
+    run.calibrations.back().x = xb, run.calibrations.back().combo = 0;  // measured at the base
     recalibrate(ctx, run.calibrations.back());
     return;
   }

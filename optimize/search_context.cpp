@@ -4,6 +4,20 @@
 
 namespace zg::opt::search {
 
+const Calibration& Context::calibration_for(const Evaluation& e) const {
+  const Calibration* best = nullptr;
+  double best_d = 0;
+  bool best_same = false;
+  for (const Calibration& c : run.calibrations) {
+    if (c.x.size() != e.x.size() || c.x.empty()) continue;
+    const bool same = c.combo == e.combo;
+    double d = 0;
+    for (size_t i = 0; i < c.x.size(); ++i) d += (c.x[i] - e.x[i]) * (c.x[i] - e.x[i]);
+    if (!best || (same && !best_same) || (same == best_same && d < best_d)) best = &c, best_d = d, best_same = same;
+  }
+  return best ? *best : calibration;
+}
+
 size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   std::unique_lock<std::mutex> lk(m);
   ++run.nlopt_calls;
@@ -61,7 +75,7 @@ size_t Context::eval(Lane& lane, const std::vector<double>& x) {
   lk.lock();
   if (auto it = exact.find({lane.combo, x}); it != exact.end()) return take_exact(it->second);  // another lane, meanwhile
   if (disk && !e.from_cache) disk->add(e);
-  if (!calibration.none()) assess(spec, calibration, e);
+  if (const Calibration& c = calibration_for(e); !c.none()) assess(spec, c, e);
   run.history.push_back(std::move(e));
   run.history_time.push_back(elapsed());
   asked_by.push_back(asker);

@@ -57,6 +57,12 @@ struct Context {
   }
   int lanes_running = 0;            // lanes of run_starts still running (their evaluations single-threaded)
 
+  // The calibration an evaluation is assessed with: of those measured at a place
+  // (run.calibrations), the nearest to it in the normalised parameters, within its count
+  // combination when one was measured there; none placed yet: `calibration` (the quantile
+  // factor alone, or one handed over without its place).
+  const Calibration& calibration_for(const Evaluation& e) const;
+
   bool better(size_t a, const std::optional<size_t>& b) const {
     const Evaluation& e = run.history[a];
     return e.feasible && (!b || e.objective < run.history[*b].objective);

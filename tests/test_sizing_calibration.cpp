@@ -24,6 +24,7 @@
 #include "candidate.hpp"
 #include "evaluation.hpp"
 #include "optimizer.hpp"
+#include "search_context.hpp"
 
 namespace fs = std::filesystem;
 using namespace zg;
@@ -70,4 +71,38 @@ TEST(SizingCalibration, DemagnetisationMarginCarriedToTheConfirmingMesh) {
   EXPECT_FALSE(uncalibrated.best.has_value());
   EXPECT_FALSE(uncalibrated.feasible());
   fs::remove_all(dir);
+}
+
+// The rule the search assesses candidates by: of the calibrations measured at a place, the
+// nearest to the candidate (normalised parameters) within its count combination when one was
+// measured there; with none placed, the one handed over (e.g. the quantile factor alone). On
+// the prototype spec the base's calibration was 0.4 % (stall force) and 12.6 kA/m (margin) off
+// at a winner 0.3 of the box away: applied everywhere after that winner's confirmation, the
+// winner's own would have condemned the base's neighbourhood, where the base's holds.
+TEST(SizingCalibration, EachCandidateTakesTheCalibrationMeasuredNearestToIt) {
+  opt::SizingSpec spec;
+  const opt::Progress progress;
+  const std::function<void(const opt::SizingRun&)> after;
+  opt::SizingRun run;
+  opt::search::Context ctx{spec, progress, after, run, opt::search::Clock::now()};
+  ctx.calibration.stall_quantile = 0.97;  // handed over, no place
+  opt::Evaluation e;
+  e.combo = 0, e.x = {0.5, 0.5};
+  EXPECT_EQ(ctx.calibration_for(e).stall_quantile, 0.97);  // nothing placed yet
+  const auto placed = [&](double stall, std::vector<double> x, int combo) {
+    opt::Calibration c;
+    c.stall = stall, c.x = std::move(x), c.combo = combo;
+    run.calibrations.push_back(c);
+  };
+  placed(0.95, {0.5, 0.5}, 0);  // the base
+  placed(0.94, {0.8, 0.3}, 0);  // a failed winner
+  placed(0.90, {0.45, 0.5}, 1);  // another count combination's
+  e.x = {0.55, 0.5};
+  EXPECT_EQ(ctx.calibration_for(e).stall, 0.95);
+  e.x = {0.7, 0.35};
+  EXPECT_EQ(ctx.calibration_for(e).stall, 0.94);
+  e.combo = 1, e.x = {0.8, 0.3};  // its own combination's, although farther
+  EXPECT_EQ(ctx.calibration_for(e).stall, 0.90);
+  e.combo = 2, e.x = {0.46, 0.5};  // no calibration in its combination: the nearest of all
+  EXPECT_EQ(ctx.calibration_for(e).stall, 0.90);
 }

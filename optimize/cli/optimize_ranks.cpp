@@ -17,7 +17,9 @@ std::string to_text(const opt::Calibration& c) {
                         {"f_n", c.f_n},
                         {"demag_margin", c.demag_margin},
                         {"basis", c.basis},
-                        {"stall_quantile", c.stall_quantile}}
+                        {"stall_quantile", c.stall_quantile},
+                        {"x", c.x},
+                        {"combo", c.combo}}
       .dump();
 }
 opt::Calibration from_text(const std::string& s) {
@@ -25,6 +27,7 @@ opt::Calibration from_text(const std::string& s) {
   opt::Calibration c;
   c.stall = j.at("stall"), c.f_n = j.at("f_n"), c.demag_margin = j.at("demag_margin"), c.basis = j.at("basis");
   c.stall_quantile = j.at("stall_quantile");
+  c.x = j.at("x").get<std::vector<double>>(), c.combo = j.at("combo");
   return c;
 }
 }  // namespace
