@@ -43,9 +43,11 @@ targets:
   stroke_mm: {min: 5}
   min_clearance_mm: 1
   # At 15 C here, to the knee at 0.9 Hcj (N48H's default fraction): the base design itself sits
-  # at -42 kA/m on its worst 0.5 % of a stator magnet at the search's coarse mesh (+7 at draft),
-  # and with it this spec is infeasible (measured, README "Sizing"). The same criterion in terms
-  # of lost volume: demagnetisation_past_knee_percent: {max: 0.5}.
+  # at -38 kA/m on its worst 0.5 % of a stator magnet at the search's coarse mesh, -22 on the
+  # confirming analysis (the search is calibrated by the difference). With it the 200-analysis
+  # run ends feasible at 9.997 kg, heavier than the prototype, and a 400-analysis run infeasible:
+  # the margin, re-meshed with every candidate, is noisy (~5 kA/m std; README "Sizing"). The same
+  # criterion in terms of lost volume: demagnetisation_past_knee_percent: {max: 0.5}.
   demagnetisation_margin_kA_per_m: {min: 0}
 objective: min_total_mass
 # The shaft, the tube and the housing follow the stacks (each keeps the base's length beyond
