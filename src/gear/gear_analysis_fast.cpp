@@ -215,10 +215,12 @@ void GearAnalysis::fast_steps_beside_the_input() {
   const int a0 = fa_.st->positions();
   if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
   if (g_.working_amplitude > 0)
-    timed("fast effective stiffness, nearest quarter", [&] {
-      const std::vector<double> xs = describing_points_by_distance();
-      presolve_describing_points(fa_, xs, 0, xs.size() / 4);
-    });
+    // Without the stencil and the stall (a lean sizing evaluation) the nearer half.
+    timed(opt_.fast_local_stiffness ? "fast effective stiffness, nearest quarter" : "fast effective stiffness, nearer half",
+          [&] {
+            const std::vector<double> xs = describing_points_by_distance();
+            presolve_describing_points(fa_, xs, 0, opt_.fast_local_stiffness ? xs.size() / 4 : xs.size() / 2);
+          });
   g_.fast_stiffness_positions = fa_.st->positions() - a0;
   fast_steps_done_ = true;
 }
