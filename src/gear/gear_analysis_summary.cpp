@@ -325,17 +325,6 @@ void GearAnalysis::summarise_demagnetisation() {
 }
 
 void GearAnalysis::collect_statistics() {
-  g_.notes.push_back(fmt::format(
-      "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples, {} of them on "
-      "the input's thread), fast "
-      "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
-      input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
-      fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_input_thread_, g_.fast_stiffness_positions, amplitude_positions_,
-      displacement_positions_, damping_positions_,
-      in_->positions() + fa_.st->positions() + fb_.st->positions() + (curve_st_ ? curve_st_->positions() : 0) -
-          input_curve_positions_ - stall_positions_ -
-          fast_curve_positions_ - g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ -
-          damping_positions_));
   std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
   if (curve_st_) all.push_back(curve_st_.get());
   g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
@@ -346,6 +335,15 @@ void GearAnalysis::collect_statistics() {
     g_.positions += st->positions();
     g_.newton_iterations += st->newton_iterations();
   }
+  g_.notes.push_back(fmt::format(
+      "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples, {} of them on "
+      "the input's thread), fast "
+      "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
+      input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", stall_positions_,
+      fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_input_thread_, g_.fast_stiffness_positions, amplitude_positions_,
+      displacement_positions_, damping_positions_,
+      g_.positions - input_curve_positions_ - stall_positions_ - fast_curve_positions_ - g_.fast_stiffness_positions -
+          amplitude_positions_ - displacement_positions_ - damping_positions_));
 }
 
 }  // namespace zg::gear::detail
