@@ -271,10 +271,8 @@ void quantile_factor(Context& ctx) {
 // so the search is calibrated at the base even on the cell's scope.
 bool demag_margin_meshes_differ(const SizingSpec& spec) {
   if (!spec.demag_min_margin) return false;
-  const std::string confirm_mesh = !spec.search.confirm_mesh.empty() ? spec.search.confirm_mesh
-                                   : spec.base["mesh_quality"] && spec.base["mesh_quality"].IsScalar()
-                                       ? spec.base["mesh_quality"].as<std::string>()
-                                       : gear::GearDesign{}.mesh_quality;
+  // The confirmation's mesh as evaluate_document picks it: the spec's, else the base design's.
+  const std::string& confirm_mesh = spec.search.confirm_mesh.empty() ? spec.base_design.mesh_quality : spec.search.confirm_mesh;
   return confirm_mesh != spec.search.mesh;
 }
 
