@@ -9,54 +9,68 @@
 
 namespace zg::solver {
 
-std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& sys, const Eigen::VectorXd& x) {
-  const int ne = static_cast<int>(sys.labels().size());
-  std::vector<double> out(ne, std::numeric_limits<double>::infinity());
+namespace {
+
+// Calls visit(element, H . M_hat A/m, volume m^3) at every quadrature point of the magnets'
+// elements: each point stands for its weight's share of its element's ring volume (the rule's
+// own partition of the element).
+template <class Visit>
+void for_each_magnet_point(const MagnetostaticSystem& sys, const Eigen::VectorXd& x, Visit visit) {
   const std::vector<double> A = sys.field_values(x);
-  for (int e = 0; e < ne; ++e) {
-    const MaterialLaw& law = sys.physics_of_element(e).law;
+  const auto& corners = sys.space().corners;
+  constexpr double two_pi = 2 * 3.14159265358979323846;
+  for (size_t e = 0; e < sys.labels().size(); ++e) {
+    const int el = static_cast<int>(e);
+    const MaterialLaw& law = sys.physics_of_element(el).law;
     if (law.kind != MaterialLaw::Kind::Magnet) continue;
     const double br = std::hypot(law.br_r, law.br_z);
     if (br <= 0) continue;
-    double sum = 0, wsum = 0;
+    const auto& c = corners[e];
+    const double area = 0.5 * std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
     for (const QuadPoint& q : triangle_rule()) {
       double Br, Bz, r, z;
-      sys.flux_density(e, A, q.xi, q.eta, Br, Bz, r, z);
+      sys.flux_density(el, A, q.xi, q.eta, Br, Bz, r, z);
       const MaterialPoint p = evaluate(law, Br, Bz);
-      sum += q.weight * r * (p.Hr * law.br_r + p.Hz * law.br_z) / br;  // the ring's volume weight r
-      wsum += q.weight * r;
+      visit(el, (p.Hr * law.br_r + p.Hz * law.br_z) / br, two_pi * r * 2 * q.weight * area);
     }
-    out[e] = sum / wsum;
   }
+}
+
+// The value below which `fraction` of the volume lies, samples sorted by value: each sample's
+// value placed at the middle of its interval of cumulative volume, linear between, so that
+// the quantile moves continuously as the mesh (and with it the samples) changes.
+double volume_quantile(const std::vector<std::pair<double, double>>& v, double fraction, double total) {
+  const double t = fraction * total;
+  double acc = 0, prev_mid = 0, prev = v.front().first;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const double mid = acc + 0.5 * v[i].second;
+    if (mid >= t) return i == 0 ? v[0].first : prev + (v[i].first - prev) * (t - prev_mid) / (mid - prev_mid);
+    acc += v[i].second, prev_mid = mid, prev = v[i].first;
+  }
+  return v.back().first;
+}
+
+}  // namespace
+
+std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& sys, const Eigen::VectorXd& x) {
+  const size_t ne = sys.labels().size();
+  std::vector<double> sum(ne, 0), volume(ne, 0), out(ne, std::numeric_limits<double>::infinity());
+  for_each_magnet_point(sys, x, [&](int e, double h, double v) { sum[e] += h * v, volume[e] += v; });
+  for (size_t e = 0; e < ne; ++e)
+    if (volume[e] > 0) out[e] = sum[e] / volume[e];
   return out;
 }
 
 std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
                                                       double fraction, const std::map<int, double>& knee_by_label) {
-  const std::vector<double> h = magnet_field_along_magnetisation(sys, x);
-  std::map<int, std::vector<std::pair<double, double>>> by_label;  // (field, volume)
-  const auto& corners = sys.space().corners;
-  for (size_t e = 0; e < h.size(); ++e) {
-    if (!std::isfinite(h[e])) continue;
-    const auto& c = corners[e];
-    const double area = 0.5 * std::abs((c[1].r - c[0].r) * (c[2].z - c[0].z) - (c[2].r - c[0].r) * (c[1].z - c[0].z));
-    const double volume = 2 * 3.14159265358979323846 * area * (c[0].r + c[1].r + c[2].r) / 3;
-    by_label[sys.labels()[e]].push_back({h[e], volume});
-  }
   std::vector<MagnetWorkingPoint> out;
+  std::map<int, std::vector<std::pair<double, double>>> by_label;  // (H . M_hat, volume) sorted below
+  for_each_magnet_point(sys, x, [&](int e, double h, double v) { by_label[sys.labels()[e]].push_back({h, v}); });
   for (auto& [label, v] : by_label) {
     std::sort(v.begin(), v.end());
     double total = 0;
     for (const auto& p : v) total += p.second;
-    double acc = 0;
-    MagnetWorkingPoint w{label, v.back().first, total, 0};
-    for (const auto& p : v) {
-      acc += p.second;
-      if (acc >= fraction * total) {
-        w.field = p.first;
-        break;
-      }
-    }
+    MagnetWorkingPoint w{label, volume_quantile(v, fraction, total), total, 0};
     const auto knee = knee_by_label.find(label);
     if (knee != knee_by_label.end() && total > 0) {
       double below = 0;

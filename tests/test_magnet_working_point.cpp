@@ -89,14 +89,15 @@ TEST(MagnetWorkingPoint, ShareOfVolumePastTheKneeMatchesALinearFieldAcrossTheRin
   // And the working point all but 0.5 % of the volume stays above: H_z near r = a.
   const double r_q = std::sqrt(a * a + 0.005 * (b * b - a * a));
   const double field_q = H0 - J * (r_q - a);
-  std::printf("H0 %.1f kA/m; share past the knee %.5f, closed form %.5f; 0.5 %% quantile %.1f kA/m, closed form %.1f\n",
+  std::printf("H0 %.1f kA/m; share past the knee %.6f, closed form %.6f; 0.5 %% quantile %.2f kA/m, closed form %.2f\n",
               H0 * 1e-3, points[0].share_past_knee, exact, points[0].field * 1e-3, field_q * 1e-3);
-  // Element means quantise the crossing: the layer of elements at r_c counts whole on one
-  // side or the other. Measured at sizes 0.8 / 0.4 / 0.2 mm: +2.6e-4 / +2.7e-3 / -2.6e-4 of
-  // the share (which side a layer falls on, not a trend); at 0.2 mm asserted to 1e-3, the
-  // quantile field (measured 2e-4) to 1e-3.
+  // The quadrature points quantise the crossing: the layer of points at r_c counts whole on
+  // one side or the other. Measured at sizes 0.8 / 0.4 / 0.2 mm: -3e-6 / -3.0e-4 / +5.9e-5 of
+  // the share (which side a layer falls on, not a trend; element means, before: +2.6e-4 /
+  // +2.7e-3 / -2.6e-4); the quantile field 1.0e-4 / 1.0e-4 / 6e-5 of itself. At 0.2 mm the
+  // share asserted to 1e-3 (the worst layer measured, three times), the quantile to 3e-4.
   EXPECT_NEAR(points[0].share_past_knee, exact, 1e-3);
-  EXPECT_NEAR(points[0].field, field_q, 1e-3 * std::abs(field_q));
+  EXPECT_NEAR(points[0].field, field_q, 3e-4 * std::abs(field_q));
   // Without a knee for the label, no share is claimed.
   EXPECT_EQ(solver::magnet_working_points(s.system(), s.solution(), 0.005)[0].share_past_knee, 0.0);
 }

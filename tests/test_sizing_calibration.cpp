@@ -1,8 +1,10 @@
 // Issue 11: a demagnetisation margin constrained on a search mesh coarser than the
 // confirmation's. The margin is the worst 0.5 % of a magnet's volume, next to its corners,
-// and the coarse mesh puts it tens of kA/m below the draft mesh's on gear-n4-compact (and
-// the prototype: -42 against +7 kA/m). A spec whose bound lies between the two is met by the
-// design as the confirming analysis sees it, and the search must not call it infeasible.
+// and the coarse mesh puts it below a finer mesh's: on gear-n4-compact about 20 kA/m below
+// the normal mesh's (the draft mesh's only 4 kA/m above since the margin is read at the
+// quadrature points; element means, before, put coarse 70 kA/m below draft). A spec whose
+// bound lies between the two is met by the design as the confirming analysis sees it, and the
+// search must not call it infeasible.
 //
 // The design space is pinned to the base design (the tooth fraction within 1e-4 of it), so
 // that every point the search tries has the base's figures to well within the bias:
@@ -10,8 +12,8 @@
 //   constrained), the search's margin is carried to the confirming mesh's and the run ends
 //   feasible and confirmed, the offset being the two analyses' difference at the base;
 // - with the calibration switched off, no point of the search meets the bound: infeasible.
-// The bias itself is measured here, by the two analyses evaluate_candidate runs for the search
-// and for the calibration (asserted > 10 kA/m: measured +70 kA/m).
+// The bias itself is what the calibrated run measures at the base (asserted > 15 kA/m,
+// clear of the bound's 10: measured +19.6 kA/m).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -44,25 +46,27 @@ TEST(SizingCalibration, DemagnetisationMarginCarriedToTheConfirmingMesh) {
       << "targets: {min_clearance_mm: 0.5, demagnetisation_margin_kA_per_m: {min: -10000}}\n"
       << "objective: min_total_mass\n"
       << "search: {starts: 1, max_evaluations: 3, input_steps: 8, fast_step_mm: 12, mesh: coarse, confirm: true,\n"
-      << "         confirm_scope: cell, confirm_mesh: draft, confirm_rounds: 1}\n";
+      << "         confirm_scope: cell, confirm_mesh: normal, confirm_rounds: 1}\n";
   opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
   const std::vector<double> xb = opt::normalised(spec, {fraction});  // the base design's point
   const opt::Evaluation search = opt::evaluate_candidate(spec, 0, xb, opt::EvalMode::Search);
-  const opt::Evaluation confirming = opt::evaluate_candidate(spec, 0, xb, opt::EvalMode::Calibrate);
-  ASSERT_TRUE(search.ok && confirming.ok) << search.reason << confirming.reason;
-  const double m_search = search.figures.demag_min_margin, m_confirm = confirming.figures.demag_min_margin;
-  std::printf("demagnetisation margin at the base: %.2f kA/m (coarse, search) vs %.2f kA/m (draft, calibration)\n",
-              m_search * 1e-3, m_confirm * 1e-3);
-  ASSERT_TRUE(std::isfinite(m_search) && std::isfinite(m_confirm));
-  ASSERT_GT(m_confirm - m_search, 10e3);  // the coarse mesh's bias this test is about
+  ASSERT_TRUE(search.ok) << search.reason;
+  const double m_search = search.figures.demag_min_margin;
+  ASSERT_TRUE(std::isfinite(m_search));
 
-  spec.demag_min_margin = 0.5 * (m_search + m_confirm);  // met on draft, not on coarse
+  // A bound 10 kA/m above the search's margin: met on the confirming mesh when the bias is
+  // larger, which the calibrated run measures at the base (and asserted below).
+  spec.demag_min_margin = m_search + 10e3;
   const opt::SizingRun calibrated = opt::run_sizing(spec);
   ASSERT_EQ(calibrated.calibrations.size(), 1u);
-  EXPECT_NEAR(calibrated.calibrations[0].demag_margin, m_confirm - m_search, 1e-6 * std::abs(m_confirm));
+  const double bias = calibrated.calibrations[0].demag_margin;
+  std::printf("demagnetisation margin at the base: %.2f kA/m (coarse, search), %+.2f kA/m on normal (the calibration)\n",
+              m_search * 1e-3, bias * 1e-3);
+  ASSERT_GT(bias, 15e3);  // the coarse mesh's bias this test is about, clear of the 10 kA/m
   ASSERT_TRUE(calibrated.best.has_value()) << calibrated.stop_reason;
   ASSERT_TRUE(calibrated.confirmed.has_value());
   EXPECT_TRUE(calibrated.feasible());
+  EXPECT_NEAR(calibrated.confirmed->figures.demag_min_margin, m_search + bias, 2e3);  // the same design, re-meshed
   EXPECT_GT(calibrated.confirmed->figures.demag_min_margin, *spec.demag_min_margin);
 
   spec.search.calibrate_at_base = false;

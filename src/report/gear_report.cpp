@@ -96,8 +96,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           {"definition",
                            "least H.M_hat + knee over magnets, positions solved and temperatures, the knee being "
                            "knee_fraction_of_Hcj x Hcj(T); H.M_hat is the value all but 0.5 % of a magnet's volume "
-                           "stays above (element means); volume_share_past_knee: per stack, the largest share of one "
-                           "magnet's volume whose element means lie past its knee"}};
+                           "stays above (sampled at the elements' quadrature points); volume_share_past_knee: per stack, the largest "
+                           "share of one magnet's volume past its knee (the same points)"}};
   if (g.device_done) {
     const gear::DeviceStaticTest& t = g.device;
     nlohmann::json curve = nlohmann::json::array();
