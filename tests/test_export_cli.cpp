@@ -21,8 +21,8 @@ using zg::testing::slurp;
 }  // namespace
 
 TEST(ExportCli, GearToAbsorberFileReadByTva) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_export_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const zg::testing::TempDir scratch("zgear_export_test");  // removed with the test\'s files, logs beside them
+  const fs::path dir = scratch.path / "out";
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const fs::path out = dir / "n4.yaml";
   ASSERT_EQ(run("export " + design + " --out " + out.string() +
@@ -47,8 +47,8 @@ TEST(ExportCli, GearToAbsorberFileReadByTva) {
 
 // Both dampings at once are refused (without either, export takes the computed eddy c_a).
 TEST(ExportCli, RefusesTwoDampingsAndBadExtensionWithoutOutput) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_export_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const zg::testing::TempDir scratch("zgear_export_bad");  // removed with the test\'s files, logs beside them
+  const fs::path dir = scratch.path / "out";
   fs::create_directories(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   EXPECT_EQ(run("export " + design + " --out " + (dir / "a.yaml").string() + " --zeta 0.1 --c-a 20", (dir / "log1").string()), 2);
@@ -62,8 +62,8 @@ TEST(ExportCli, RefusesTwoDampingsAndBadExtensionWithoutOutput) {
 // file as a new analysis (to the JSON's 17 digits), and a report of other options or of an
 // edited design is refused by its analysis_key, with no output.
 TEST(ExportCli, ReusesTheReportOfTheSameAnalysisOnly) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_export_report_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const zg::testing::TempDir scratch("zgear_export_report");  // removed with the test\'s files, logs beside them
+  const fs::path dir = scratch.path / "out";
   fs::create_directories(dir);
   const std::string design = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
   const std::string opts = " --mesh coarse --input-steps 16 --fast-step 1.2 --no-temperature";

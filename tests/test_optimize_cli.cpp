@@ -21,12 +21,6 @@ using zg::testing::slurp;
 namespace {
 const std::string kBase = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -41,7 +35,8 @@ std::string quick_spec(const std::string& targets, int evals, const std::string&
 }  // namespace
 
 TEST(OptimizeCli, RatioNoCountCombinationGivesIsReported) {
-  const fs::path d = fresh("zgear_opt_ratio");
+  const zg::testing::TempDir scratch("zgear_opt_ratio");
+  const fs::path& d = scratch.path;
   write(d / "spec.yaml", quick_spec("ratio: {value: 13, tolerance: 0.1}", 4) + "counts: {teeth: [3, 6], stator_poles: [4, 10]}\n");
   EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log.txt"), 1);
   const auto j = read_json(d / "out" / "report.json");
@@ -53,7 +48,8 @@ TEST(OptimizeCli, RatioNoCountCombinationGivesIsReported) {
 }
 
 TEST(OptimizeCli, EnvelopeTooSmallForStallForceIsReported) {
-  const fs::path d = fresh("zgear_opt_envelope");
+  const zg::testing::TempDir scratch("zgear_opt_envelope");
+  const fs::path& d = scratch.path;
   // 20 kN from a 54 mm gear that gives ~2.8 kN; the stator may grow only if the OD grows.
   write(d / "spec.yaml",
         quick_spec("stall_force_N: {min: 20000}, envelope: {outer_diameter_mm: 54}, min_clearance_mm: 0.5", 4,
@@ -73,7 +69,8 @@ TEST(OptimizeCli, EnvelopeTooSmallForStallForceIsReported) {
 }
 
 TEST(OptimizeCli, BadSpecNamesFileAndKeyWritesNothing) {
-  const fs::path d = fresh("zgear_opt_bad");
+  const zg::testing::TempDir scratch("zgear_opt_bad");
+  const fs::path& d = scratch.path;
   write(d / "spec.yaml", quick_spec("", 2, "stator.no_such_mm: [1, 2]"));
   EXPECT_EQ(run_zgear("optimize " + (d / "spec.yaml").string() + " --out " + (d / "out").string(), d / "log.txt"), 2);
   const std::string log = slurp(d / "log.txt");
@@ -101,7 +98,8 @@ TEST(OptimizeCli, BadSpecNamesFileAndKeyWritesNothing) {
 }
 
 TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {
-  const fs::path d = fresh("zgear_batch");
+  const zg::testing::TempDir scratch("zgear_batch");
+  const fs::path& d = scratch.path;
   write(d / "quick-a.yaml", quick_spec("min_clearance_mm: 0.5", 2));
   write(d / "quick-b.yaml", quick_spec("min_clearance_mm: 0.5", 2, "input.tooth.pitch_fraction: [0.5, 0.7]"));
   write(d / "broken.yaml", "model: tubular_gear\nstator: [unclosed\n");
@@ -160,7 +158,8 @@ TEST(OptimizeCli, BatchFinishesDespiteBrokenFileAndResumes) {
 TEST(OptimizeCli, BestYamlIsAnalyseReadyWithRelativeFiles) {
   // A base design next to its own B-H table (a relative file: key); best.yaml goes elsewhere
   // and must still find the table.
-  const fs::path d = fresh("zgear_opt_relative");
+  const zg::testing::TempDir scratch("zgear_opt_relative");
+  const fs::path& d = scratch.path;
   fs::create_directories(d / "designs");
   fs::copy_file(std::string(ZGEAR_SOURCE_DIR) + "/data/bh/aisi1010.csv", d / "designs" / "steel.csv");
   std::string base = slurp(kBase);
@@ -182,7 +181,8 @@ TEST(OptimizeCli, BestYamlIsAnalyseReadyWithRelativeFiles) {
 // magnet (tests/test_demag_by_temperature.cpp): {max: 0.01} is unmet, {max: 100} met, with the
 // same value; a bound beyond 0 .. 100 is refused naming the key.
 TEST(OptimizeCli, DemagnetisedShareIsAConstraint) {
-  const fs::path d = fresh("zgear_opt_demag_share");
+  const zg::testing::TempDir scratch("zgear_opt_demag_share");
+  const fs::path& d = scratch.path;
   std::vector<double> values;
   for (const char* max : {"0.01", "100"}) {
     write(d / "spec.yaml", quick_spec(std::string("min_clearance_mm: 0.5, demagnetisation_past_knee_percent: {max: ") + max + "}", 1));

@@ -34,8 +34,8 @@ int csv_rows(const fs::path& p) {
 }  // namespace
 
 TEST(SweepCli, SlidingBandAndRemeshFallbackAreReported) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_sweep_cli_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const zg::testing::TempDir scratch("zgear_sweep_cli");  // removed with the test\'s files, logs beside them
+  const fs::path dir = scratch.path / "out";
   const std::string src = ZGEAR_SOURCE_DIR;
   ASSERT_EQ(run("sweep " + src + "/designs/examples/sliding-teeth-cell.yaml --move teeth --from 0 --to 1 --steps 4 --mesh-size 1 --out " +
                     (dir / "band").string(),
@@ -66,8 +66,8 @@ TEST(SweepCli, SlidingBandAndRemeshFallbackAreReported) {
 // the discretisation error (the mesh is not mirror-symmetric; measured 2e-4 of the input
 // force 2 mm on), asserted below 1e-3 of it; and the input force grows once the input moves.
 TEST(SweepCli, GearDesignIsSweptThroughItsCell) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_sweep_gear_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const zg::testing::TempDir scratch("zgear_sweep_gear");  // removed with the test\'s files, logs beside them
+  const fs::path dir = scratch.path / "out";
   const std::string src = ZGEAR_SOURCE_DIR;
   ASSERT_EQ(run("sweep " + src + "/designs/gear-n4-compact.yaml --move input --from 0 --to 2 --steps 2 --out " +
                     dir.string(),
