@@ -118,7 +118,9 @@ int main(int argc, char** argv) {
     study::StudyOptions so;
     so.force_check = false;
     so.newton = gear::gear_newton_options();
-    study::SlidingStudy st(cell, so, "input");
+    if (const char* t = std::getenv("BENCH_RESIDUAL_TOL")) so.newton.residual_tol = std::atof(t);
+    const std::string stage = std::getenv("BENCH_STAGE") ? std::getenv("BENCH_STAGE") : "input";
+    study::SlidingStudy st(cell, so, stage);
     st.set_visitor([&](const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int) {
       const std::vector<double> A = sys.field_values(x);
       std::map<int, Samples> elem, quad;
@@ -156,8 +158,11 @@ int main(int argc, char** argv) {
       }
     });
     st.setup();
-    const double pitch = d.tooth_pitch();
-    for (int p = 0; p < 4; ++p) st.solve_at(pitch * p / 4);
+    // The input over a tooth pitch in 4 positions, or the fast stage over its pole-pair
+    // pitch in 8 (as a sizing search samples its curve).
+    const double pitch = stage == "input" ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
+    const int positions = stage == "input" ? 4 : 8;
+    for (int p = 0; p < positions; ++p) st.solve_at(pitch * p / positions);
     std::printf("k %2d  unknowns %6d:", k, st.unknowns());
     for (int i = 0; i < kEst; ++i) {
       const double v = i < 5 ? worst[i] * 1e-3 : -worst[i];

@@ -35,6 +35,14 @@ ConvergenceCheck compare_figures(const GearFigures& a, const GearFigures& b, dou
   add("natural frequency, effective", "Hz", 1, a.natural_frequency_effective, b.natural_frequency_effective);
   add("displacement ratio", "", 1, a.ratio_displacement, b.ratio_displacement);
   add("static test k_a,test (cell)", "N/mm", 1e-3, a.k_a_test, b.k_a_test);
+  // The demagnetisation margin crosses zero: its change is measured against the working point
+  // it is read from (H.M_hat at the least margin), the quantity the mesh has to resolve.
+  if (std::isfinite(a.demag_min_margin) && std::isfinite(b.demag_min_margin) && std::abs(b.demag_worst_field) > 0) {
+    FigureChange f{"demagnetisation margin (change of the working point H.M)", "kA/m", a.demag_min_margin * 1e-3,
+                   b.demag_min_margin * 1e-3, (b.demag_min_margin - a.demag_min_margin) / std::abs(b.demag_worst_field), true};
+    f.within = std::abs(f.change) <= tolerance;
+    c.figures.push_back(f);
+  }
   if (a.device_done && b.device_done) {
     add("stall force (device)", "N", 1, a.device_stall_force, b.device_stall_force);
     add("input stiffness k_in (device)", "N/mm", 1e-3, a.device_k_input, b.device_k_input);

@@ -45,6 +45,7 @@ struct GearFigures {
   // the solved positions and temperatures.
   // margin = H.M_hat + knee (A/m); ok when every margin >= 0. NaN: not computed.
   double demag_min_margin = std::numeric_limits<double>::quiet_NaN();
+  double demag_worst_field = std::numeric_limits<double>::quiet_NaN();  // H.M_hat there (A/m)
   bool demag_ok = true;
   std::string demag_worst;  // which magnet, where and at what temperature
   // Stacks whose magnet material gives no Hcj ("stator", "fast"): not checked, never passed.

@@ -59,6 +59,7 @@ inline double parabola_peak(double fm, double f0, double fp, double x0, double d
 // per temperature is kept as well.
 struct DemagRecord {
   double margin = std::numeric_limits<double>::infinity();
+  double field = std::numeric_limits<double>::quiet_NaN();  // H.M_hat at the least margin (A/m)
   std::string where;
   std::map<double, double> by_T;  // C -> least margin (A/m)
   void take(const study::SlidingStudy& s, const std::string& stage, double T_C, double period) {
@@ -77,7 +78,7 @@ struct DemagRecord {
     const auto it = by_T.find(T_C);
     if (it == by_T.end() || w.margin < it->second) by_T[T_C] = w.margin;
     if (w.margin < margin) {
-      margin = w.margin;
+      margin = w.margin, field = w.field;
       const double x = wrapped(w.shift);
       where = fmt::format("{} with the {} stage at {:.3f} mm, {:.0f} C (H.M = {:.0f} kA/m)", w.region, stage, x * 1e3,
                           T_C, w.field * 1e-3);

@@ -296,6 +296,7 @@ void GearAnalysis::summarise_demagnetisation() {
   if (g_.device_fast.done) demag.take(g_.device_fast.worst_margin, "fast (device)", d_.temperature_C, 0);
   if (std::isfinite(demag.margin)) {
     g_.demag_min_margin = demag.margin;
+    g_.demag_worst_field = demag.field;
     g_.demag_ok = demag.margin >= 0;
     g_.demag_worst = demag.where;
     for (const auto& [T, m] : demag.by_T) g_.demag_margin_vs_T.push_back({T, m});
