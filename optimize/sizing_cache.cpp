@@ -21,7 +21,9 @@ namespace {
 
 // The spec as parsed (comments and layout do not count) without the search settings that
 // choose which points are analysed but not what an analysis gives (lanes, budgets), then the
-// base design's bytes.
+// base design's bytes, and the cache's version: raised whenever a cached figure's definition
+// changes (v5: the demagnetisation margin read at quadrature points), so that an earlier
+// build's figures are never mixed with this one's.
 std::string spec_key(const SizingSpec& s) {
   YAML::Node spec = YAML::Load(report::file_bytes(s.file));
   if (YAML::Node search = spec["search"]; search && search.IsMap())
@@ -29,7 +31,7 @@ std::string spec_key(const SizingSpec& s) {
   YAML::Emitter out;
   out << spec;
   return report::fnv1a_hex(std::string(out.c_str()) + "\n--base--\n" + report::file_bytes(s.base_file) +
-                           "\n--zgear sizing cache v4--\n");
+                           "\n--zgear sizing cache v5--\n");
 }
 
 // What assess() and the reports read of an evaluation; the design and its document are rebuilt
