@@ -87,3 +87,25 @@ TEST(DemagByTemperature, TheKneeFractionMovesEveryMarginByItsShareOfHcj) {
   }
   EXPECT_EQ(g09.demag_past_knee.size(), 2u);
 }
+
+// The device's static test paired on `coarse` beside a finer cell (the default at draft) solves
+// its magnets on another mesh, whose margins lie below the cell's: they must not set the
+// analysis's margin (it is the cell's, here without the device's fast stage), and a note says so.
+TEST(DemagByTemperature, APairedDeviceOnAnotherMeshDoesNotSetTheMargin) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
+  d.mesh_quality = "draft";
+  gear::AnalysisOptions o;
+  o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0;
+  o.damping = false, o.temperature_sweep = false, o.displacement_ratio = false;
+  const gear::GearFigures cell = gear::analyze_gear(d, o);
+  o.device = true, o.device_fast_stiffness = false;
+  const gear::GearFigures dev = gear::analyze_gear(d, o);
+  ASSERT_TRUE(dev.device.done);
+  std::printf("least margin: cell %.2f kA/m, with the device %.2f kA/m; the coarse device's own %.2f kA/m\n",
+              cell.demag_min_margin * 1e-3, dev.demag_min_margin * 1e-3, dev.device.worst_margin.margin * 1e-3);
+  EXPECT_LT(dev.device.worst_margin.margin, cell.demag_min_margin - 5e3);  // it would have set the margin
+  EXPECT_NEAR(dev.demag_min_margin, cell.demag_min_margin, 0.5e3);  // the same cell solves, other warm starts
+  bool said = false;
+  for (const auto& n : dev.notes) said = said || n.find("static test ran on the coarse mesh (paired)") != std::string::npos;
+  EXPECT_TRUE(said);
+}

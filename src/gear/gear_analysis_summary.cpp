@@ -291,8 +291,17 @@ void GearAnalysis::summarise_demagnetisation() {
   DemagRecord demag = demag_in_;
   demag.take(demag_fast_);
   demag.take(demag_fast_b_);
-  // The full device's solves (its end magnets included), at the design's temperature.
-  if (g_.device.done) demag.take(g_.device.worst_margin, "input (device)", d_.temperature_C, 0);
+  // The full device's solves (its end magnets included), at the design's temperature; the
+  // static test's only when it ran on the cell's mesh: paired, it ran on `coarse`, whose
+  // margins lie tens of kA/m below the cell's (the prototype: -37 kA/m on the coarse device
+  // beside -12 on the draft cell), and the least margin would be that mesh's whatever the
+  // cell's (the same reason the fast curve's positions, on their own mesh, do not count).
+  if (g_.device.done && !device_paired(true)) demag.take(g_.device.worst_margin, "input (device)", d_.temperature_C, 0);
+  else if (g_.device.done && std::isfinite(g_.device.worst_margin.margin))
+    note(fmt::format("demagnetisation: the device's static test ran on the {} mesh (paired): its margins ({:.1f} kA/m at "
+                     "least, that mesh's) are not counted; the device's magnets are checked where its fast stage is solved{}",
+                     device_mesh(true), g_.device.worst_margin.margin * 1e-3,
+                     g_.device_fast.done ? "" : " (not solved in this analysis: the device's end magnets are unchecked)"));
   if (g_.device_fast.done) demag.take(g_.device_fast.worst_margin, "fast (device)", d_.temperature_C, 0);
   if (std::isfinite(demag.margin)) {
     g_.demag_min_margin = demag.margin;
