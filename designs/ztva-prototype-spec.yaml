@@ -42,12 +42,14 @@ targets:
   envelope: {outer_diameter_mm: 82, length_mm: 493}
   stroke_mm: {min: 5}
   min_clearance_mm: 1
-  # At 15 C here, to the knee at 0.9 Hcj (N48H's default fraction): the base design itself sits
-  # at -38 kA/m on its worst 0.5 % of a stator magnet at the search's coarse mesh, -22 on the
-  # confirming analysis (the search is calibrated by the difference). With it the 200-analysis
-  # run ends feasible at 9.997 kg, heavier than the prototype, and a 400-analysis run infeasible:
-  # the margin, re-meshed with every candidate, is noisy (~5 kA/m std; README "Sizing"). The same
-  # criterion in terms of lost volume: demagnetisation_past_knee_percent: {max: 0.5}.
+  # At 15 C here, to the knee at 0.9 Hcj (N48H's default fraction), on the worst 0.5 % of a
+  # magnet: the base design itself reads -34 kA/m on the search's coarse mesh and -8 on the
+  # confirming analysis (draft; -0.3 on normal: the draft mesh reads it ~12 kA/m low), the
+  # search calibrated by the difference. With it the 200-analysis run ends infeasible: its
+  # lightest search designs (9.21 and 9.69 kg) fail their confirmations on the margin alone, by
+  # 10.7 and 1.5 kA/m, the margin re-meshed with every candidate being noisy (~4.5 kA/m rms
+  # between points 1e-3 apart; README "Sizing"). The same criterion in terms of lost volume:
+  # demagnetisation_past_knee_percent: {max: 0.5}.
   demagnetisation_margin_kA_per_m: {min: 0}
 objective: min_total_mass
 # The shaft, the tube and the housing follow the stacks (each keeps the base's length beyond
