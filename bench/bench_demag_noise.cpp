@@ -12,7 +12,10 @@
 //   quad-cvar   the same over quadrature points;
 //   share       the volume share past the knee (element means; quad: quadrature points).
 // It prints, per estimator, the least margin over magnets and positions for every k, then
-// its mean and standard deviation: the noise a search reads.
+// its mean and standard deviation: the noise a search reads. Each k's line names the magnet and
+// position (index) of the quadrature-point quantile's least margin.
+// BENCH_STAGE=fast: the fast stage's positions instead of the input's; BENCH_RESIDUAL_TOL:
+// Newton's relative residual (the gear analysis's 1e-4 by default).
 // Usage: bench_demag_noise [design.yaml (prototype)] [mesh preset (coarse)] [N (12)] [fraction (0.005)]
 //        [KEY:STEP ...]
 #include <algorithm>
@@ -115,6 +118,8 @@ int main(int argc, char** argv) {
       if (m.type == model::Material::Type::Magnet && m.Hcj > 0) knee[static_cast<int>(l)] = -m.knee();
     }
     std::vector<double> worst(kEst, 1e300);
+    std::string worst_where;
+    int pos_now = 0;
     study::StudyOptions so;
     so.force_check = false;
     so.newton = gear::gear_newton_options();
@@ -154,6 +159,7 @@ int main(int argc, char** argv) {
         const double est[kEst] = {quantile_step(ve, fraction, te) - kn, quantile_interp(ve, fraction, te) - kn,
                                   quantile_interp(vq, fraction, tq) - kn, cvar(ve, fraction, te) - kn,
                                   cvar(vq, fraction, tq) - kn, -100 * share_below(ve, kn, te), -100 * share_below(vq, kn, tq)};
+        if (est[2] < worst[2]) worst_where = cell.regions[label].name + "@" + std::to_string(pos_now);
         for (int i = 0; i < kEst; ++i) worst[i] = std::min(worst[i], est[i]);
       }
     });
@@ -162,8 +168,8 @@ int main(int argc, char** argv) {
     // pitch in 8 (as a sizing search samples its curve).
     const double pitch = stage == "input" ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
     const int positions = stage == "input" ? 4 : 8;
-    for (int p = 0; p < positions; ++p) st.solve_at(pitch * p / positions);
-    std::printf("k %2d  unknowns %6d:", k, st.unknowns());
+    for (int p = 0; p < positions; ++p) pos_now = p, st.solve_at(pitch * p / positions);
+    std::printf("k %2d  unknowns %6d (quad worst %s):", k, st.unknowns(), worst_where.c_str());
     for (int i = 0; i < kEst; ++i) {
       const double v = i < 5 ? worst[i] * 1e-3 : -worst[i];
       results[i].push_back(v);
