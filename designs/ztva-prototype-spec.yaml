@@ -48,7 +48,9 @@ targets:
   # search calibrated by the difference. With it the 200-analysis run ends infeasible: its
   # lightest search designs (9.21 and 9.69 kg) fail their confirmations on the margin alone, by
   # 10.7 and 1.5 kA/m, the margin re-meshed with every candidate being noisy (~4.5 kA/m rms
-  # between points 1e-3 apart; README "Sizing"). The same criterion in terms of lost volume:
+  # between points 1e-3 apart; README "Sizing"); confirmed on normal (confirm_mesh: normal)
+  # likewise, by 11.0 and 7.1 kA/m: the coarse mesh's bias moves ~11 kA/m between designs, which
+  # no single offset carries. The same criterion in terms of lost volume:
   # demagnetisation_past_knee_percent: {max: 0.5}.
   demagnetisation_margin_kA_per_m: {min: 0}
 objective: min_total_mass
