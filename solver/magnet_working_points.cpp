@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <limits>
+#include <optional>
 
 #include "solver/reference_element.hpp"
 
@@ -36,18 +37,21 @@ void for_each_magnet_point(const MagnetostaticSystem& sys, const Eigen::VectorXd
   }
 }
 
-// The value below which `fraction` of the volume lies, samples sorted by value: each sample's
-// value placed at the middle of its interval of cumulative volume, linear between, so that
-// the quantile moves continuously as the mesh (and with it the samples) changes.
-double volume_quantile(const std::vector<std::pair<double, double>>& v, double fraction, double total) {
+// The value below which `fraction` of the volume lies, from the first m samples sorted by value
+// (the lowest m of them): each sample's value placed at the middle of its interval of
+// cumulative volume, linear between, so that the quantile moves continuously as the mesh (and
+// with it the samples) changes. Empty when the first m do not reach it.
+std::optional<double> volume_quantile(const std::vector<std::pair<double, double>>& v, size_t m, double fraction,
+                                      double total) {
   const double t = fraction * total;
   double acc = 0, prev_mid = 0, prev = v.front().first;
-  for (size_t i = 0; i < v.size(); ++i) {
+  for (size_t i = 0; i < m; ++i) {
     const double mid = acc + 0.5 * v[i].second;
     if (mid >= t) return i == 0 ? v[0].first : prev + (v[i].first - prev) * (t - prev_mid) / (mid - prev_mid);
     acc += v[i].second, prev_mid = mid, prev = v[i].first;
   }
-  return v.back().first;
+  if (m == v.size()) return v.back().first;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -64,20 +68,29 @@ std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& 
 std::vector<MagnetWorkingPoint> magnet_working_points(const MagnetostaticSystem& sys, const Eigen::VectorXd& x,
                                                       double fraction, const std::map<int, double>& knee_by_label) {
   std::vector<MagnetWorkingPoint> out;
-  std::map<int, std::vector<std::pair<double, double>>> by_label;  // (H . M_hat, volume) sorted below
+  std::map<int, std::vector<std::pair<double, double>>> by_label;  // (H . M_hat, volume)
   for_each_magnet_point(sys, x, [&](int e, double h, double v) { by_label[sys.labels()[e]].push_back({h, v}); });
   for (auto& [label, v] : by_label) {
-    std::sort(v.begin(), v.end());
     double total = 0;
     for (const auto& p : v) total += p.second;
-    MagnetWorkingPoint w{label, volume_quantile(v, fraction, total), total, 0};
+    // Only the lowest samples matter: sort the lowest m alone (partitioned off, m widened until
+    // the quantile lies among them), not the whole ring — this runs at every position, and a
+    // full sort of 12 points per element cost 6 ms a position on the prototype.
+    MagnetWorkingPoint w{label, 0, total, 0};
+    for (size_t m = std::min(v.size(), std::max<size_t>(64, static_cast<size_t>(4 * fraction * v.size())));;
+         m = std::min(v.size(), 2 * m)) {
+      std::nth_element(v.begin(), v.begin() + (m - 1), v.end());
+      std::sort(v.begin(), v.begin() + m);
+      if (const auto q = volume_quantile(v, m, fraction, total)) {
+        w.field = *q;
+        break;
+      }
+    }
     const auto knee = knee_by_label.find(label);
     if (knee != knee_by_label.end() && total > 0) {
       double below = 0;
-      for (const auto& p : v) {
-        if (!(p.first < knee->second)) break;
-        below += p.second;
-      }
+      for (const auto& p : v)
+        if (p.first < knee->second) below += p.second;
       w.share_past_knee = below / total;
     }
     out.push_back(w);
