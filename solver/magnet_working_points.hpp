@@ -28,7 +28,8 @@ std::vector<double> magnet_field_along_magnetisation(const MagnetostaticSystem& 
 // first sample past the fraction, it moves continuously with the mesh: a sizing search
 // re-meshes every candidate, and on the prototype's coarse cell, re-meshed by moves of a few
 // um, element means read a 0.5 % quantile with a 2.6 kA/m standard deviation (two meshing
-// states 6 kA/m apart), these points 0.14 kA/m (bench/bench_demag_noise.cpp).
+// states 6 kA/m apart), these points 0.14 kA/m (bench/bench_demag_noise.cpp); at the fast
+// stage's positions 2.7 and 1.6 kA/m: the coarse mesh's corner there still jumps.
 // With a knee for the label (H . M_hat below which the magnet loses magnetisation for good,
 // A/m, negative), also the share of the ring's volume past it (over the same points): how
 // much of the magnet a knee crossing costs, not only whether one happens.
