@@ -140,9 +140,14 @@ void write_pareto_outputs(const SizingSpec& spec, const ParetoFront& f, const st
                               what, spec.file, f.levels.size(), f.evaluations, f.time_s, what,
                               force || !spec.m_a ? "" : " (but the fast-stage mass m_a, which would pin n^2 m_a)");
   m += f.calibration.none() ? " The figures are the periodic cell's (uncalibrated).\n\n"
-                            : fmt::format(" The cell's stall force is scaled by {:.4f} and f_n by {:.4f}, measured on {}; "
+                            : fmt::format(" The cell's stall force is scaled by {:.4f} and f_n by {:.4f}{}, measured on {}; "
                                           "the levels' designs are not confirmed one by one.\n\n",
-                                          f.calibration.stall, f.calibration.f_n, f.calibration.basis);
+                                          f.calibration.stall, f.calibration.f_n,
+                                          f.calibration.demag_margin != 0
+                                              ? fmt::format(", its demagnetisation margin offset by {:+.1f} kA/m",
+                                                            f.calibration.demag_margin * 1e-3)
+                                              : "",
+                                          f.calibration.basis);
   m += "Each level's design is the lightest of all the front's analyses that meets it.\n\n";
   m += fmt::format("| {} min [{}] | lightest feasible [kg] | its stall force [N] | f_n [Hz] | m_a [kg] | n^2 m_a [kg] | analyses |\n"
                    "|---|---|---|---|---|---|---|\n",
