@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(zgear VERSION 0.1.1 LANGUAGES CXX)
+project(zgear VERSION 0.1.2 LANGUAGES CXX)
 
 # zgear: axisymmetric magnetostatic FEM and design tool for tubular linear magnetic gears.
 # Licence: GPL-3.0-or-later (CGAL Mesh_2 and CHOLMOD Supernodal are GPL).

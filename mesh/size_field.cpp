@@ -28,9 +28,10 @@ SizeField::SizeField(const MeshSpec& spec)
     boxes_.push_back({q.r0, q.r1, q.z0, q.z1, hr(q)});
     // Corners of material interfaces carry field singularities (the edge of an equivalent
     // current sheet): refine around them.
-    if (spec.corner_factor < 1)
+    const double hc = q.corner_size > 0 ? q.corner_size : spec.corner_factor < 1 ? spec.corner_factor * hr(q) : 0.0;
+    if (hc > 0)
       for (double r : {q.r0, q.r1})
-        for (double z : {q.z0, q.z1}) boxes_.push_back({r, r, z, z, spec.corner_factor * hr(q)});
+        for (double z : {q.z0, q.z1}) boxes_.push_back({r, r, z, z, hc});
   }
   for (const auto& q : spec.size_boxes) boxes_.push_back({q.r0, q.r1, q.z0, q.z1, q.size});
   // Thin gaps between two rectangles facing each other (overlapping in r or in z): the

@@ -16,6 +16,7 @@ struct Rect {
   double r0 = 0, r1 = 0, z0 = 0, z1 = 0;
   int label = 0;      // >= 0; triangles inside carry it
   double size = 0;    // target element size inside (0: use the global size)
+  double corner_size = 0;  // size at its corners (0: the spec's corner_factor times its size)
 };
 
 // The outer boundary of the meshed domain.

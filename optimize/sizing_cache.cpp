@@ -22,7 +22,8 @@ namespace {
 // The spec as parsed (comments and layout do not count) without the search settings that
 // choose which points are analysed but not what an analysis gives (lanes, budgets), then the
 // base design's bytes, and the cache's version: raised whenever a cached figure's definition
-// changes (v5: the demagnetisation margin read at quadrature points), so that an earlier
+// changes (v5: the demagnetisation margin read at quadrature points; v6: the magnets' corners
+// meshed for it, which moves every figure a little), so that an earlier
 // build's figures are never mixed with this one's.
 std::string spec_key(const SizingSpec& s) {
   YAML::Node spec = YAML::Load(report::file_bytes(s.file));
@@ -31,7 +32,7 @@ std::string spec_key(const SizingSpec& s) {
   YAML::Emitter out;
   out << spec;
   return report::fnv1a_hex(std::string(out.c_str()) + "\n--base--\n" + report::file_bytes(s.base_file) +
-                           "\n--zgear sizing cache v5--\n");
+                           "\n--zgear sizing cache v6--\n");
 }
 
 // What assess() and the reports read of an evaluation; the design and its document are rebuilt

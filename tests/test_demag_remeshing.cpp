@@ -4,10 +4,10 @@
 // the margin's physical trend is ~0.1 kA/m per such step, bench/bench_demag_noise.cpp) are
 // meshed on `coarse`, the search's mesh, and solved at four input positions of a tooth pitch.
 // The least 0.5 % working point over the magnets and positions (solver::magnet_working_points,
-// sampled at quadrature points) moves by 2.5 kA/m between the two meshes; the same quantile of
-// element means (first element past the fraction, as zgear read it before) by 89 kA/m, the
-// meshes' corners differing. Asserted: under 5 kA/m, and the element means' jump over 40
-// (so that the pair is the hard case it was chosen as, not two equal meshes).
+// sampled at quadrature points) is compared. History of this pair: with element means (as
+// zgear read it first) it jumped by 89 kA/m; at quadrature points by 2.5 kA/m; since the
+// magnets' corners are meshed for the 0.5 % share (gear_expand.cpp) by 0.01 kA/m (the
+// prototype's coarse margins over ten such re-meshings: std 0.3 kA/m). Asserted: under 1.5 kA/m.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,13 +27,13 @@ using namespace zg;
 namespace {
 
 struct Margins {
-  double points = 1e300, element_means = 1e300;  // A/m, least over magnets and positions
+  double points = 1e300;  // A/m, least over magnets and positions
   int unknowns = 0;
 };
 
-Margins margins_of(const std::vector<std::string>& set) {
+Margins margins_of(const std::vector<std::string>& set, const std::string& mesh = "coarse") {
   gear::GearDesign d = gear::load_gear_design_with(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml", set);
-  d.mesh_quality = "coarse";
+  d.mesh_quality = mesh;
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   std::map<int, double> knee;
   for (size_t l = 0; l < cell.regions.size(); ++l) {
@@ -46,28 +46,8 @@ Margins margins_of(const std::vector<std::string>& set) {
   study::SlidingStudy st(cell, so, "input");
   Margins out;
   st.set_visitor([&](const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, int) {
-    for (const auto& w : solver::magnet_working_points(sys, x, 0.005))
+    for (const auto& w : solver::magnet_working_points(sys, x, model::Material::kDemagVolumeFraction))
       if (knee.count(w.label)) out.points = std::min(out.points, w.field - knee[w.label]);
-    // The element means' quantile: the first element, in ascending order, past 0.5 % of the volume.
-    const std::vector<double> h = solver::magnet_field_along_magnetisation(sys, x);
-    std::map<int, std::vector<std::pair<double, double>>> by_label;
-    const auto& c = sys.space().corners;
-    for (size_t e = 0; e < h.size(); ++e) {
-      if (!std::isfinite(h[e]) || !knee.count(sys.labels()[e])) continue;
-      const auto& p = c[e];
-      const double area = 0.5 * std::abs((p[1].r - p[0].r) * (p[2].z - p[0].z) - (p[2].r - p[0].r) * (p[1].z - p[0].z));
-      by_label[sys.labels()[e]].push_back({h[e], area * (p[0].r + p[1].r + p[2].r)});
-    }
-    for (auto& [label, v] : by_label) {
-      std::sort(v.begin(), v.end());
-      double total = 0, acc = 0;
-      for (const auto& s : v) total += s.second;
-      for (const auto& s : v)
-        if ((acc += s.second) >= 0.005 * total) {
-          out.element_means = std::min(out.element_means, s.first - knee[label]);
-          break;
-        }
-    }
   });
   st.setup();
   for (int k = 0; k < 4; ++k) st.solve_at(d.tooth_pitch() * k / 4);
@@ -80,9 +60,22 @@ Margins margins_of(const std::vector<std::string>& set) {
 TEST(DemagRemeshing, TheMarginMovesWithTheDesignNotWithItsMesh) {
   const Margins a = margins_of({});
   const Margins b = margins_of({"common_length_mm=48.02", "input.tooth.length_mm=7.003", "fast.concentrator.length_mm=1.005"});
-  std::printf("least 0.5 %% margin: quadrature points %.2f -> %.2f kA/m, element means %.2f -> %.2f kA/m (%d / %d unknowns)\n",
-              a.points * 1e-3, b.points * 1e-3, a.element_means * 1e-3, b.element_means * 1e-3, a.unknowns, b.unknowns);
+  std::printf("least 0.5 %% margin: %.2f -> %.2f kA/m (%d / %d unknowns)\n", a.points * 1e-3, b.points * 1e-3, a.unknowns,
+              b.unknowns);
   ASSERT_NE(a.unknowns, b.unknowns);  // re-meshed
-  EXPECT_GT(std::abs(b.element_means - a.element_means), 40e3);
-  EXPECT_LT(std::abs(b.points - a.points), 5e3);
+  EXPECT_LT(std::abs(b.points - a.points), 1.5e3);
+}
+
+// The margin converges under refinement: the magnets' corners are meshed for the 0.5 % share
+// the margin is read from whatever the preset (gear_expand.cpp, magnet_corner_size), so the
+// coarse mesh (the search's) reads the normal mesh's margin (a confirmation's). Measured here:
+// coarse 15.71, normal 13.91 kA/m (9019 / 25055 unknowns); before that rule -8.85 and 13.96
+// (8163 / 21660 unknowns): the coarse mesh read it 22.8 kA/m low, the prototype's 36 kA/m.
+TEST(DemagRemeshing, TheCoarseMeshReadsTheNormalMeshsMargin) {
+  const Margins coarse = margins_of({});
+  const Margins normal = margins_of({}, "normal");
+  std::printf("least 0.5 %% margin: coarse %.2f kA/m (%d unknowns), normal %.2f kA/m (%d unknowns)\n", coarse.points * 1e-3,
+              coarse.unknowns, normal.points * 1e-3, normal.unknowns);
+  ASSERT_GT(normal.unknowns, 2 * coarse.unknowns);
+  EXPECT_NEAR(coarse.points, normal.points, 3e3);
 }

@@ -1,19 +1,18 @@
 // Issue 11: a demagnetisation margin constrained on a search mesh coarser than the
-// confirmation's. The margin is the worst 0.5 % of a magnet's volume, next to its corners,
-// and the coarse mesh puts it below a finer mesh's: on gear-n4-compact about 20 kA/m below
-// the normal mesh's (the draft mesh's only 4 kA/m above since the margin is read at the
-// quadrature points; element means, before, put coarse 70 kA/m below draft). A spec whose
-// bound lies between the two is met by the design as the confirming analysis sees it, and the
-// search must not call it infeasible.
+// confirmation's. The margin is the worst 0.5 % of a magnet's volume, next to its corners.
+// Before the magnets' corners were meshed for that share (gear_expand.cpp,
+// magnet_corner_size), gear-n4-compact's coarse mesh read it 19.6 kA/m below the normal mesh's,
+// and a spec whose bound lay between the two was met only through the calibration at the
+// base, which carries the search's margin to the confirming mesh's.
 //
 // The design space is pinned to the base design (the tooth fraction within 1e-4 of it), so
-// that every point the search tries has the base's figures to well within the bias:
-// - calibrated at the base (the default whenever the meshes differ and the margin is
-//   constrained), the search's margin is carried to the confirming mesh's and the run ends
-//   feasible and confirmed, the offset being the two analyses' difference at the base;
-// - with the calibration switched off, no point of the search meets the bound: infeasible.
-// The bias itself is what the calibrated run measures at the base (asserted > 15 kA/m,
-// clear of the bound's 10: measured +19.6 kA/m).
+// that every point the search tries has the base's figures. Asserted:
+// - the calibration measured at the base (the default whenever the meshes differ and the
+//   margin is constrained) is now small: |offset| < 3 kA/m (measured -1.6: the corner rule's
+//   convergence, coarse against normal), and the confirmed margin is the search's plus that
+//   offset, the same design re-meshed (within 2 kA/m);
+// - the offset is what a candidate is assessed with: a bound 10 kA/m above the search's
+//   margin is met with an offset of +15 kA/m and not without it.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -49,31 +48,32 @@ TEST(SizingCalibration, DemagnetisationMarginCarriedToTheConfirmingMesh) {
       << "         confirm_scope: cell, confirm_mesh: normal, confirm_rounds: 1}\n";
   opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
   const std::vector<double> xb = opt::normalised(spec, {fraction});  // the base design's point
-  const opt::Evaluation search = opt::evaluate_candidate(spec, 0, xb, opt::EvalMode::Search);
+  opt::Evaluation search = opt::evaluate_candidate(spec, 0, xb, opt::EvalMode::Search);
   ASSERT_TRUE(search.ok) << search.reason;
   const double m_search = search.figures.demag_min_margin;
   ASSERT_TRUE(std::isfinite(m_search));
 
-  // A bound 10 kA/m above the search's margin: met on the confirming mesh when the bias is
-  // larger, which the calibrated run measures at the base (and asserted below).
-  spec.demag_min_margin = m_search + 10e3;
+  // A bound 5 kA/m below the search's margin: met on both meshes.
+  spec.demag_min_margin = m_search - 5e3;
   const opt::SizingRun calibrated = opt::run_sizing(spec);
   ASSERT_EQ(calibrated.calibrations.size(), 1u);
-  const double bias = calibrated.calibrations[0].demag_margin;
+  const double offset = calibrated.calibrations[0].demag_margin;
   std::printf("demagnetisation margin at the base: %.2f kA/m (coarse, search), %+.2f kA/m on normal (the calibration)\n",
-              m_search * 1e-3, bias * 1e-3);
-  ASSERT_GT(bias, 15e3);  // the coarse mesh's bias this test is about, clear of the 10 kA/m
+              m_search * 1e-3, offset * 1e-3);
+  EXPECT_LT(std::abs(offset), 3e3);
   ASSERT_TRUE(calibrated.best.has_value()) << calibrated.stop_reason;
   ASSERT_TRUE(calibrated.confirmed.has_value());
   EXPECT_TRUE(calibrated.feasible());
-  EXPECT_NEAR(calibrated.confirmed->figures.demag_min_margin, m_search + bias, 2e3);  // the same design, re-meshed
-  EXPECT_GT(calibrated.confirmed->figures.demag_min_margin, *spec.demag_min_margin);
+  EXPECT_NEAR(calibrated.confirmed->figures.demag_min_margin, m_search + offset, 2e3);  // the same design, re-meshed
 
-  spec.search.calibrate_at_base = false;
-  const opt::SizingRun uncalibrated = opt::run_sizing(spec);
-  EXPECT_TRUE(uncalibrated.calibrations.empty());
-  EXPECT_FALSE(uncalibrated.best.has_value());
-  EXPECT_FALSE(uncalibrated.feasible());
+  // The offset enters the assessment: the constraint's value is the margin plus the offset.
+  spec.demag_min_margin = m_search + 10e3;
+  opt::Calibration carried;
+  carried.demag_margin = 15e3;
+  opt::assess(spec, carried, search);
+  EXPECT_EQ(search.max_violation, 0);
+  opt::assess(spec, opt::Calibration{}, search);
+  EXPECT_GT(search.max_violation, 0);
   fs::remove_all(dir);
 }
 

@@ -3,5 +3,5 @@
 #pragma once
 
 namespace zg {
-inline constexpr const char* kVersion = "0.1.1";
+inline constexpr const char* kVersion = "0.1.2";
 }  // namespace zg

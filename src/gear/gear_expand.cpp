@@ -35,6 +35,18 @@ Scope parse_scope(const std::string& s) {
 }
 
 namespace {
+// The element size at a magnet's corners. Its working point (the demagnetisation margin) is
+// read where all but the lowest share f = kDemagVolumeFraction of its volume lies, and that
+// share sits at a corner: a quarter disc of radius rho = sqrt(4 f A / pi) for a cross-section
+// A. Four elements across rho resolve it; the presets' own corner rule (a quarter of the
+// element size, none on coarse) put one to two there, and the margin then moved with the mesh
+// by up to 36 kA/m (the prototype at the fast stage's positions: -34.6 / -20.4 / -0.2 / +1.5 on
+// coarse / draft / normal / fine; with this rule +1.4 / +0.7 / +0.6 / +1.4, bench_demag_noise).
+double magnet_corner_size(double dr, double dz) {
+  const double rho = std::sqrt(4 * model::Material::kDemagVolumeFraction * dr * dz / solver::kPi);
+  return rho / 4;
+}
+
 double ring(double ri, double ro, double h) { return solver::kPi * (ro * ro - ri * ri) * h; }
 
 // Magnets and concentrators of a device stack: periods * poles magnets, closed by a
@@ -159,6 +171,7 @@ void Expander::add(model::RegionsModel& m, const Part& p, const std::string& bod
   g.name = p.name + suffix, g.body = body, g.material = p.mat->name;
   g.r0 = p.r0, g.r1 = p.r1, g.z0 = z0, g.z1 = z1;
   if (p.sign != 0) g.has_magnetization = true, g.magnetization_angle = p.sign > 0 ? kHalfPi : -kHalfPi;
+  if (p.sign != 0) g.corner_size = magnet_corner_size(p.r1 - p.r0, p.z1 - p.z0);
   m.regions.push_back(g);
   const auto same_name = std::find_if(m.materials.begin(), m.materials.end(),
                                        [&](const model::Material& x) { return x.name == p.mat->name; });

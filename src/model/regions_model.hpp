@@ -30,6 +30,9 @@ struct Material {
   static constexpr double kDefaultKneeFraction = 0.9;
   double knee_fraction = kDefaultKneeFraction;
   double knee() const { return knee_fraction * Hcj; }  // A/m; the magnet is lost where H.M_hat < -knee()
+  // A magnet's working point is H . M_hat where all but this share of its volume stays above
+  // (solver::magnet_working_points: a corner singularity alone does not count as a lost magnet).
+  static constexpr double kDemagVolumeFraction = 0.005;
   double conductivity = 0;  // S/m (0: an insulator, or not given); eddy damping only
   bool laminated = false;   // carries no azimuthal current (laminations, bonded powder)
   bool is_vacuum() const { return type == Type::Linear && mu_r == 1.0; }
@@ -42,6 +45,7 @@ struct Region {
   bool has_magnetization = false;
   double current_density = 0;             // A/m^2, azimuthal
   double mesh_size = 0;                   // m, 0 = global
+  double corner_size = 0;                 // m, at its corners; 0: the mesh's corner_factor x its size
 };
 
 struct Boundary {

@@ -62,7 +62,7 @@ mesh::MeshSpec mesh_spec(const model::RegionsModel& m, const StudyOptions& opt) 
   }
   for (size_t i = 0; i < m.regions.size(); ++i) {
     const auto& r = m.regions[i];
-    s.rects.push_back({r.r0, r.r1, r.z0, r.z1, static_cast<int>(i), r.mesh_size * scale});
+    s.rects.push_back({r.r0, r.r1, r.z0, r.z1, static_cast<int>(i), r.mesh_size * scale, r.corner_size * scale});
   }
   return s;
 }

@@ -92,7 +92,7 @@ class SlidingStudy {
   // material gives Hcj (margin +inf if none),
   // H . M_hat taken where all but kDemagVolumeFraction of each magnet's volume stays above
   // (solver::magnet_working_points: corner singularities do not count as a lost magnet).
-  static constexpr double kDemagVolumeFraction = 0.005;
+  static constexpr double kDemagVolumeFraction = model::Material::kDemagVolumeFraction;
   struct MagnetMargin {
     double margin = std::numeric_limits<double>::infinity();  // A/m, negative: demagnetised
     double field = 0;                                          // H . M_hat there (A/m)
