@@ -216,6 +216,17 @@ Calibration measured_calibration(const SizingSpec& s, const Evaluation& w, const
   return base;
 }
 
+Calibration with_headroom(const std::vector<Calibration>& earlier, Calibration c) {
+  double m_lo = c.demag_margin, m_hi = c.demag_margin, s_lo = c.stall, s_hi = c.stall;
+  for (const Calibration& b : earlier) {
+    m_lo = std::min(m_lo, b.demag_margin), m_hi = std::max(m_hi, b.demag_margin);
+    s_lo = std::min(s_lo, b.stall), s_hi = std::max(s_hi, b.stall);
+  }
+  c.demag_headroom = m_hi - m_lo;
+  c.stall_headroom = s_lo > 0 ? s_hi / s_lo - 1 : 0;
+  return c;
+}
+
 void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   e.calibration = cal;
   e.constraints.clear();
@@ -224,7 +235,7 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   const CountCombination& cc = s.combinations[e.combo];
   const gear::GearDesign& d = e.design;
   const gear::GearFigures& g = e.figures;
-  const double f_n = e.f_n * cal.f_n, stall_hot = e.stall_hot * cal.stall * cal.stall_quantile;
+  const double f_n = e.f_n * cal.f_n, stall_hot = e.stall_hot * cal.stall * cal.stall_quantile * (1 - cal.stall_headroom);
   // The constraints, in a fixed order (NLopt needs a constant count).
   auto& C = e.constraints;
   const double n = cc.ratio();
@@ -239,6 +250,8 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
                                                           s.T_hot_C, 100 * s.stall_quantile)
                                             : fmt::format("stall force at {:.0f} C", s.T_hot_C),
                       "N", 1, stall_hot, *s.stall_min, kInf, *s.stall_min));
+  if (s.stall_min && cal.stall_headroom > 0)
+    e.assess_notes.push_back(fmt::format("stall force: {:.2f} % of headroom asked (the calibrations' spread)", 100 * cal.stall_headroom));
   if (s.m_a) C.push_back(range("fast-stage mass m_a", "kg", 1, e.m_a, *s.m_a - *s.m_a_tol, *s.m_a + *s.m_a_tol, *s.m_a));
   if (s.m_eff)
     C.push_back(range("effective mass n^2 m_a", "kg", 1, n * n * e.m_a, *s.m_eff - *s.m_eff_tol, *s.m_eff + *s.m_eff_tol, *s.m_eff));
@@ -250,11 +263,14 @@ void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e) {
   if (s.demag_min_margin) {
     const bool computed = e.ok && std::isfinite(g.demag_min_margin);
     C.push_back(range(computed ? "demagnetisation margin" : "demagnetisation margin (not computed by analyze_gear: skipped)",
-                      "kA/m", 1e-3, computed ? g.demag_min_margin + cal.demag_margin : 0,
+                      "kA/m", 1e-3, computed ? g.demag_min_margin + cal.demag_margin - cal.demag_headroom : 0,
                       computed ? *s.demag_min_margin : -kInf, kInf, 1e5));
     if (computed && cal.demag_margin != 0)
       e.assess_notes.push_back(fmt::format("demagnetisation margin {:.1f} kA/m as analysed, {:+.1f} kA/m by calibration",
                                            g.demag_min_margin * 1e-3, cal.demag_margin * 1e-3));
+    if (computed && cal.demag_headroom > 0)
+      e.assess_notes.push_back(fmt::format("demagnetisation margin: {:.1f} kA/m of headroom asked (the calibrations' spread)",
+                                           cal.demag_headroom * 1e-3));
     if (e.ok && !computed) e.assess_notes.push_back("demagnetisation margin not computed by analyze_gear yet: constraint not checked");
     if (computed && !g.demag_worst.empty()) e.assess_notes.push_back("demagnetisation, worst point: " + g.demag_worst);
   }

@@ -39,6 +39,13 @@ struct Calibration {
   // the worst 0.5 % of a magnet near a corner, which the search's coarse mesh puts tens of
   // kA/m off (the prototype: -42 kA/m at coarse, +7 at draft).
   double demag_margin = 0;
+  // Headroom asked of the search beyond the bounds, from the second calibration on: the spread
+  // (largest minus least) of the calibrations measured so far in the run, margin offsets (A/m)
+  // and stall factors (relative to the least). A calibrated search drives an active
+  // constraint onto its bound, and the next confirmation, re-meshed, scatters about it by as
+  // much as the calibrations do (the prototype spec: margin offsets +0.6, +0.2, -0.8 kA/m at
+  // the base and two winners; its second winner confirmed 0.09 kA/m short).
+  double demag_headroom = 0, stall_headroom = 0;
   std::string basis;  // what they were measured on
   // The stall force's quantile at targets.stall_force_N.quantile over the nominal (1 - z
   // sigma_rel; 1: none): applied to every assessment, the confirmation's too.
@@ -47,7 +54,9 @@ struct Calibration {
   // the quantile factor alone; it then applies everywhere).
   std::vector<double> x;
   int combo = -1;
-  bool none() const { return stall == 1 && f_n == 1 && demag_margin == 0 && stall_quantile == 1; }
+  bool none() const {
+    return stall == 1 && f_n == 1 && demag_margin == 0 && stall_quantile == 1 && demag_headroom == 0 && stall_headroom == 0;
+  }
 };
 
 
@@ -105,6 +114,10 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
 // The constraints, feasibility and objective of an evaluation, its stall force and f_n times
 // `cal` (evaluate_candidate assesses with none; the search re-assesses under a calibration).
 void assess(const SizingSpec& s, const Calibration& cal, Evaluation& e);
+
+// `c` with the headroom (Calibration::demag_headroom, stall_headroom) the spread of `earlier`
+// and `c` itself gives.
+Calibration with_headroom(const std::vector<Calibration>& earlier, Calibration c);
 
 // Number of constraints evaluate_candidate reports for this spec (fixed for a run).
 int constraint_count(const SizingSpec& s);

@@ -398,10 +398,12 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     }
     const Evaluation& w = run.history[*run.best];
     // The quantile factor carries over.
-    const Calibration cal = measured_calibration(
-        spec, w, cf, ctx.calibration,
-        fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design", run.confirmations.size(),
-                    cf.figures.scope, spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh));
+    const Calibration cal = with_headroom(
+        run.calibrations,
+        measured_calibration(spec, w, cf, ctx.calibration,
+                             fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design",
+                                         run.confirmations.size(), cf.figures.scope,
+                                         spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh)));
     run.calibrations.push_back(cal);
     const std::vector<double> x0 = w.x;
     const int combo = w.combo;

@@ -4,7 +4,7 @@
 
 namespace zg::opt::search {
 
-const Calibration& Context::calibration_for(const Evaluation& e) const {
+Calibration Context::calibration_for(const Evaluation& e) const {
   const Calibration* best = nullptr;
   double best_d = 0;
   bool best_same = false;
@@ -15,7 +15,11 @@ const Calibration& Context::calibration_for(const Evaluation& e) const {
     for (size_t i = 0; i < c.x.size(); ++i) d += (c.x[i] - e.x[i]) * (c.x[i] - e.x[i]);
     if (!best || (same && !best_same) || (same == best_same && d < best_d)) best = &c, best_d = d, best_same = same;
   }
-  return best ? *best : calibration;
+  Calibration c = best ? *best : calibration;
+  // The headroom is the run's (the spread of all its calibrations so far), not a place's.
+  if (!run.calibrations.empty())
+    c.demag_headroom = run.calibrations.back().demag_headroom, c.stall_headroom = run.calibrations.back().stall_headroom;
+  return c;
 }
 
 size_t Context::eval(Lane& lane, const std::vector<double>& x) {

@@ -60,8 +60,8 @@ struct Context {
   // The calibration an evaluation is assessed with: of those measured at a place
   // (run.calibrations), the nearest to it in the normalised parameters, within its count
   // combination when one was measured there; none placed yet: `calibration` (the quantile
-  // factor alone, or one handed over without its place).
-  const Calibration& calibration_for(const Evaluation& e) const;
+  // factor alone, or one handed over without its place); with the newest calibration's headroom.
+  Calibration calibration_for(const Evaluation& e) const;
 
   bool better(size_t a, const std::optional<size_t>& b) const {
     const Evaluation& e = run.history[a];

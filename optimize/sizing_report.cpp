@@ -137,10 +137,15 @@ std::string calibration_lines(const SizingRun& r) {
   std::string t;
   for (size_t i = 0; i < r.calibrations.size(); ++i) {
     const Calibration& c = r.calibrations[i];
-    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}{}, measured on {}{}\n", i + 1, c.stall, c.f_n,
+    t += fmt::format("- {}. the search's stall force x {:.4f}, f_n x {:.4f}{}, measured on {}{}{}\n", i + 1, c.stall, c.f_n,
                      c.demag_margin != 0 ? fmt::format(", demagnetisation margin {:+.1f} kA/m", c.demag_margin * 1e-3) : "",
                      c.basis,
-                     c.stall_quantile != 1 ? fmt::format("; the stall force's quantile factor x {:.4f}", c.stall_quantile) : "");
+                     c.stall_quantile != 1 ? fmt::format("; the stall force's quantile factor x {:.4f}", c.stall_quantile) : "",
+                     c.demag_headroom != 0 || c.stall_headroom != 0
+                         ? fmt::format("; headroom asked of the search (the calibrations' spread): stall force {:.2f} %, "
+                                       "demagnetisation margin {:.1f} kA/m",
+                                       100 * c.stall_headroom, c.demag_headroom * 1e-3)
+                         : "");
   }
   return t;
 }
@@ -184,6 +189,8 @@ nlohmann::json sizing_report_json(const SizingSpec& s, const SizingRun& r) {
     j["calibrations"].push_back({{"stall_force_factor", c.stall},
                                  {"natural_frequency_factor", c.f_n},
                                  {"demagnetisation_margin_offset_kA_per_m", c.demag_margin * 1e-3},
+                                 {"stall_force_headroom_fraction", c.stall_headroom},
+                                 {"demagnetisation_margin_headroom_kA_per_m", c.demag_headroom * 1e-3},
                                  {"basis", c.basis}});
   j["starts_detail"] = nlohmann::json::array();
   for (const StartRecord& st : r.starts) {

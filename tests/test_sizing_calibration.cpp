@@ -12,7 +12,7 @@
 //   convergence, coarse against normal), and the confirmed margin is the search's plus that
 //   offset, the same design re-meshed (within 2 kA/m);
 // - the offset is what a candidate is assessed with: a bound 10 kA/m above the search's
-//   margin is met with an offset of +15 kA/m and not without it.
+//   margin is met with an offset of +15 kA/m and not without it, nor with 6 kA/m of headroom.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -74,6 +74,13 @@ TEST(SizingCalibration, DemagnetisationMarginCarriedToTheConfirmingMesh) {
   EXPECT_EQ(search.max_violation, 0);
   opt::assess(spec, opt::Calibration{}, search);
   EXPECT_GT(search.max_violation, 0);
+  // The headroom is asked on top: 15 - 6 kA/m falls short of the 10 the bound asks, 15 - 4 not.
+  carried.demag_headroom = 6e3;
+  opt::assess(spec, carried, search);
+  EXPECT_GT(search.max_violation, 0);
+  carried.demag_headroom = 4e3;
+  opt::assess(spec, carried, search);
+  EXPECT_EQ(search.max_violation, 0);
   fs::remove_all(dir);
 }
 
@@ -109,4 +116,27 @@ TEST(SizingCalibration, EachCandidateTakesTheCalibrationMeasuredNearestToIt) {
   EXPECT_EQ(ctx.calibration_for(e).stall, 0.90);
   e.combo = 2, e.x = {0.46, 0.5};  // no calibration in its combination: the nearest of all
   EXPECT_EQ(ctx.calibration_for(e).stall, 0.90);
+  // The newest calibration's headroom applies everywhere, the base's neighbourhood included.
+  run.calibrations.back().demag_headroom = 1.4e3;
+  e.combo = 0, e.x = {0.55, 0.5};
+  EXPECT_EQ(ctx.calibration_for(e).stall, 0.95);
+  EXPECT_EQ(ctx.calibration_for(e).demag_headroom, 1.4e3);
+}
+
+// The headroom is the spread of the calibrations measured in the run: the prototype spec's
+// margin offsets +0.6, +0.2, -0.8 kA/m and stall factors 0.9516, 0.9509, 0.9506 (the base and
+// two winners) ask 1.4 kA/m and 0.9516 / 0.9506 - 1 = 1.05e-3; one calibration asks none.
+TEST(SizingCalibration, TheSearchAsksTheCalibrationsSpreadAsHeadroom) {
+  const auto cal = [](double stall, double margin) {
+    opt::Calibration c;
+    c.stall = stall, c.demag_margin = margin;
+    return c;
+  };
+  const opt::Calibration alone = opt::with_headroom({}, cal(0.9516, 0.6e3));
+  EXPECT_EQ(alone.demag_headroom, 0);
+  EXPECT_EQ(alone.stall_headroom, 0);
+  const opt::Calibration third = opt::with_headroom({cal(0.9516, 0.6e3), cal(0.9509, 0.2e3)}, cal(0.9506, -0.8e3));
+  EXPECT_NEAR(third.demag_headroom, 1.4e3, 1e-9);
+  EXPECT_NEAR(third.stall_headroom, 0.9516 / 0.9506 - 1, 1e-12);
+  EXPECT_EQ(third.demag_margin, -0.8e3);  // the calibration itself unchanged
 }
