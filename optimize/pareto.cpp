@@ -1,5 +1,6 @@
 #include "pareto.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include <fmt/core.h>
@@ -133,6 +134,18 @@ void write_pareto_outputs(const SizingSpec& spec, const ParetoFront& f, const st
                       {m0, m0, m0, m0 + dy, m0 - dy},
                       false});
   p.markers.push_back({proto, "prototype"});
+  // The whole span of levels, the empty ones marked: where no design was found is the front's
+  // answer too. The legend goes low, under the front's light end, clear of the prototype.
+  double x0 = std::min(f.levels.front().level, proto), x1 = std::max(f.levels.back().level, proto);
+  double y0 = m0 - dy, y1 = m0 + dy;
+  for (const ParetoLevel& l : f.levels) {
+    if (!l.best) p.markers.push_back({l.level, "none found"});
+    else y0 = std::min(y0, l.best->m_total), y1 = std::max(y1, l.best->m_total);
+  }
+  const double px = 0.04 * (x1 - x0), py = y1 - y0;
+  p.x_range = std::pair{x0 - px, x1 + px};
+  p.y_range = std::pair{y0 - 0.25 * py, y1 + 0.08 * py};
+  p.legend_bottom_left = true;
   report::write_line_plot_png(p, dir + "/pareto.png");
   std::string m = fmt::format("# Mass against {}: {}\n\n{} levels, {} analyses in {:.0f} s. Each level is the "
                               "search with the {} minimum set there and every other constraint of the spec "

@@ -138,8 +138,13 @@ void draw_plot(cairo_t* cr, const LinePlot& p) {
     cairo_line_to(cr, f.px(m.x), f.bottom);
     cairo_stroke(cr);
     cairo_set_dash(cr, dash, 0, 0);
-    // One text row per marker, so labels of close lines do not overprint.
-    draw_text(cr, m.label, f.px(m.x) + 4, f.top + 4 + 14 * i, 0.0, 0.0, 11);
+    // One text row per marker, so labels of close lines do not overprint; left of its line
+    // where the frame's right edge would cut it.
+    cairo_set_font_size(cr, 11);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, m.label.c_str(), &ext);
+    const bool left_of = f.px(m.x) + 4 + ext.width > f.right;
+    draw_text(cr, m.label, f.px(m.x) + (left_of ? -4 : 4), f.top + 4 + 14 * i, left_of ? 1.0 : 0.0, 0.0, 11);
   }
   cairo_restore(cr);
 
