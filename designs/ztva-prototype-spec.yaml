@@ -43,14 +43,11 @@ targets:
   stroke_mm: {min: 5}
   min_clearance_mm: 1
   # At 15 C here, to the knee at 0.9 Hcj (N48H's default fraction), on the worst 0.5 % of a
-  # magnet: the base design itself reads -34 kA/m on the search's coarse mesh and -8 on the
-  # confirming analysis (draft; -0.3 on normal: the draft mesh reads it ~12 kA/m low), the
-  # search calibrated by the difference. With it the 200-analysis run ends infeasible: its
-  # lightest search designs (9.21 and 9.69 kg) fail their confirmations on the margin alone, by
-  # 10.7 and 1.5 kA/m, the margin re-meshed with every candidate being noisy (~4.5 kA/m rms
-  # between points 1e-3 apart; README "Sizing"); confirmed on normal (confirm_mesh: normal)
-  # likewise, by 11.0 and 7.1 kA/m: the coarse mesh's bias moves ~11 kA/m between designs, which
-  # no single offset carries. The same criterion in terms of lost volume:
+  # magnet, whose corners every mesh resolves for it: the base design's full analysis reads
+  # -1.8 / -1.2 / -1.0 kA/m on coarse / draft / normal, and the search's calibration offset at
+  # the base is +0.6 kA/m. The 200-analysis run is feasible and confirmed: 9.276 kg at
+  # 4675 N (device), 18.88 Hz and +0.89 kA/m, the margin one of seven active constraints (README
+  # "Sizing"). The same criterion in terms of lost volume:
   # demagnetisation_past_knee_percent: {max: 0.5}.
   demagnetisation_margin_kA_per_m: {min: 0}
 objective: min_total_mass
@@ -72,7 +69,7 @@ search:
   algorithm: cobyla
   starts: 4                    # the base design's point and 3 Latin-hypercube points
   seed: 7
-  max_evaluations: 200          # 3.4-4 s each on this 2-core machine (coarse mesh, measured)
+  max_evaluations: 200          # ~2.9 s each on this 2-core machine (coarse mesh, measured)
   max_time_s: 900
   xtol_rel: 0.002
   # The search on the coarse mesh (forces within 6e-4 of a refined mesh, k_a local ~1 %),
