@@ -36,15 +36,16 @@ struct Calibration {
   double stall = 1, f_n = 1;
   // Added to the search's demagnetisation margin (A/m): the confirming analysis's margin minus
   // the search's at the same design. An offset, not a factor: the margin crosses zero. It is
-  // the worst 0.5 % of a magnet near a corner, which the search's coarse mesh puts tens of
-  // kA/m off (the prototype: -42 kA/m at coarse, +7 at draft).
+  // the worst 0.5 % of a magnet near a corner, which the search's coarse mesh put tens of kA/m
+  // off until the magnets' corners were meshed for it (gear_expand.cpp; the prototype spec's
+  // offset at the base +26.0 kA/m before, +0.6 after).
   double demag_margin = 0;
   // Headroom asked of the search beyond the bounds, from the second calibration on: the spread
   // (largest minus least) of the calibrations measured so far in the run, margin offsets (A/m)
   // and stall factors (relative to the least). A calibrated search drives an active
   // constraint onto its bound, and the next confirmation, re-meshed, scatters about it by as
   // much as the calibrations do (the prototype spec: margin offsets +0.6, +0.2, -0.8 kA/m at
-  // the base and two winners; its second winner confirmed 0.09 kA/m short).
+  // the base and two winners; without the headroom its third winner confirmed 0.09 kA/m short).
   double demag_headroom = 0, stall_headroom = 0;
   std::string basis;  // what they were measured on
   // The stall force's quantile at targets.stall_force_N.quantile over the nominal (1 - z
