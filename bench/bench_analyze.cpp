@@ -1,6 +1,7 @@
 // Benchmark: `analyze` on gear designs: wall time of the periodic-cell analysis and of the
 // full device's stall force and k_in, unknowns, positions solved, Newton (and chord) steps per
-// position, linear solves, symbolic analyses, the curves' measured interpolation errors,
+// position, numeric factorisations per position, linear solves (CG iterations included),
+// symbolic analyses, the curves' measured interpolation errors,
 // and the wall time of every named step (steps on the two threads overlap); for the device,
 // its static test's figures, positions and Newton steps.
 // Usage: bench_analyze [mesh preset (the design's)|-] [threads (2)] [design.yaml ...]
@@ -20,8 +21,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 3; i < argc; ++i) files.push_back(argv[i]);
   if (files.empty()) files = {dir + "gear-n4-compact.yaml", dir + "gear-n5-low-cogging.yaml", dir + "ztva-prototype.yaml"};
-  std::printf("%-26s %6s %3s %9s %5s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
-              "Nwt/pos", "solves", "analyses", "err in", "keff chg", "cell s", "device s", "dev. unk.");
+  std::printf("%-26s %6s %3s %9s %5s %8s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
+              "Nwt/pos", "fac/pos", "solves", "analyses", "err in", "keff chg", "cell s", "device s", "dev. unk.");
   for (const auto& f : files) {
     gear::GearDesign d = gear::load_gear_design(f);
     if (preset != "-") d.mesh_quality = preset;
@@ -30,9 +31,9 @@ int main(int argc, char** argv) {
     o.device = f.find("ztva-prototype") != std::string::npos;
     const gear::GearFigures g = gear::analyze_gear(d, o);
     const std::string name = f.substr(f.find_last_of('/') + 1);
-    std::printf("%-26s %6s %3d %9d %5d %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
+    std::printf("%-26s %6s %3d %9d %5d %8.2f %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
                 d.mesh_quality.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
-                g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
+                double(g.factorizations) / g.positions, g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
                 g.k_a_effective_change, g.time_s - (threads < 2 ? g.device_time_s : 0),
                 g.device_time_s, g.device_unknowns);
     std::printf("    steps:");

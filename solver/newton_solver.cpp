@@ -1,5 +1,7 @@
 #include "solver/newton_solver.hpp"
 
+#include "solver/preconditioned_cg.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -26,11 +28,16 @@ NewtonSolver::NewtonSolver(const MagnetostaticSystem& system, NewtonOptions opti
   const auto t0 = std::chrono::steady_clock::now();
   lin_->analyze(system.pattern());
   t_analyze_ = seconds_since(t0);
+  analysed_ = true;
 }
 
 NewtonSolver::NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options,
                            std::shared_ptr<SymmetricSolver> analysed)
-    : sys_(system), opt_(options), lin_(std::move(analysed)), name_(lin_->name()) {}
+    : sys_(system), opt_(options), lin_(std::move(analysed)) {
+  if (!lin_) lin_ = make_symmetric_solver(opt_.linear_solver, system.num_dofs(), system.space().order);
+  else analysed_ = true;
+  name_ = lin_->name();
+}
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forces) {
   using clock = std::chrono::steady_clock;
@@ -44,7 +51,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   auto t0 = clock::now();
   sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
   const double scale = R.norm();
-  bool use_chord = (opt_.chord_steps || opt_.chord_only) && lin_->factorized() && !sys_.is_linear();
+  own_fresh_ = false;
+  bool use_chord = (opt_.chord_steps || opt_.chord_only) && !opt_.krylov && lin_->factorized() && !sys_.is_linear();
   bool have_K = !use_chord;
   sys_.assemble(x, R, use_chord ? nullptr : &K);
   // A start worse than none (a warm start from a configuration far away: measured 14 times
@@ -148,22 +156,67 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       rep.message = "chord steps stalled";
       return rep;
     }
-    if (!chord) {
+    Eigen::VectorXd dx;
+    if (chord) {
+      t0 = clock::now();
+      dx = lin_->solve(-R);
+      rep.time_solve += seconds_since(t0);
+      rep.solves++;
+    } else {
       if (!have_K) {
         t0 = clock::now();
         sys_.assemble(x, R, &K);
         rep.time_assemble += seconds_since(t0);
       }
-      t0 = clock::now();
-      lin_->factorize(K);
-      rep.time_factorize += seconds_since(t0);
-      rep.factorizations++;
+      bool stepped = false;
+      const bool cold_first = it == 0 && x.isZero(0.0);
+      const SymmetricSolver* M = own_fresh_ ? lin_.get() : cold_first && cold_ ? cold_.get() : nullptr;
+      if (opt_.krylov && M && !sys_.is_linear()) {
+        t0 = clock::now();
+        const CgReport cg = preconditioned_cg(K, *M, -R, dx, {opt_.krylov_tolerance, opt_.krylov_max_iterations, true});
+        rep.time_solve += seconds_since(t0);
+        rep.krylov_iterations += cg.iterations;
+        rep.solves += cg.iterations;
+        stepped = cg.converged;
+        if (stepped) rep.krylov_steps++;
+      }
+      if (!stepped && opt_.krylov && cold_first && !cold_ && !sys_.is_linear()) {
+        // Keep this factorisation at A = 0 apart, for the next configuration's cold start.
+        t0 = clock::now();
+        auto own = make_symmetric_solver(opt_.linear_solver, n, sys_.space().order);
+        own->analyze(sys_.pattern());
+        rep.time_analyze += seconds_since(t0);
+        t0 = clock::now();
+        own->factorize(K);
+        rep.time_factorize += seconds_since(t0);
+        rep.factorizations++;
+        t0 = clock::now();
+        dx = own->solve(-R);
+        rep.time_solve += seconds_since(t0);
+        rep.solves++;
+        cold_ = std::move(own);
+        stepped = true;
+      }
+      if (!stepped) {
+        if (!analysed_) {
+          t0 = clock::now();
+          lin_->analyze(sys_.pattern());
+          t_analyze_ = seconds_since(t0);
+          rep.time_analyze += t_analyze_;
+          analysed_ = true;
+        }
+        t0 = clock::now();
+        lin_->factorize(K);
+        rep.time_factorize += seconds_since(t0);
+        rep.factorizations++;
+        own_fresh_ = true;
+        t0 = clock::now();
+        dx = lin_->solve(-R);
+        rep.time_solve += seconds_since(t0);
+        rep.solves++;
+      }
     }
-    t0 = clock::now();
-    const Eigen::VectorXd dx = lin_->solve(-R);
-    rep.time_solve += seconds_since(t0);
     rep.iterations++;
-    rep.solves++;
     if (chord) {
       const Eigen::VectorXd xt = x + dx;
       t0 = clock::now();

@@ -37,6 +37,16 @@ struct NewtonOptions {
   // After each Newton step, a Newton step restricted to where the residual is left
   // (solver/local_correction.hpp); replaces the chord step tried after a Newton step.
   bool local_corrections = true;
+  // Newton steps after the first by conjugate gradients preconditioned with this solve's
+  // newest factorisation (solver/preconditioned_cg.hpp); the first step of a cold start
+  // (A = 0) on the factorisation at A = 0 of a neighbouring configuration when one is given
+  // (set_cold_factorization): at A = 0 every material is linear, so it differs from this
+  // one's only in the sliding band. A step whose linear residual is not below
+  // krylov_tolerance of ||R|| within krylov_max_iterations is taken by a fresh factorisation
+  // instead. Replaces chord steps.
+  bool krylov = false;
+  double krylov_tolerance = 0.02;
+  int krylov_max_iterations = 10;
 };
 
 struct NewtonReport {
@@ -48,8 +58,10 @@ struct NewtonReport {
   double residual = 0;
   int line_search_cuts = 0;
   int local_corrections = 0;              // accepted local steps
+  int krylov_steps = 0;                   // Newton steps taken by preconditioned CG
+  int krylov_iterations = 0;              // their preconditioner solves (counted in solves too)
   bool cold_start = false;                // the given start was worse than zero
-  double time_assemble = 0, time_factorize = 0, time_solve = 0, time_local = 0;
+  double time_assemble = 0, time_factorize = 0, time_solve = 0, time_local = 0, time_analyze = 0;
   std::string linear_solver;
   std::string message;                    // why it stopped, when it did not converge
 };
@@ -60,8 +72,16 @@ class NewtonSolver {
  public:
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options = {});
   // Reuses a linear solver whose symbolic analysis was done on this system's pattern
-  // (a sliding mesh whose band kept its connectivity).
+  // (a sliding mesh whose band kept its connectivity); with none given, the pattern is
+  // analysed at the first factorisation, so a solve that needs none (Krylov steps on a
+  // cold factorisation) costs no analysis either.
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options, std::shared_ptr<SymmetricSolver> analysed);
+  bool analysed() const { return analysed_; }
+  // The factorisation of the Jacobian at A = 0 to precondition a cold start's first step with;
+  // with none given, a cold start that factorises at A = 0 keeps its own (a second solver on
+  // this pattern), which cold_factorization() then returns for the next configuration.
+  void set_cold_factorization(std::shared_ptr<const SymmetricSolver> cold) { cold_ = std::move(cold); }
+  std::shared_ptr<const SymmetricSolver> cold_factorization() const { return cold_; }
   std::shared_ptr<SymmetricSolver> linear_solver() const { return lin_; }
   // Solves in place from the initial guess x (warm start); x is resized if empty.
   NewtonReport solve(Eigen::VectorXd& x, const ForceFunctional& forces = {});
@@ -74,6 +94,9 @@ class NewtonSolver {
   std::shared_ptr<SymmetricSolver> lin_;
   std::string name_;
   double t_analyze_ = 0;
+  bool analysed_ = false;
+  std::shared_ptr<const SymmetricSolver> cold_;
+  bool own_fresh_ = false;  // lin_ was factorised during this solve
   std::unique_ptr<LocalCorrection> correction_;  // built on first use
 };
 

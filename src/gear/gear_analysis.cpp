@@ -212,6 +212,11 @@ solver::NewtonOptions gear_newton_options() {
   solver::NewtonOptions o;
   o.residual_tol = 1e-4;
   o.force_tol = 1e-5;
+  // Newton steps after a position's first by conjugate gradients on its factorisation:
+  // bench_gear_sweep on the prototype cell (draft), input stage at 0.5 mm steps, 3.04 -> 1.21
+  // factorisations and 2.33 -> 3.57 positions/s; the fast stage at 3 mm steps 5.06 -> 3.97,
+  // 1.36 -> 1.53 positions/s (its Jacobian moves more between iterates).
+  o.krylov = true;
   return o;
 }
 

@@ -89,7 +89,8 @@ struct GearFigures {
   AmplitudeCurve amplitude_curve;
   double amplitude_grid_step = 0, amplitude_curve_check = 0;
   bool curves_converged = true;  // the input curve and the fast stiffnesses within tolerance
-  int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0;
+  // solves: linear solves, CG iterations included; factorizations: numeric factorisations.
+  int unknowns = 0, solves = 0, positions = 0, analyses = 0, newton_iterations = 0, factorizations = 0;
   int threads = 1;
   bool mirror_symmetric = false;  // the curves' negative shifts were mirrored, not solved
   // Wall time of each named step (s), in the order they ran (steps on two threads overlap).

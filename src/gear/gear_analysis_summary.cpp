@@ -337,13 +337,14 @@ void GearAnalysis::summarise_demagnetisation() {
 void GearAnalysis::collect_statistics() {
   std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
   if (curve_st_) all.push_back(curve_st_.get());
-  g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0;
+  g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0, g_.factorizations = 0;
   for (const auto* st : all) {
     g_.unknowns = std::max(g_.unknowns, st->unknowns());
     g_.solves += st->solves();
     g_.analyses += st->analyses();
     g_.positions += st->positions();
     g_.newton_iterations += st->newton_iterations();
+    g_.factorizations += st->factorizations();
   }
   g_.notes.push_back(fmt::format(
       "positions solved: input curve {} ({} samples{}), stall search {}, fast curve {} ({} samples, {} of them on "

@@ -252,6 +252,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                 {"solves", g.solves},
                 {"positions", g.positions},
                 {"newton_iterations", g.newton_iterations},
+                {"factorizations", g.factorizations},
                 {"symbolic_analyses", g.analyses},
                 {"time_s", g.time_s}};
   if (!g.amplitude_curve.amplitude.empty()) {
@@ -372,8 +373,8 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
                     g.c_a_effective, g.zeta_a_effective, g.working_amplitude * 1e3,
                     *std::min_element(g.c_a_stroke.begin(), g.c_a_stroke.end()),
                     *std::max_element(g.c_a_stroke.begin(), g.c_a_stroke.end()), g.c_a_effective_change));
-  row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations, {} solves, {:.1f} s", g.scope,
-                           g.unknowns, g.positions, g.newton_iterations, g.solves, g.time_s));
+  row("model", fmt::format("{} scope, {} unknowns, {} positions, {} Newton iterations ({} factorisations), {} solves, {:.1f} s",
+                           g.scope, g.unknowns, g.positions, g.newton_iterations, g.factorizations, g.solves, g.time_s));
   row("curve sampling (positions; interpolation error; slope change)",
       fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e})", g.input_curve.shift.size(), g.input_curve_error,
                   g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error));

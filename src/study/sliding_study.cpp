@@ -234,44 +234,57 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     const double t_newton = seconds_since(t_stage);
     times_.assemble += r.time_assemble, times_.factorize += r.time_factorize, times_.solve += r.time_solve;
     times_.local += r.time_local;
-    times_.forces += std::max(0.0, t_newton - r.time_assemble - r.time_factorize - r.time_solve - r.time_local);
+    times_.forces += std::max(0.0, t_newton - r.time_assemble - r.time_factorize - r.time_solve - r.time_local - r.time_analyze);
     const int its = rep.iterations + r.iterations, sol = rep.solves + r.solves;
     const int fac = rep.factorizations + r.factorizations, loc = rep.local_corrections + r.local_corrections;
     rep = r;
     rep.iterations = its, rep.solves = sol, rep.factorizations = fac, rep.local_corrections = loc;
   };
   auto it = analysed_.find(topology);
-  // A new band connectivity: chord steps on the last position's factorisation first (its
-  // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
-  // the new pattern analysed and factorised.
-  if (it == analysed_.end() && last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs()) {
-    solver::NewtonOptions oc = o;
-    oc.chord_only = true;
-    solver::NewtonSolver chord(sys, oc, last_solver_);
-    run(chord);
-    if (rep.converged) foreign_chords_++;
-  }
-  if (!rep.converged) {
-    t_stage = std::chrono::steady_clock::now();
-    std::unique_ptr<solver::NewtonSolver> newton;
-    if (it == analysed_.end()) {
-      newton = std::make_unique<solver::NewtonSolver>(sys, o);
-      analysed_[topology] = newton->linear_solver();
-      analysed_order_.push_back(topology);
+  const bool neighbour = last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs();
+  if (o.krylov) {
+    // Krylov steps on this position's factorisation after its first step; a cold start's
+    // first on the study's factorisation at A = 0. The pattern is analysed (once per band
+    // connectivity) only if a step needs a factorisation of its own.
+    solver::NewtonSolver newton(sys, o, it == analysed_.end() ? nullptr : it->second);
+    if (cold_solver_ && cold_dofs_ == sys.num_dofs()) newton.set_cold_factorization(cold_solver_);
+    run(newton);
+    if (newton.cold_factorization() != cold_solver_) cold_solver_ = newton.cold_factorization(), cold_dofs_ = sys.num_dofs();
+    times_.analyze += rep.time_analyze;
+    if (it == analysed_.end() && newton.analysed()) {
+      keep_analysis(topology, newton.linear_solver());
       analyses_++;
-      // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the
-      // most recent few, which is what a sweep back and forth over a period revisits.
-      while (analysed_order_.size() > kKeptAnalyses) {
-        analysed_.erase(analysed_order_.front());
-        analysed_order_.pop_front();
-      }
-    } else {
-      newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
     }
-    times_.analyze += seconds_since(t_stage);
-    run(*newton);
-    last_solver_ = newton->linear_solver();
-    last_dofs_ = sys.num_dofs();
+    if (rep.factorizations > 0) {
+      last_solver_ = newton.linear_solver();
+      last_dofs_ = sys.num_dofs();
+    }
+  } else {
+    // A new band connectivity: chord steps on the last position's factorisation first (its
+    // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
+    // the new pattern analysed and factorised.
+    if (it == analysed_.end() && neighbour) {
+      solver::NewtonOptions oc = o;
+      oc.chord_only = true;
+      solver::NewtonSolver chord(sys, oc, last_solver_);
+      run(chord);
+      if (rep.converged) foreign_chords_++;
+    }
+    if (!rep.converged) {
+      t_stage = std::chrono::steady_clock::now();
+      std::unique_ptr<solver::NewtonSolver> newton;
+      if (it == analysed_.end()) {
+        newton = std::make_unique<solver::NewtonSolver>(sys, o);
+        keep_analysis(topology, newton->linear_solver());
+        analyses_++;
+      } else {
+        newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
+      }
+      times_.analyze += seconds_since(t_stage);
+      run(*newton);
+      last_solver_ = newton->linear_solver();
+      last_dofs_ = sys.num_dofs();
+    }
   }
   if (!rep.converged) throw std::runtime_error(model_.file + ": at shift " + std::to_string(shift * 1e3) + " mm: " + rep.message);
   t_stage = std::chrono::steady_clock::now();
@@ -292,12 +305,24 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   last_report_ = rep;
   solves_ += rep.solves;
   factorizations_ += rep.factorizations;
+  krylov_iterations_ += rep.krylov_iterations;
   local_corrections_ += rep.local_corrections;
   positions_++;
   t_stage = std::chrono::steady_clock::now();
   auto f = solver::maxwell_stress_forces(sys, masks, x);
   times_.forces += seconds_since(t_stage);
   return f;
+}
+
+// Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the most
+// recent few, which is what a sweep back and forth over a period revisits.
+void SlidingStudy::keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s) {
+  analysed_[topology] = std::move(s);
+  analysed_order_.push_back(topology);
+  while (analysed_order_.size() > kKeptAnalyses) {
+    analysed_.erase(analysed_order_.front());
+    analysed_order_.pop_front();
+  }
 }
 
 void SlidingStudy::record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x,

@@ -69,6 +69,7 @@ class SlidingStudy {
   const solver::NewtonReport& last_report() const { return last_report_; }
   int solves() const { return solves_; }
   int factorizations() const { return factorizations_; }        // numeric factorisations
+  int krylov_iterations() const { return krylov_iterations_; }  // CG iterations of Krylov Newton steps
   int local_corrections() const { return local_corrections_; }  // Newton's local steps
   // Positions of a new band connectivity solved by chord steps on the previous position's
   // factorisation alone (no analysis, no factorisation).
@@ -127,10 +128,13 @@ class SlidingStudy {
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
   StageTimes times_;
-  std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation
+  void keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s);
+  std::shared_ptr<solver::SymmetricSolver> last_solver_;
+  std::shared_ptr<const solver::SymmetricSolver> cold_solver_;  // a factorisation at A = 0 (cold starts' first step)
+  int cold_dofs_ = 0;  // the last position's factorisation
   // The strips' linear elements translate rigidly: their terms are computed once.
   std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
-  int last_dofs_ = 0, foreign_chords_ = 0;
+  int last_dofs_ = 0, foreign_chords_ = 0, krylov_iterations_ = 0;
   solver::NewtonReport last_report_;
   PositionVisitor visitor_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
