@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "common/allocator_policy.hpp"
 #include "gear/gear_analysis.hpp"
 #include "gear/gear_design.hpp"
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   using namespace zg;
   const std::string dir = std::string(ZGEAR_DATA_DIR) + "/../designs/";
   const std::string preset = argc > 1 ? argv[1] : "-";

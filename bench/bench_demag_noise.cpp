@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "common/allocator_policy.hpp"
 #include "gear/gear_analysis.hpp"
 #include "gear/design_overrides.hpp"
 #include "gear/gear_design.hpp"
@@ -81,6 +82,7 @@ const char* kNames[kEst] = {"elem-step", "elem-interp", "quad-interp", "elem-cva
 }  // namespace
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   using namespace zg;
   const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/ztva-prototype.yaml";
   const std::string preset = argc > 2 ? argv[2] : "coarse";

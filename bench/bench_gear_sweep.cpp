@@ -12,7 +12,9 @@
 //        factor: every Newton step factorises, with chord steps, as before Krylov steps)]
 // Run single-threaded as zgear runs (it sets these itself):
 //   OMP_THREAD_LIMIT=1 OMP_WAIT_POLICY=passive OPENBLAS_NUM_THREADS=1 ./bench_gear_sweep ...
-// With ZG_TRACE set in the environment, each position's relative residual history (and its
+// With ZG_DEFAULT_MALLOC set, glibc's default allocator policy instead of zgear's
+// (common/allocator_policy.hpp). With ZG_TRACE set in the environment, each position's
+// relative residual history (and its
 // factorisations, local corrections and line-search cuts) is printed as it is solved.
 // The linear solver's column is what solver::cholmod_crossover is set from on gear cells.
 #include <chrono>
@@ -20,12 +22,14 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/allocator_policy.hpp"
 #include "gear/gear_analysis.hpp"
 #include "gear/gear_design.hpp"
 #include "study/sliding_study.hpp"
 
 int main(int argc, char** argv) {
   using namespace zg;
+  if (!std::getenv("ZG_DEFAULT_MALLOC")) keep_freed_memory_in_the_heap();
   const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/ztva-prototype.yaml";
   gear::GearDesign d = gear::load_gear_design(file);
   if (argc > 2) d.mesh_quality = argv[2];

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/allocator_policy.hpp"
 #include "gear/gear_design.hpp"
 #include "study/sliding_study.hpp"
 
@@ -78,6 +79,7 @@ Figures measure(const gear::GearDesign& d, const std::string& config) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   if (argc < 3) {
     std::fprintf(stderr, "usage: bench_mesh_accuracy DESIGN.yaml CONFIG... (see the source header)\n");
     return 2;

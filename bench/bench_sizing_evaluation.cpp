@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <string>
 
+#include "common/allocator_policy.hpp"
 #include "evaluation.hpp"
 #include "sizing_spec.hpp"
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   using namespace zg;
   const std::string file =
       argc > 1 ? argv[1] : std::string(ZGEAR_SOURCE_DIR_BENCH) + "/designs/ztva-prototype-spec.yaml";

@@ -23,6 +23,7 @@
 #include <ctime>
 #include <string>
 
+#include "common/allocator_policy.hpp"
 #include "solver/linear_solver.hpp"
 
 #include "model/material_library.hpp"
@@ -182,6 +183,7 @@ void print(const char* name, const Row& w) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   const int order = argc > 1 ? std::atoi(argv[1]) : 2;
   if (argc > 2) g_repeat = std::max(1, std::atoi(argv[2]));
   if (order != 1 && order != 2) {

@@ -4,10 +4,12 @@
 // teeth, 1 mm gap), 0.01 mm and 0.1 mm steps.
 #include <cstdio>
 
+#include "common/allocator_policy.hpp"
 #include "model/regions_model.hpp"
 #include "study/sliding_study.hpp"
 
 int main(int argc, char** argv) {
+  zg::keep_freed_memory_in_the_heap();  // as zgear does (common/allocator_policy.hpp)
   using namespace zg;
   const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/examples/sliding-teeth-cell.yaml";
   const auto m = model::load_regions_model(file);

@@ -76,6 +76,21 @@ double BHCurve::dHdB(double b) const {
   return d00 * H_[i] + d10 * slope_[i] + d01 * H_[i + 1] + d11 * slope_[i + 1];
 }
 
+void BHCurve::H_and_slope(double b, double& h_out, double& dhdb) const {
+  if (b >= B_.back()) {
+    h_out = H_.back() + (b - B_.back()) / kMu0;
+    dhdb = 1.0 / kMu0;
+    return;
+  }
+  const int i = segment(b);
+  const double h = B_[i + 1] - B_[i], t = (b - B_[i]) / h;
+  const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
+  const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
+  h_out = h00 * H_[i] + h10 * h * slope_[i] + h01 * H_[i + 1] + h11 * h * slope_[i + 1];
+  const double d00 = 6 * t * (t - 1) / h, d10 = (1 - t) * (1 - 3 * t), d11 = t * (3 * t - 2);
+  dhdb = d00 * (H_[i] - H_[i + 1]) + d10 * slope_[i] + d11 * slope_[i + 1];
+}
+
 double BHCurve::energy(double b) const {
   if (b >= B_.back()) {
     const double db = b - B_.back();
@@ -93,9 +108,10 @@ void BHCurve::reluctivity(double b2, double& nu, double& dnu_db2) const {
     dnu_db2 = 0;
     return;
   }
-  const double h = H(b);
+  double h, dh;
+  H_and_slope(b, h, dh);
   nu = h / b;
-  dnu_db2 = (dHdB(b) - nu) / (2 * b2);
+  dnu_db2 = (dh - nu) / (2 * b2);
 }
 
 }  // namespace zg::solver

@@ -19,6 +19,7 @@ class BHCurve {
 
   double H(double b) const;      // |H| for |B| = b >= 0
   double dHdB(double b) const;
+  void H_and_slope(double b, double& h, double& dhdb) const;  // both, from one segment search
   double energy(double b) const;  // stored energy density int_0^b H db' (J/m^3)
   // Reluctivity nu = H/b and its derivative with respect to b^2.
   void reluctivity(double b2, double& nu, double& dnu_db2) const;

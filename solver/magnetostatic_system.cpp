@@ -80,26 +80,47 @@ MagnetostaticSystem::ElementGeometry MagnetostaticSystem::geometry(int e) const 
 }
 
 void MagnetostaticSystem::build_pattern() {
+  // The lower triangle's entries bucketed by column (duplicates included), then sorted and
+  // made unique column by column: a tenth of the time of triplets through setFromTriplets,
+  // which a sliding sweep pays at every position.
   const int n = space_.num_dofs;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(space_.elements.size() * npe_ * (npe_ + 1) / 2 + space_.outer_edges.size() * 6);
-  auto add = [&](int i, int j) {
-    const int di = space_.dof[i], dj = space_.dof[j];
-    if (di >= 0 && dj >= 0) trip.emplace_back(std::max(di, dj), std::min(di, dj), 0.0);
+  auto for_each_entry = [&](auto&& take) {
+    int d[kMaxNpe];
+    for (const auto& el : space_.elements) {
+      for (int i = 0; i < npe_; ++i) d[i] = space_.dof[el[i]];
+      for (int i = 0; i < npe_; ++i)
+        for (int j = 0; j < npe_; ++j)
+          if (d[i] >= 0 && d[j] >= d[i]) take(d[i], d[j]);  // (column, row), row >= column
+    }
+    for (const auto& be : space_.outer_edges) {
+      const int nd[3] = {be.a, be.b, be.mid};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          if (nd[i] < 0 || nd[j] < 0) continue;
+          const int di = space_.dof[nd[i]], dj = space_.dof[nd[j]];
+          if (di >= 0 && dj >= di) take(di, dj);
+        }
+    }
   };
-  for (const auto& el : space_.elements)
-    for (int i = 0; i < npe_; ++i)
-      for (int j = 0; j < npe_; ++j) add(el[i], el[j]);
-  for (const auto& be : space_.outer_edges) {
-    const int nd[3] = {be.a, be.b, be.mid};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (nd[i] >= 0 && nd[j] >= 0) add(nd[i], nd[j]);
+  std::vector<int> start(n + 1, 0);
+  for_each_entry([&](int c, int) { start[c + 1]++; });
+  for (int c = 0; c < n; ++c) start[c + 1] += start[c];
+  std::vector<int> rows(start[n]), fill(start.begin(), start.end() - 1);
+  for_each_entry([&](int c, int r) { rows[fill[c]++] = r; });
+  std::vector<int> outer(n + 1, 0);
+  int nnz = 0;
+  for (int c = 0; c < n; ++c) {
+    const auto b = rows.begin() + start[c], e = rows.begin() + start[c + 1];
+    std::sort(b, e);
+    const auto u = std::unique(b, e);
+    for (auto k = b; k != u; ++k) rows[nnz++] = *k;  // compacted in place (nnz <= start[c])
+    outer[c + 1] = nnz;
   }
   pattern_.resize(n, n);
-  pattern_.setFromTriplets(trip.begin(), trip.end());
-  pattern_.makeCompressed();
-  for (int k = 0; k < pattern_.nonZeros(); ++k) pattern_.valuePtr()[k] = 0;
+  pattern_.resizeNonZeros(nnz);
+  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
+  std::copy(rows.begin(), rows.begin() + nnz, pattern_.innerIndexPtr());
+  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + nnz, 0.0);
   // Scatter map: where each local (i, j) of each element lands in the value array.
   auto find = [&](int row, int col) {
     const int* beg = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
@@ -174,7 +195,7 @@ void MagnetostaticSystem::element_terms(int e, const double* al, double* re, dou
       Br += al[i] * cr[i];
       Bz += al[i] * cz[i];
     }
-    const MaterialPoint mp = evaluate(ph.law, Br, Bz);
+    const MaterialPoint mp = evaluate(ph.law, Br, Bz, false);
     for (int i = 0; i < npe_; ++i) re[i] += w * (mp.Hr * cr[i] + mp.Hz * cz[i] - ph.current_density * N[i]);
     if (!ke) continue;
     for (int i = 0; i < npe_; ++i) {

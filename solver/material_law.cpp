@@ -35,7 +35,7 @@ bool MaterialLaw::is_vacuum() const {
   return kind == Kind::Linear && std::abs(nu - kNu0) <= 1e-12 * kNu0;
 }
 
-MaterialPoint evaluate(const MaterialLaw& law, double Br, double Bz) {
+MaterialPoint evaluate(const MaterialLaw& law, double Br, double Bz, bool with_energy) {
   MaterialPoint p{};
   switch (law.kind) {
     case MaterialLaw::Kind::Linear:
@@ -58,7 +58,7 @@ MaterialPoint evaluate(const MaterialLaw& law, double Br, double Bz) {
       p.Krr = nu + 2 * dnu * Br * Br;
       p.Krz = 2 * dnu * Br * Bz;
       p.Kzz = nu + 2 * dnu * Bz * Bz;
-      p.psi = law.curve->energy(std::sqrt(b2));
+      if (with_energy) p.psi = law.curve->energy(std::sqrt(b2));
       break;
     }
   }

@@ -25,13 +25,14 @@ struct MaterialLaw {
   bool is_vacuum() const;  // mu_r == 1 and no remanence: where the Maxwell stress tensor applies
 };
 
-// The law evaluated at one flux density.
 struct MaterialPoint {
   double Hr, Hz;           // field strength (A/m)
   double Krr, Krz, Kzz;    // tangent dH/dB (symmetric)
   double psi;              // stored energy density (J/m^3)
 };
 
-MaterialPoint evaluate(const MaterialLaw& law, double Br, double Bz);
+// The law evaluated at one flux density. The energy density (psi) costs a B-H law three
+// more curve evaluations: with_energy = false leaves it 0 (assembly needs H and the tangent only).
+MaterialPoint evaluate(const MaterialLaw& law, double Br, double Bz, bool with_energy = true);
 
 }  // namespace zg::solver

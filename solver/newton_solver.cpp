@@ -169,8 +169,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.time_assemble += seconds_since(t0);
       }
       bool stepped = false;
-      const bool cold_first = it == 0 && x.isZero(0.0);
-      const SymmetricSolver* M = own_fresh_ ? lin_.get() : cold_first && cold_ ? cold_.get() : nullptr;
+      const SymmetricSolver* M = own_fresh_ ? lin_.get() : nullptr;
       if (opt_.krylov && M && !sys_.is_linear()) {
         t0 = clock::now();
         const CgReport cg = preconditioned_cg(K, *M, -R, dx, {opt_.krylov_tolerance, opt_.krylov_max_iterations, true});
@@ -179,23 +178,6 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.solves += cg.iterations;
         stepped = cg.converged;
         if (stepped) rep.krylov_steps++;
-      }
-      if (!stepped && opt_.krylov && cold_first && !cold_ && !sys_.is_linear()) {
-        // Keep this factorisation at A = 0 apart, for the next configuration's cold start.
-        t0 = clock::now();
-        auto own = make_symmetric_solver(opt_.linear_solver, n, sys_.space().order);
-        own->analyze(sys_.pattern());
-        rep.time_analyze += seconds_since(t0);
-        t0 = clock::now();
-        own->factorize(K);
-        rep.time_factorize += seconds_since(t0);
-        rep.factorizations++;
-        t0 = clock::now();
-        dx = own->solve(-R);
-        rep.time_solve += seconds_since(t0);
-        rep.solves++;
-        cold_ = std::move(own);
-        stepped = true;
       }
       if (!stepped) {
         if (!analysed_) {

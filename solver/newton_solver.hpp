@@ -38,12 +38,11 @@ struct NewtonOptions {
   // (solver/local_correction.hpp); replaces the chord step tried after a Newton step.
   bool local_corrections = true;
   // Newton steps after the first by conjugate gradients preconditioned with this solve's
-  // newest factorisation (solver/preconditioned_cg.hpp); the first step of a cold start
-  // (A = 0) on the factorisation at A = 0 of a neighbouring configuration when one is given
-  // (set_cold_factorization): at A = 0 every material is linear, so it differs from this
-  // one's only in the sliding band. A step whose linear residual is not below
-  // krylov_tolerance of ||R|| within krylov_max_iterations is taken by a fresh factorisation
-  // instead. Replaces chord steps.
+  // newest factorisation (solver/preconditioned_cg.hpp). A step whose linear residual is not
+  // below krylov_tolerance of ||R|| within krylov_max_iterations is taken by a fresh
+  // factorisation instead. Replaces chord steps. (A first step on the previous position's
+  // factorisation or on one at A = 0 was measured and not kept: the band's re-connection
+  // alone leaves CG far from converging in 10 iterations, README, Speed, eleventh pass.)
   bool krylov = false;
   double krylov_tolerance = 0.02;
   int krylov_max_iterations = 10;
@@ -73,15 +72,9 @@ class NewtonSolver {
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options = {});
   // Reuses a linear solver whose symbolic analysis was done on this system's pattern
   // (a sliding mesh whose band kept its connectivity); with none given, the pattern is
-  // analysed at the first factorisation, so a solve that needs none (Krylov steps on a
-  // cold factorisation) costs no analysis either.
+  // analysed at the first factorisation (analysed() then says so).
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options, std::shared_ptr<SymmetricSolver> analysed);
   bool analysed() const { return analysed_; }
-  // The factorisation of the Jacobian at A = 0 to precondition a cold start's first step with;
-  // with none given, a cold start that factorises at A = 0 keeps its own (a second solver on
-  // this pattern), which cold_factorization() then returns for the next configuration.
-  void set_cold_factorization(std::shared_ptr<const SymmetricSolver> cold) { cold_ = std::move(cold); }
-  std::shared_ptr<const SymmetricSolver> cold_factorization() const { return cold_; }
   std::shared_ptr<SymmetricSolver> linear_solver() const { return lin_; }
   // Solves in place from the initial guess x (warm start); x is resized if empty.
   NewtonReport solve(Eigen::VectorXd& x, const ForceFunctional& forces = {});
@@ -95,7 +88,6 @@ class NewtonSolver {
   std::string name_;
   double t_analyze_ = 0;
   bool analysed_ = false;
-  std::shared_ptr<const SymmetricSolver> cold_;
   bool own_fresh_ = false;  // lin_ was factorised during this solve
   std::unique_ptr<LocalCorrection> correction_;  // built on first use
 };

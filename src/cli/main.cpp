@@ -8,6 +8,7 @@
 #include "cli/command_suggestion.hpp"
 #include "cli/commands.hpp"
 #include "cli/optimize_commands.hpp"  // optimize/cli/
+#include "common/allocator_policy.hpp"
 #include "common/input_error.hpp"
 #include "common/version.hpp"
 
@@ -47,6 +48,7 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   apply_thread_policy(argv);
+  zg::keep_freed_memory_in_the_heap();
   CLI::App app{
       "zgear: magnetostatic design and optimisation of tubular linear magnetic gears\n"
       "and of the impedance-matching tuned vibration absorber (Z-TVA) built on one."};

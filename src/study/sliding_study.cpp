@@ -243,13 +243,10 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   auto it = analysed_.find(topology);
   const bool neighbour = last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs();
   if (o.krylov) {
-    // Krylov steps on this position's factorisation after its first step; a cold start's
-    // first on the study's factorisation at A = 0. The pattern is analysed (once per band
-    // connectivity) only if a step needs a factorisation of its own.
+    // Krylov steps after the first, on this position's factorisation (the chord attempt on
+    // the last position's below gives way: CG on the own factorisation does what it did).
     solver::NewtonSolver newton(sys, o, it == analysed_.end() ? nullptr : it->second);
-    if (cold_solver_ && cold_dofs_ == sys.num_dofs()) newton.set_cold_factorization(cold_solver_);
     run(newton);
-    if (newton.cold_factorization() != cold_solver_) cold_solver_ = newton.cold_factorization(), cold_dofs_ = sys.num_dofs();
     times_.analyze += rep.time_analyze;
     if (it == analysed_.end() && newton.analysed()) {
       keep_analysis(topology, newton.linear_solver());

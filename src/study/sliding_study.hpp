@@ -129,9 +129,7 @@ class SlidingStudy {
   MagnetMargin worst_margin_;
   StageTimes times_;
   void keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s);
-  std::shared_ptr<solver::SymmetricSolver> last_solver_;
-  std::shared_ptr<const solver::SymmetricSolver> cold_solver_;  // a factorisation at A = 0 (cold starts' first step)
-  int cold_dofs_ = 0;  // the last position's factorisation
+  std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation
   // The strips' linear elements translate rigidly: their terms are computed once.
   std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
   int last_dofs_ = 0, foreign_chords_ = 0, krylov_iterations_ = 0;
