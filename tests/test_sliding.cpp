@@ -139,3 +139,35 @@ TEST(Sliding, NewMaterialsScaleTheForceWithBrSquared) {
   std::printf("F(Br) %+.8f N, F(0.9 Br) %+.8f N, ratio %.8f (0.81 expected)\n", f1, f2, f2 / f1);
   EXPECT_NEAR(f2 / f1, 0.81, 1e-7);
 }
+
+// A jump back to a position solved before starts from that position's solution (kept with the
+// last 16 solved), not from the last one's: the cell above with nonlinear AISI 1010 teeth,
+// swept 0..8 mm in 2 mm steps, then at 8 mm again and back at 2 mm. The start there is the
+// converged solution with its band (the same connectivity: measured first residuals 8.6e-8
+// and 4.0e-6, where the band's unknowns started from their edges' means gave 0.31 and 0.68),
+// so a single Newton step, the one that confirms the forces have settled, ends the solve; and
+// the force is the first visit's to the forces' tolerance (1e-5 of the largest).
+TEST(Sliding, AJumpBackStartsFromTheNearestSolvedPosition) {
+  model::RegionsModel m = cell(0.5 * mm);
+  m.materials[1] = zg::testing::steel_1010("iron");
+  study::StudyOptions o = fast();
+  o.newton.residual_tol = 1e-4, o.newton.force_tol = 1e-5, o.newton.krylov = true;
+  study::SlidingStudy s(m, o, "teeth");
+  s.setup();
+  double f2 = 0, fmax = 0;
+  for (double x : {0.0, 2.0, 4.0, 6.0, 8.0}) {
+    const double f = s.solve_at(x * mm)[1];
+    if (x == 2.0) f2 = f;
+    fmax = std::max(fmax, std::abs(f));
+  }
+  s.solve_at(8.0 * mm);
+  std::printf("again at 8 mm: first residual %.2e\n", s.last_report().residual_history.front());
+  EXPECT_LT(s.last_report().residual_history.front(), o.newton.residual_tol);
+  const double back = s.solve_at(2.0 * mm)[1];
+  const solver::NewtonReport& r = s.last_report();
+  std::printf("back at 2 mm: first residual %.2e, %d steps, %d factorisations; force %+.6f N (first visit %+.6f N)\n",
+              r.residual_history.front(), r.iterations, r.factorizations, back, f2);
+  EXPECT_LT(r.residual_history.front(), o.newton.residual_tol);
+  EXPECT_LE(r.iterations, 1);
+  EXPECT_NEAR(back, f2, o.newton.force_tol * fmax);
+}

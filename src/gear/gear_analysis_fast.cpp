@@ -203,13 +203,13 @@ void GearAnalysis::presolve_describing_points_on_both_studies() {
 // With the fast curve on a mesh of its own (cheaper than the cell's), the second thread
 // finishes it long before the input's steps are done, and goes on with what needs only the
 // curve, on study A: the stable point, the local k_a and the fast stall, and the nearest
-// eighth of k_a effective's first quadrature round (fast_effective_stiffness solves the rest
-// on study B). Measured on the prototype (draft, the curve on coarse; bench_analyze - 2): the
-// input's steps 8.1 s, the curve 4.7 s and the stencil and stall 2.5 s, so an eighth (1.1 s)
-// evens the two threads (8.1 / 8.3 s; the cell 13.4 s), where a quarter (1.9 s) left the
-// input's thread waiting 1.4 s (the cell 14.5 s; a quarter was right before the Krylov steps
-// made the input's curve cheaper). Fixed here, whatever the threads: the figures do not
-// depend on them.
+// sixteenth of k_a effective's first quadrature round (fast_effective_stiffness solves the
+// rest on study B). Measured on the prototype (draft, the curve on coarse; bench_analyze - 2):
+// the input's steps 7.3 s, the curve 4.8 s and the stencil and stall 2.5 s, so a sixteenth
+// (0.4 s) evens the two threads (7.3 / 7.7 s, then 4.7 / 4.7 s; the cell 12.6 s), where an
+// eighth gave 13.4 s and a quarter 14.5 s (a quarter was right before the Krylov steps and
+// the warm starts from the nearest solved position made the input's steps cheaper). Fixed
+// here, whatever the threads: the figures do not depend on them.
 void GearAnalysis::fast_steps_beside_the_input() {
   if (!fast_stable_) return;
   timed("fast equilibrium", [&] { fast_equilibrium(); });
@@ -218,10 +218,10 @@ void GearAnalysis::fast_steps_beside_the_input() {
   if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
   if (g_.working_amplitude > 0)
     // Without the stencil and the stall (a lean sizing evaluation) the nearer half.
-    timed(opt_.fast_local_stiffness ? "fast effective stiffness, nearest eighth" : "fast effective stiffness, nearer half",
+    timed(opt_.fast_local_stiffness ? "fast effective stiffness, nearest sixteenth" : "fast effective stiffness, nearer half",
           [&] {
             const std::vector<double> xs = describing_points_by_distance();
-            presolve_describing_points(fa_, xs, 0, opt_.fast_local_stiffness ? xs.size() / 8 : xs.size() / 2);
+            presolve_describing_points(fa_, xs, 0, opt_.fast_local_stiffness ? xs.size() / 16 : xs.size() / 2);
           });
   g_.fast_stiffness_positions = fa_.st->positions() - a0;
   fast_steps_done_ = true;

@@ -192,8 +192,16 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   // unknowns are extrapolated linearly from the two previous positions: the start is then
   // second-order close instead of first-order.
   const bool given_start = warm_start_.size() > 0 && warm_start_.size() >= keep;
+  // A jump (the last position farther away than one solved before, e.g. back to the stall
+  // after a curve): start from the nearest solved position instead.
+  const Solved* nearest = given_start || keep == 0 ? nullptr : nearest_solved(shifts, keep);
+  // The start's band unknowns too when it had this band connectivity (they are numbered by place).
+  const Eigen::VectorXd* band_from = nullptr;
   if (given_start) {
     x.head(keep) = warm_start_.head(keep);
+  } else if (nearest) {
+    x.head(keep) = nearest->x.head(keep);
+    if (nearest->topology == topology && nearest->x.size() == x.size()) band_from = &nearest->x;
   } else if (keep > 0 && x_prev_.size() >= keep && shifts_prev_.size() == shifts.size()) {
     double step = 0, last = 0;
     bool line = true;
@@ -206,11 +214,14 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     if (line && last != 0 && step * last > 0 && std::abs(step) <= 2 * std::abs(last))
       x.head(keep) += (step / last) * (x_.head(keep) - x_prev_.head(keep));
   }
+  if (!given_start && !nearest && keep > 0 && last_topology_ == topology && x_.size() == x.size()) band_from = &x_;
   // The band's own mid-edge unknowns are new at every re-connection: start them at the mean
   // of their edge's ends (exact for a field linear along the edge) rather than at zero,
   // which would make the first residual larger than a cold start's.
   const solver::FeSpace& fe = sys.space();
-  if (keep > 0 && fe.order == 2) {
+  if (band_from) {
+    x.tail(x.size() - keep) = band_from->tail(x.size() - keep);
+  } else if (keep > 0 && fe.order == 2) {
     static constexpr int kEnds[3][2] = {{0, 1}, {1, 2}, {2, 0}};
     for (size_t e = sm.strip_triangles; e < fe.elements.size(); ++e) {
       const auto& el = fe.elements[e];
@@ -292,8 +303,11 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   else x_prev_.resize(0);
   shifts_prev_ = shifts_last_;
   shifts_last_ = shifts;
-  if (given_start) shifts_prev_.clear();  // no extrapolation across a jump
+  if (given_start || nearest) shifts_prev_.clear();  // no extrapolation across a jump
   warm_start_.resize(0);
+  solved_.push_back({shifts, topology, x});
+  last_topology_ = topology;
+  if (solved_.size() > kKeptSolutions) solved_.pop_front();
   x_ = x;
   common_dofs_ = common;
   unknowns_ = sys.num_dofs();
@@ -309,6 +323,20 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   auto f = solver::maxwell_stress_forces(sys, masks, x);
   times_.forces += seconds_since(t_stage);
   return f;
+}
+
+const SlidingStudy::Solved* SlidingStudy::nearest_solved(const std::vector<double>& shifts, int keep) const {
+  auto distance = [&](const std::vector<double>& other) {
+    double d = 0;
+    for (size_t k = 0; k < shifts.size(); ++k) d = std::max(d, std::abs(shifts[k] - other[k]));
+    return d;
+  };
+  if (shifts_last_.size() != shifts.size()) return nullptr;
+  double best = distance(shifts_last_);
+  const Solved* out = nullptr;
+  for (const auto& s : solved_)
+    if (s.shifts.size() == shifts.size() && s.x.size() >= keep && distance(s.shifts) < best) best = distance(s.shifts), out = &s;
+  return out;
 }
 
 // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the most

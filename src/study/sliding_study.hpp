@@ -137,6 +137,17 @@ class SlidingStudy {
   PositionVisitor visitor_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
+  // The last positions solved (shifts per strip, band connectivity, solution): warm starts
+  // after a jump.
+  struct Solved {
+    std::vector<double> shifts;
+    std::string topology;
+    Eigen::VectorXd x;
+  };
+  static constexpr size_t kKeptSolutions = 16;
+  std::deque<Solved> solved_;
+  std::string last_topology_;
+  const Solved* nearest_solved(const std::vector<double>& shifts, int keep) const;
   int common_dofs_ = 0;
   int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
   int factorizations_ = 0, local_corrections_ = 0;
