@@ -59,21 +59,15 @@ int BHCurve::segment(double b) const {
 }
 
 double BHCurve::H(double b) const {
-  if (b >= B_.back()) return H_.back() + (b - B_.back()) / kMu0;
-  const int i = segment(b);
-  const double h = B_[i + 1] - B_[i], t = (b - B_[i]) / h;
-  const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
-  const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
-  return h00 * H_[i] + h10 * h * slope_[i] + h01 * H_[i + 1] + h11 * h * slope_[i + 1];
+  double h, d;
+  H_and_slope(b, h, d);
+  return h;
 }
 
 double BHCurve::dHdB(double b) const {
-  if (b >= B_.back()) return 1.0 / kMu0;
-  const int i = segment(b);
-  const double h = B_[i + 1] - B_[i], t = (b - B_[i]) / h;
-  const double d00 = 6 * t * (t - 1) / h, d10 = (1 - t) * (1 - 3 * t);
-  const double d01 = -d00, d11 = t * (3 * t - 2);
-  return d00 * H_[i] + d10 * slope_[i] + d01 * H_[i + 1] + d11 * slope_[i + 1];
+  double h, d;
+  H_and_slope(b, h, d);
+  return d;
 }
 
 void BHCurve::H_and_slope(double b, double& h_out, double& dhdb) const {
