@@ -214,7 +214,9 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     if (line && last != 0 && step * last > 0 && std::abs(step) <= 2 * std::abs(last))
       x.head(keep) += (step / last) * (x_.head(keep) - x_prev_.head(keep));
   }
-  if (!given_start && !nearest && keep > 0 && last_topology_ == topology && x_.size() == x.size()) band_from = &x_;
+  if (!given_start && !nearest && keep > 0 && !solved_.empty() && solved_.back().topology == topology &&
+      x_.size() == x.size())
+    band_from = &x_;  // the last position, of this connectivity
   // The band's own mid-edge unknowns are new at every re-connection: start them at the mean
   // of their edge's ends (exact for a field linear along the edge) rather than at zero,
   // which would make the first residual larger than a cold start's.
@@ -252,7 +254,6 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
     rep.iterations = its, rep.solves = sol, rep.factorizations = fac, rep.local_corrections = loc;
   };
   auto it = analysed_.find(topology);
-  const bool neighbour = last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs();
   if (o.krylov) {
     // Krylov steps after the first, on this position's factorisation (the chord attempt on
     // the last position's below gives way: CG on the own factorisation does what it did).
@@ -263,15 +264,11 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
       keep_analysis(topology, newton.linear_solver());
       analyses_++;
     }
-    if (rep.factorizations > 0) {
-      last_solver_ = newton.linear_solver();
-      last_dofs_ = sys.num_dofs();
-    }
   } else {
     // A new band connectivity: chord steps on the last position's factorisation first (its
     // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
     // the new pattern analysed and factorised.
-    if (it == analysed_.end() && neighbour) {
+    if (it == analysed_.end() && last_solver_ && last_solver_->factorized() && last_dofs_ == sys.num_dofs()) {
       solver::NewtonOptions oc = o;
       oc.chord_only = true;
       solver::NewtonSolver chord(sys, oc, last_solver_);
@@ -306,7 +303,6 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   if (given_start || nearest) shifts_prev_.clear();  // no extrapolation across a jump
   warm_start_.resize(0);
   solved_.push_back({shifts, topology, x});
-  last_topology_ = topology;
   if (solved_.size() > kKeptSolutions) solved_.pop_front();
   x_ = x;
   common_dofs_ = common;

@@ -129,7 +129,7 @@ class SlidingStudy {
   MagnetMargin worst_margin_;
   StageTimes times_;
   void keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s);
-  std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation
+  std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation (chord steps)
   // The strips' linear elements translate rigidly: their terms are computed once.
   std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
   int last_dofs_ = 0, foreign_chords_ = 0, krylov_iterations_ = 0;
@@ -146,7 +146,6 @@ class SlidingStudy {
   };
   static constexpr size_t kKeptSolutions = 16;
   std::deque<Solved> solved_;
-  std::string last_topology_;
   const Solved* nearest_solved(const std::vector<double>& shifts, int keep) const;
   int common_dofs_ = 0;
   int positions_ = 0, unknowns_ = 0, analyses_ = 0, iterations_ = 0, last_iterations_ = 0, solves_ = 0;
