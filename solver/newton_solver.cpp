@@ -51,7 +51,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   auto t0 = clock::now();
   sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
   const double scale = R.norm();
-  own_fresh_ = false;
+  // With krylov_on_held, the factorisation held at entry preconditions the first steps
+  // as this solve's own would.
+  own_fresh_ = opt_.krylov && opt_.krylov_on_held && lin_->factorized();
+  bool on_held = own_fresh_;
   bool use_chord = (opt_.chord_steps || opt_.chord_only) && !opt_.krylov && lin_->factorized() && !sys_.is_linear();
   bool have_K = !use_chord;
   sys_.assemble(x, R, use_chord ? nullptr : &K);
@@ -178,6 +181,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.solves += cg.iterations;
         stepped = cg.converged;
         if (stepped) rep.krylov_steps++;
+        if (stepped && on_held) rep.krylov_on_held++;
       }
       if (!stepped) {
         if (!analysed_) {
@@ -192,6 +196,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.time_factorize += seconds_since(t0);
         rep.factorizations++;
         own_fresh_ = true;
+        on_held = false;
         t0 = clock::now();
         dx = lin_->solve(-R);
         rep.time_solve += seconds_since(t0);

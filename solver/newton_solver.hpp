@@ -44,6 +44,11 @@ struct NewtonOptions {
   // factorisation or on one at A = 0 was measured and not kept: the band's re-connection
   // alone leaves CG far from converging in 10 iterations, README, Speed, eleventh pass.)
   bool krylov = false;
+  // The first step too by conjugate gradients, on the factorisation the given linear solver
+  // already holds (the caller knows it is near: the same pattern at nearly the same
+  // configuration, e.g. the same position at another temperature); a fresh factorisation
+  // when CG does not converge.
+  bool krylov_on_held = false;
   double krylov_tolerance = 0.02;
   int krylov_max_iterations = 10;
 };
@@ -59,6 +64,7 @@ struct NewtonReport {
   int local_corrections = 0;              // accepted local steps
   int krylov_steps = 0;                   // Newton steps taken by preconditioned CG
   int krylov_iterations = 0;              // their preconditioner solves (counted in solves too)
+  int krylov_on_held = 0;                 // of those steps, on the factorisation held at entry
   bool cold_start = false;                // the given start was worse than zero
   double time_assemble = 0, time_factorize = 0, time_solve = 0, time_local = 0, time_analyze = 0;
   std::string linear_solver;

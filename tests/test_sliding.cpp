@@ -171,3 +171,34 @@ TEST(Sliding, AJumpBackStartsFromTheNearestSolvedPosition) {
   EXPECT_LE(r.iterations, 1);
   EXPECT_NEAR(back, f2, o.newton.force_tol * fmax);
 }
+
+// The same place at another temperature (the magnets' Br 5 % lower) on the nonlinear cell:
+// the band has the same connectivity, and the factorisation kept from the first solve there
+// differs from the new Jacobians only by the steel's changed working points, so conjugate
+// gradients on it take every Newton step: no factorisation at all. The force is a fresh
+// study's (new materials, its own factorisations) to the two solves' force tolerances.
+TEST(Sliding, AnotherTemperatureAtTheSamePlaceTakesNoFactorisation) {
+  model::RegionsModel m = cell(0.5 * mm);
+  m.materials[1] = zg::testing::steel_1010("iron");
+  study::StudyOptions o = fast();
+  o.newton.residual_tol = 1e-4, o.newton.force_tol = 1e-5, o.newton.krylov = true;
+  study::SlidingStudy s(m, o, "teeth");
+  s.setup();
+  s.solve_at(1.3 * mm);
+  std::vector<model::Material> mats = m.materials;
+  for (auto& mat : mats)
+    if (mat.type == model::Material::Type::Magnet) mat.Br *= 0.95;
+  s.set_materials(mats);
+  const double f = s.solve_at(1.3 * mm)[1];
+  const solver::NewtonReport& r = s.last_report();
+  m.materials = mats;
+  study::SlidingStudy fresh(m, o, "teeth");
+  fresh.setup();
+  const double f_fresh = fresh.solve_at(1.3 * mm)[1];
+  std::printf("at 0.95 Br: %d steps, %d on the kept factorisation, %d factorisations; force %+.7f N, fresh %+.7f N "
+              "(%d factorisations)\n",
+              r.iterations, r.krylov_on_held, r.factorizations, f, f_fresh, fresh.last_report().factorizations);
+  EXPECT_EQ(r.factorizations, 0);
+  EXPECT_GE(r.krylov_on_held, 1);
+  EXPECT_NEAR(f, f_fresh, 2 * o.newton.force_tol * std::abs(f_fresh));
+}

@@ -12,14 +12,23 @@ double stable_root(const std::function<double(double)>& F, double x0, double k, 
   ok = false;
   double a = x0, fa = F(a);
   if (std::abs(fa) < ftol) return ok = true, a;
-  double b = a, fb = fa;
+  double b = a, fb = fa, slope = k;
+  bool secant = false;
   for (int it = 0; it < 200; ++it) {
     const double dir = fb > 0 ? 1 : -1;
-    const double step = std::min(max_step, std::abs(fb) / std::max(k, 1e-30));
+    const double step = std::min(max_step, std::abs(fb) / std::max(slope, 1e-30));
     a = b, fa = fb;
     b = a + dir * step, fb = F(b);
     if (std::abs(fb) < ftol) return ok = true, b;
     if ((fa > 0) != (fb > 0)) break;
+    // Still on one side: the two solves' secant slope replaces k while F falls along the
+    // step (a stable zero ahead). With k alone the approach is linear at 1 - k_true / k
+    // (the prototype's displacement ratio: 12 solves at a ratio of 0.42); the secant's is
+    // superlinear, and its step then bounds the distance left.
+    const double s = -(fb - fa) / (b - a);
+    secant = s > 0;
+    if (secant) slope = s;
+    if (secant && std::abs(fb) / slope < xtol) return ok = true, b + dir * std::abs(fb) / slope;
     if (it == 199) return b;
   }
   if (fa < 0) std::swap(a, b), std::swap(fa, fb);  // now F(a) > 0 > F(b)

@@ -257,13 +257,25 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   if (o.krylov) {
     // Krylov steps after the first, on this position's factorisation (the chord attempt on
     // the last position's below gives way: CG on the own factorisation does what it did).
-    solver::NewtonSolver newton(sys, o, it == analysed_.end() ? nullptr : it->second);
+    // The first too when this connectivity's kept factorisation was taken within half the
+    // band's thickness of here (the same position at another temperature, the last steps of
+    // an equilibrium search): the band's elements barely sheared, only the steel's working
+    // points moved. Prototype cell (bench_analyze): 177 -> 152 factorisations.
+    o.krylov_on_held = false;
+    if (it != analysed_.end() && it->second.factorised_at.size() == shifts.size()) {
+      double d = 0;
+      for (size_t k = 0; k < shifts.size(); ++k) d = std::max(d, std::abs(shifts[k] - it->second.factorised_at[k]));
+      o.krylov_on_held = d <= 0.5 * band_thickness_;
+    }
+    solver::NewtonSolver newton(sys, o, it == analysed_.end() ? nullptr : it->second.solver);
     run(newton);
     times_.analyze += rep.time_analyze;
     if (it == analysed_.end() && newton.analysed()) {
       keep_analysis(topology, newton.linear_solver());
       analyses_++;
     }
+    if (rep.factorizations > 0)
+      if (const auto kept = analysed_.find(topology); kept != analysed_.end()) kept->second.factorised_at = shifts;
   } else {
     // A new band connectivity: chord steps on the last position's factorisation first (its
     // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
@@ -283,7 +295,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
         keep_analysis(topology, newton->linear_solver());
         analyses_++;
       } else {
-        newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second);
+        newton = std::make_unique<solver::NewtonSolver>(sys, o, it->second.solver);
       }
       times_.analyze += seconds_since(t_stage);
       run(*newton);
@@ -313,6 +325,7 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   solves_ += rep.solves;
   factorizations_ += rep.factorizations;
   krylov_iterations_ += rep.krylov_iterations;
+  krylov_on_held_ += rep.krylov_on_held;
   local_corrections_ += rep.local_corrections;
   positions_++;
   t_stage = std::chrono::steady_clock::now();
@@ -338,7 +351,7 @@ const SlidingStudy::Solved* SlidingStudy::nearest_solved(const std::vector<doubl
 // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the most
 // recent few, which is what a sweep back and forth over a period revisits.
 void SlidingStudy::keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s) {
-  analysed_[topology] = std::move(s);
+  analysed_[topology] = Analysis{std::move(s), {}};
   analysed_order_.push_back(topology);
   while (analysed_order_.size() > kKeptAnalyses) {
     analysed_.erase(analysed_order_.front());

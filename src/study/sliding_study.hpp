@@ -70,6 +70,7 @@ class SlidingStudy {
   int solves() const { return solves_; }
   int factorizations() const { return factorizations_; }        // numeric factorisations
   int krylov_iterations() const { return krylov_iterations_; }  // CG iterations of Krylov Newton steps
+  int krylov_on_held() const { return krylov_on_held_; }  // of those steps, on a factorisation kept from before
   int local_corrections() const { return local_corrections_; }  // Newton's local steps
   // Positions of a new band connectivity solved by chord steps on the previous position's
   // factorisation alone (no analysis, no factorisation).
@@ -124,7 +125,13 @@ class SlidingStudy {
   std::vector<mesh::StripMesh> strips_;
   std::vector<std::vector<std::string>> strip_bodies_;
   std::vector<int> body_of_label_;
-  std::map<std::string, std::shared_ptr<solver::SymmetricSolver>> analysed_;  // by band topology
+  // By band topology: the analysed linear solver, and the shifts (per strip) of the position
+  // whose Jacobian it last factorised.
+  struct Analysis {
+    std::shared_ptr<solver::SymmetricSolver> solver;
+    std::vector<double> factorised_at;
+  };
+  std::map<std::string, Analysis> analysed_;
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
   StageTimes times_;
@@ -132,7 +139,7 @@ class SlidingStudy {
   std::shared_ptr<solver::SymmetricSolver> last_solver_;  // the last position's factorisation (chord steps)
   // The strips' linear elements translate rigidly: their terms are computed once.
   std::shared_ptr<solver::ElementCache> element_cache_ = std::make_shared<solver::ElementCache>();
-  int last_dofs_ = 0, foreign_chords_ = 0, krylov_iterations_ = 0;
+  int last_dofs_ = 0, foreign_chords_ = 0, krylov_iterations_ = 0, krylov_on_held_ = 0;
   solver::NewtonReport last_report_;
   PositionVisitor visitor_;
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
