@@ -51,10 +51,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
   auto t0 = clock::now();
   sys_.assemble(Eigen::VectorXd::Zero(n), R, nullptr);
   const double scale = R.norm();
-  // With krylov_on_held, the factorisation held at entry preconditions the first steps
-  // as this solve's own would.
-  own_fresh_ = opt_.krylov && opt_.krylov_on_held && lin_->factorized();
-  bool on_held = own_fresh_;
+  own_fresh_ = false;
+  const bool held = opt_.krylov && held_ && held_->factorized();
   bool use_chord = (opt_.chord_steps || opt_.chord_only) && !opt_.krylov && lin_->factorized() && !sys_.is_linear();
   bool have_K = !use_chord;
   sys_.assemble(x, R, use_chord ? nullptr : &K);
@@ -172,7 +170,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.time_assemble += seconds_since(t0);
       }
       bool stepped = false;
-      const SymmetricSolver* M = own_fresh_ ? lin_.get() : nullptr;
+      const SymmetricSolver* M = own_fresh_ ? lin_.get() : held ? held_.get() : nullptr;
       if (opt_.krylov && M && !sys_.is_linear()) {
         t0 = clock::now();
         const CgReport cg = preconditioned_cg(K, *M, -R, dx, {opt_.krylov_tolerance, opt_.krylov_max_iterations, true});
@@ -181,7 +179,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.solves += cg.iterations;
         stepped = cg.converged;
         if (stepped) rep.krylov_steps++;
-        if (stepped && on_held) rep.krylov_on_held++;
+        if (stepped && !own_fresh_) rep.krylov_on_held++;
       }
       if (!stepped) {
         if (!analysed_) {
@@ -196,7 +194,6 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
         rep.time_factorize += seconds_since(t0);
         rep.factorizations++;
         own_fresh_ = true;
-        on_held = false;
         t0 = clock::now();
         dx = lin_->solve(-R);
         rep.time_solve += seconds_since(t0);

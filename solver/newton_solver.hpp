@@ -44,11 +44,6 @@ struct NewtonOptions {
   // factorisation or on one at A = 0 was measured and not kept: the band's re-connection
   // alone leaves CG far from converging in 10 iterations, README, Speed, eleventh pass.)
   bool krylov = false;
-  // The first step too by conjugate gradients, on the factorisation the given linear solver
-  // already holds (the caller knows it is near: the same pattern at nearly the same
-  // configuration, e.g. the same position at another temperature); a fresh factorisation
-  // when CG does not converge.
-  bool krylov_on_held = false;
   double krylov_tolerance = 0.02;
   int krylov_max_iterations = 10;
 };
@@ -64,7 +59,7 @@ struct NewtonReport {
   int local_corrections = 0;              // accepted local steps
   int krylov_steps = 0;                   // Newton steps taken by preconditioned CG
   int krylov_iterations = 0;              // their preconditioner solves (counted in solves too)
-  int krylov_on_held = 0;                 // of those steps, on the factorisation held at entry
+  int krylov_on_held = 0;                 // of those steps, on the factorisation given by precondition_with
   bool cold_start = false;                // the given start was worse than zero
   double time_assemble = 0, time_factorize = 0, time_solve = 0, time_local = 0, time_analyze = 0;
   std::string linear_solver;
@@ -80,6 +75,10 @@ class NewtonSolver {
   // (a sliding mesh whose band kept its connectivity); with none given, the pattern is
   // analysed at the first factorisation (analysed() then says so).
   NewtonSolver(const MagnetostaticSystem& system, NewtonOptions options, std::shared_ptr<SymmetricSolver> analysed);
+  // With krylov steps: the first steps too by CG, preconditioned with this factorisation (of
+  // the same unknowns; the caller knows it is near, e.g. the same place at another
+  // temperature), until one does not converge and this solve factorises its own Jacobian.
+  void precondition_with(std::shared_ptr<const SymmetricSolver> held) { held_ = std::move(held); }
   bool analysed() const { return analysed_; }
   std::shared_ptr<SymmetricSolver> linear_solver() const { return lin_; }
   // Solves in place from the initial guess x (warm start); x is resized if empty.
@@ -95,6 +94,7 @@ class NewtonSolver {
   double t_analyze_ = 0;
   bool analysed_ = false;
   bool own_fresh_ = false;  // lin_ was factorised during this solve
+  std::shared_ptr<const SymmetricSolver> held_;  // precondition_with's, until own_fresh_
   std::unique_ptr<LocalCorrection> correction_;  // built on first use
 };
 

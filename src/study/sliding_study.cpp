@@ -257,17 +257,28 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   if (o.krylov) {
     // Krylov steps after the first, on this position's factorisation (the chord attempt on
     // the last position's below gives way: CG on the own factorisation does what it did).
-    // The first too when this connectivity's kept factorisation was taken within half the
-    // band's thickness of here (the same position at another temperature, the last steps of
-    // an equilibrium search): the band's elements barely sheared, only the steel's working
-    // points moved. Prototype cell (bench_analyze): 177 -> 152 factorisations.
-    o.krylov_on_held = false;
-    if (it != analysed_.end() && it->second.factorised_at.size() == shifts.size()) {
-      double d = 0;
-      for (size_t k = 0; k < shifts.size(); ++k) d = std::max(d, std::abs(shifts[k] - it->second.factorised_at[k]));
-      o.krylov_on_held = d <= 0.5 * band_thickness_;
-    }
+    // The first steps too, on a kept factorisation taken within a band's thickness of here:
+    // this connectivity's (the same place at another temperature, the last steps of an
+    // equilibrium search: the band's elements barely sheared, only the steel's working points
+    // moved), else the last position's (a small step that re-connected a few band
+    // triangles). Prototype cell, one thread: 177 -> 152 factorisations with this
+    // connectivity's alone, 147 with the last position's too (at two band thicknesses 138,
+    // but more CG iterations and no faster); CG that does not converge factorises after all.
+    auto distance = [&](const std::vector<double>& at) {
+      double d = std::numeric_limits<double>::infinity();
+      if (at.size() != shifts.size()) return d;
+      d = 0;
+      for (size_t k = 0; k < shifts.size(); ++k) d = std::max(d, std::abs(shifts[k] - at[k]));
+      return d;
+    };
+    std::shared_ptr<const solver::SymmetricSolver> held;
+    if (it != analysed_.end() && distance(it->second.factorised_at) <= band_thickness_) held = it->second.solver;
+    if (!held && !solved_.empty())
+      if (const auto last = analysed_.find(solved_.back().topology);
+          last != analysed_.end() && last->second.dofs == sys.num_dofs() && distance(last->second.factorised_at) <= band_thickness_)
+        held = last->second.solver;
     solver::NewtonSolver newton(sys, o, it == analysed_.end() ? nullptr : it->second.solver);
+    newton.precondition_with(held);
     run(newton);
     times_.analyze += rep.time_analyze;
     if (it == analysed_.end() && newton.analysed()) {
@@ -275,7 +286,8 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
       analyses_++;
     }
     if (rep.factorizations > 0)
-      if (const auto kept = analysed_.find(topology); kept != analysed_.end()) kept->second.factorised_at = shifts;
+      if (const auto kept = analysed_.find(topology); kept != analysed_.end())
+        kept->second.factorised_at = shifts, kept->second.dofs = sys.num_dofs();
   } else {
     // A new band connectivity: chord steps on the last position's factorisation first (its
     // band unknowns are numbered by place, so it is a close Jacobian); only if they stall is
@@ -315,7 +327,8 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   if (given_start || nearest) shifts_prev_.clear();  // no extrapolation across a jump
   warm_start_.resize(0);
   solved_.push_back({shifts, topology, x});
-  if (solved_.size() > kKeptSolutions) solved_.pop_front();
+  while (solved_.size() > kKeptSolutions || solved_.size() * x.size() * sizeof(double) > kKeptSolutionBytes)
+    solved_.pop_front();
   x_ = x;
   common_dofs_ = common;
   unknowns_ = sys.num_dofs();

@@ -130,6 +130,7 @@ class SlidingStudy {
   struct Analysis {
     std::shared_ptr<solver::SymmetricSolver> solver;
     std::vector<double> factorised_at;
+    int dofs = 0;
   };
   std::map<std::string, Analysis> analysed_;
   std::deque<std::string> analysed_order_;                                      // oldest first
@@ -145,13 +146,16 @@ class SlidingStudy {
   Eigen::VectorXd x_, x_prev_, warm_start_;                    // last solution; common part of the one before
   std::vector<double> shifts_last_, shifts_prev_; // per strip, of those two positions
   // The last positions solved (shifts per strip, band connectivity, solution): warm starts
-  // after a jump.
+  // after a jump. 64 keep an analysis's early positions within reach (the prototype cell's
+  // eddy damping near the input curve's first positions, ~40 positions later: a cold start
+  // there, a first residual of 0.17 from them).
   struct Solved {
     std::vector<double> shifts;
     std::string topology;
     Eigen::VectorXd x;
   };
-  static constexpr size_t kKeptSolutions = 16;
+  // At most 64, and at most 32 MB of them (a device study's 1.2e5 unknowns: 34).
+  static constexpr size_t kKeptSolutions = 64, kKeptSolutionBytes = size_t{32} << 20;
   std::deque<Solved> solved_;
   const Solved* nearest_solved(const std::vector<double>& shifts, int keep) const;
   int common_dofs_ = 0;
