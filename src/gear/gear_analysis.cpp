@@ -1,6 +1,8 @@
-// analyze_gear: the gear analysis set up once and its steps run in a fixed order on two
+// analyze_gear: the gear analysis set up once and its steps run as a graph on up to two
 // threads (gear_analysis_impl.hpp lists the steps and where each lives).
 #include "gear/gear_analysis_impl.hpp"
+
+#include "common/task_graph.hpp"
 
 namespace zg::gear::detail {
 
@@ -49,96 +51,132 @@ GearFigures GearAnalysis::run() {
         fa_.st->setup();
         fb_.st = fa_.st->twin();
       });
-  // Which study solves what is fixed here, so the figures do not depend on the threads.
-  // Thread A: the input curve, the stall (also over temperature). Thread B: the fast curve.
-  // On a mesh of its own (the default when the cell is finer than coarse) the curve costs B
-  // ~a third of A's steps, so B goes on with the fast-stage steps that need only the curve
-  // (fast_steps_beside_the_input); on the cell's mesh two studies share it, A taking the last
-  // sixth after its steps (measured on the prototype, draft: a fast position costs ~2.2 input
-  // positions; the last quarter left A 2.7 s behind B, the last sixth: cell 19.3 -> 18.6 s).
-  // Then, with the curve known: A takes k_a effective (the rest of it), the fast stage over
-  // temperature, the device's static test (two studies on the coarse pair, ~5.5 s each) and
-  // its eddy damping (a study of its own on the same mesh, ~4 s); B the stencil and the fast
-  // stall (unless done beside the input), the displacement ratio, the cell's eddy damping and
-  // the device's fast-stage stiffness (two studies, ~9 s each). Each device part is a study of
-  // its own, so which thread runs it does not change a figure.
+  // The analysis's steps as a graph (common/task_graph.hpp): each step works on its own
+  // studies, and steps on the same study wait for each other, so every study solves the same
+  // positions in the same order whatever the threads, and the figures are those of one thread.
+  // Two workers take the first ready step in the order below. Studies: in_ (the input stage,
+  // the fast locked; later both moving), curve_st_ (the fast curve on a mesh of its own), fa_
+  // and fb_ (the fast stage on the cell's mesh; on the cell's mesh they share the curve, fb_
+  // the last sixth), and the device's, each of its own.
+  // The order below is the workers' preference among ready steps. Measured with bench_analyze
+  // - 2 (the prototype cell: draft, the curve on coarse): one worker takes the input's curve,
+  // stall and temperatures (7.1 s), the other the fast curve (5.0 s) and the stencil (0.9 s),
+  // then k_a effective's nearer half (3.3 s); the first the fast stall and temperatures and
+  // the farther half (1.8 + 2.3 s), the second the displacement ratio and damping (2.3 s):
+  // the cell 11.8 s, where two fixed phases gave 12.5 s; the n = 5 gear, whose input curve is
+  // two thirds of its work, 20.4 -> 17.5 s; the prototype with its device 27.0 -> 27.5 s
+  // (the device's four long parts, ~30 s, dominate; its order tried: this one is best of three).
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
-  fast_on_input_thread_ = n_fast - cut;
-  in_parallel(
-      [&] {
-        timed("input curve", [&] { sample_input_curve(); });
-        timed("stall", [&] { find_stall(); });
-        timed("input over temperature", [&] { input_over_temperature(); });
-        if (cut < n_fast) timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
-      },
-      [&] {
-        timed("fast curve", [&] { fast.solve(curve_apart_ ? *curve_st_ : *fa_.st, 0, cut); });
-        if (!curve_apart_) return;
-        fast_curve_figures(fast.finish());
-        fast_steps_beside_the_input();
+  fast_on_study_b_ = n_fast - cut;
+  TaskGraph steps;
+  const auto input = steps.add("input curve, stall, temperatures", {}, [&] {
+    timed("input curve", [&] { sample_input_curve(); });
+    timed("stall", [&] { find_stall(); });
+    timed("input over temperature", [&] { input_over_temperature(); });
+  });
+  const auto curve = steps.add("fast curve", {}, [&] {
+    timed("fast curve", [&] { fast.solve(curve_apart_ ? *curve_st_ : *fa_.st, 0, cut); });
+  });
+  std::vector<TaskGraph::Id> curve_parts{curve};
+  if (cut < n_fast)
+    curve_parts.push_back(steps.add("fast curve, last sixth", {}, [&] {
+      timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
+    }));
+  const auto curve_known = steps.add("fast curve figures", curve_parts, [&] {
+    fast_curve_positions_ = curve_apart_ ? curve_st_->positions() : fa_.st->positions() + fb_.st->positions();
+    fast_curve_figures(fast.finish());
+  });
+  // Study A: the stable point, the working amplitude, the stencil.
+  const auto near = steps.add("fast stable point and stencil", {curve_known}, [&] {
+    if (!fast_stable_) return;
+    const int a0 = fa_.st->positions();
+    timed("fast equilibrium", [&] { fast_equilibrium(); });
+    g_.working_amplitude = working_amplitude();
+    if (opt_.fast_local_stiffness) timed("fast stiffness", [&] { fast_local_stiffness(); });
+    count_fast_stiffness_positions(fa_.st->positions() - a0);
+  });
+  // k_a effective's first quadrature round: the nearer half on study A, the rest on study B.
+  const auto describe_near = steps.add("k_a effective, nearer half", {near}, [&] {
+    if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
+    const int a0 = fa_.st->positions();
+    timed("fast effective stiffness, nearer half", [&] {
+      const std::vector<double> xs = describing_points_by_distance();
+      presolve_describing_points(fa_, xs, 0, xs.size() / 2);
+    });
+    count_fast_stiffness_positions(fa_.st->positions() - a0);
+  });
+  // Study B: the fast stall about the curve's peak, the fast stage over temperature there
+  // (the stall's neighbours start it warm and precondition it).
+  const auto far = steps.add("fast stall and temperatures", {curve_known}, [&] {
+    if (fast_stable_ && opt_.fast_local_stiffness) {
+      const int b0 = fb_.st->positions();
+      timed("fast stall", [&] { fast_stall(fb_); });
+      count_fast_stiffness_positions(fb_.st->positions() - b0);
+    }
+    timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
+  });
+  const auto describe_far = steps.add("k_a effective, farther half", {near, far}, [&] {
+    if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
+    const int b0 = fb_.st->positions();
+    timed("fast effective stiffness, farther half", [&] {
+      const std::vector<double> xs = describing_points_by_distance();
+      presolve_describing_points(fb_, xs, xs.size() / 2, xs.size());
+    });
+    count_fast_stiffness_positions(fb_.st->positions() - b0);
+  });
+  // The device: its static test (two studies), its fast-stage stiffness (two) and its damping,
+  // ahead of the displacement ratio and damping (each part is long: taken when ready, they
+  // leave the short ones to fill the end).
+  if (opt_.device) {
+    const auto plan = steps.add("device plan", {input}, [&] { plan_device(); });
+    const auto plan_fast = steps.add("device fast-stage plan", {plan, near}, [&] {
+      if (device_ && fast_stable_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
+        device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
+                                                                  g_.working_amplitude, device_paired(false));
+    });
+    for (int part : {0, 1})
+      steps.add("device fast-stage stiffness", {plan_fast}, [this, part] {
+        if (device_fast_)
+          timed(part == 0 ? "device fast-stage stiffness, first part" : "device fast-stage stiffness, second part",
+                [&] { device_fast_part(part); });
       });
-  fast_curve_positions_ = curve_apart_ ? curve_st_->positions() : fa_.st->positions() + fb_.st->positions();
+    for (int part : {0, 1})
+      steps.add("device static test", {plan}, [this, part] {
+        if (device_)
+          timed(part == 0 ? "device static test, input at and above its equilibrium"
+                          : "device static test, input below its equilibrium",
+                [&] { device_part(part); });
+      });
+    steps.add("device eddy damping", {plan_fast}, [&] {
+      if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
+    });
+  }
+  // The input study again, both stages moving: the displacement ratio and the damping.
+  const auto input_rest = steps.add("displacement ratio and damping", {input, near}, [&] {
+    if (!fast_stable_) return;
+    if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
+    if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
+    if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
+    if (opt_.damping && opt_.damping_along_input > 0)
+      timed("eddy damping along the input curve", [&] { damping_along_input(); });
+  });
+  (void)far, (void)describe_near, (void)describe_far, (void)input_rest;
+  steps.run(g_.threads);
   if (curve_apart_)
     note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
                      "local and effective, fast stall) on the cell's; the curve's positions do not enter the "
                      "demagnetisation margins",
                      g_.fast_curve_mesh, d_.mesh_quality));
-  if (opt_.device) plan_device();
-  if (!curve_apart_) fast_curve_figures(fast.finish());
   if (fast_stable_) {
-    if (!fast_steps_done_) {
-      timed("fast equilibrium", [&] { fast_equilibrium(); });
-      g_.working_amplitude = working_amplitude();
-    }
-    if (device_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
-      device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
-                                                                g_.working_amplitude, device_paired(false));
-    const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
-    int b1 = b0;
-    // With the curve apart and no device, the fast stage over temperature goes to the second
-    // thread (study A), which has only the input study's displacement ratio and damping left.
-    const bool fast_T_on_b = curve_apart_ && !device_;
-    // A lean analysis leaves the second thread nothing but a share of k_a effective's solves.
-    const bool lean = !opt_.fast_local_stiffness && !opt_.displacement_ratio && !opt_.damping && !device_;
-    if (lean && !fast_steps_done_)
-      timed("fast effective stiffness, both studies", [&] { presolve_describing_points_on_both_studies(); });
-    in_parallel(
-        [&] {
-          timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
-          b1 = fb_.st->positions();
-          if (!fast_T_on_b) timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
-          if (device_) timed("device static test, input at and above its equilibrium", [&] { device_part(0); });
-          if (device_) timed("device static test, input below its equilibrium", [&] { device_part(1); });
-          if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
-        },
-        [&] {
-          if (opt_.fast_local_stiffness && !fast_steps_done_)
-            timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
-          g_.fast_stiffness_positions += fa_.st->positions() - a0;
-          if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
-          if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
-          if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
-          if (opt_.damping && opt_.damping_along_input > 0)
-            timed("eddy damping along the input curve", [&] { damping_along_input(); });
-          if (fast_T_on_b) timed("fast over temperature", [&] { fast_over_temperature(*fa_.st, x_fast_peak_curve_); });
-          if (device_fast_) timed("device fast-stage stiffness, first part", [&] { device_fast_part(0); });
-          if (device_fast_) timed("device fast-stage stiffness, second part", [&] { device_fast_part(1); });
-        });
-    g_.fast_stiffness_positions += b1 - b0;
+    // The quadrature, its first round read from the two studies' forces (further rounds, if
+    // its check asks for them, on study B).
+    timed("fast effective stiffness", [&] { fast_effective_stiffness(); });
     if (opt_.amplitude_curve) {
       const int start = fa_.st->positions();
       timed("amplitude curve", [&] { amplitude_figures(); });
       amplitude_positions_ = fa_.st->positions() - start;
     }
-  } else {
-    in_parallel([&] { timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); }); },
-                [&] {
-                  if (device_) timed("device static test", [&] {
-                    device_part(1);
-                    device_part(0);
-                  });
-                });
   }
   demag_fast_.take(*fa_.st, "fast", d_.temperature_C, lf_);
   demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C, lf_);

@@ -196,8 +196,8 @@ struct AnalysisOptions {
   int refine = 0;
   int sample_factor = 1;
   // Independent steps run on two threads (the input and the fast-stage studies, the device
-  // solves); every study solves the same positions in the same order, so the figures do
-  // not depend on it.
+  // solves: a graph of steps, common/task_graph.hpp); every study solves the same positions
+  // in the same order, so the figures do not depend on it.
   int threads = 2;
   // On a mirror-symmetric cell (found by gear/mirror_symmetry.hpp, never assumed) solve only
   // positive shifts: the negative ones are their mirror images (F(-x) = -F(x)).

@@ -115,9 +115,8 @@ void GearAnalysis::fast_equilibrium() {
   }
 }
 
-// Study A: the local k_a by a five-point stencil at the stable point, then the fast stall
-// by a parabola through three solves around the curve's peak.
-void GearAnalysis::fast_local_stiffness_and_stall() {
+// Study A: the local k_a by a five-point stencil at the stable point.
+void GearAnalysis::fast_local_stiffness() {
   const double h = h_fast_;
   if (odd_ && g_.fast_equilibrium == 0) fast_force_jump(fa_, h / 8);  // where the stencil starts (its negative side is mirrored)
   // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
@@ -130,10 +129,14 @@ void GearAnalysis::fast_local_stiffness_and_stall() {
                      "it unstable, and the fast stage rests elsewhere; a fast curve that resolves the ripple (the "
                      "default step) finds where",
                      loc.k * 1e-3));
+}
+
+// The fast stall: a parabola through three solves around the curve's peak, on either study.
+void GearAnalysis::fast_stall(FastSide& side) {
   say("fast-stage stall force");
-  const double d = h / 4, x = x_fast_peak_curve_;
-  const double fm = std::abs(fast_force_jump(fa_, x - d)), f0 = std::abs(fast_force(fa_, x)),
-               fp = std::abs(fast_force(fa_, x + d));
+  const double d = h_fast_ / 4, x = x_fast_peak_curve_;
+  const double fm = std::abs(fast_force_jump(side, x - d)), f0 = std::abs(fast_force(side, x)),
+               fp = std::abs(fast_force(side, x + d));
   g_.fast_stall_force = parabola_peak(fm, f0, fp, x, d, x_fast_peak_);
 }
 
@@ -145,7 +148,7 @@ void GearAnalysis::fast_effective_stiffness() {
   double last = std::numeric_limits<double>::infinity();
   const DescribingStiffness ds = describing_stiffness_by_solves(
       [&](double x) {
-        // A force study A has already solved (presolve_describing_points_on_both_studies).
+        // A force study A has already solved (its nearer half of the first round, run).
         const double xs = odd_ && x < 0 ? -x : x;
         if (const auto it = fa_.memo.find(xs); it != fa_.memo.end()) return x < 0 && odd_ ? -it->second : it->second;
         // Each round starts a sweep at the stroke's far end: a jump.
@@ -168,11 +171,9 @@ int GearAnalysis::describing_points_first_round() const {
                                     : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
 }
 
-// When nothing else is left for the second thread (a lean analysis: no local k_a, no
-// displacement ratio, no damping, no device), the quadrature's first round is split: study A
-// solves the points nearer the equilibrium, study B the outer ones, each as an ascending sweep;
-// fast_effective_stiffness then reads A's forces from its memo. The same study solves the
-// same points whatever the threads, so the figure does not depend on them.
+// The first round's points on the positive side (all of them, unless the cell is
+// mirror-symmetric), nearest the stable point first: study A solves the nearer half as an
+// ascending sweep, study B the rest (run); fast_effective_stiffness then reads their forces.
 std::vector<double> GearAnalysis::describing_points_by_distance() const {
   const int M = describing_points_first_round();
   std::vector<double> xs;
@@ -192,39 +193,9 @@ void GearAnalysis::presolve_describing_points(FastSide& side, const std::vector<
   for (size_t i = first; i < last && i < xs.size(); ++i) i == first ? fast_force_jump(side, xs[i]) : fast_force(side, xs[i]);
 }
 
-void GearAnalysis::presolve_describing_points_on_both_studies() {
-  if (!(g_.working_amplitude > 0)) return;
-  const std::vector<double> xs = describing_points_by_distance();
-  const size_t half = xs.size() / 2;
-  in_parallel([&] { presolve_describing_points(fa_, xs, 0, half); },
-              [&] { presolve_describing_points(fb_, xs, half, xs.size()); });
-}
-
-// With the fast curve on a mesh of its own (cheaper than the cell's), the second thread
-// finishes it long before the input's steps are done, and goes on with what needs only the
-// curve, on study A: the stable point, the local k_a and the fast stall, and the nearest
-// sixteenth of k_a effective's first quadrature round (fast_effective_stiffness solves the
-// rest on study B). Measured on the prototype (draft, the curve on coarse; bench_analyze - 2):
-// the input's steps 7.3 s, the curve 4.8 s and the stencil and stall 2.5 s, so a sixteenth
-// (0.4 s) evens the two threads (7.3 / 7.7 s, then 4.7 / 4.7 s; the cell 12.6 s), where an
-// eighth gave 13.4 s and a quarter 14.5 s (a quarter was right before the Krylov steps and
-// the warm starts from the nearest solved position made the input's steps cheaper). Fixed
-// here, whatever the threads: the figures do not depend on them.
-void GearAnalysis::fast_steps_beside_the_input() {
-  if (!fast_stable_) return;
-  timed("fast equilibrium", [&] { fast_equilibrium(); });
-  g_.working_amplitude = working_amplitude();
-  const int a0 = fa_.st->positions();
-  if (opt_.fast_local_stiffness) timed("fast stiffness and stall", [&] { fast_local_stiffness_and_stall(); });
-  if (g_.working_amplitude > 0)
-    // Without the stencil and the stall (a lean sizing evaluation) the nearer half.
-    timed(opt_.fast_local_stiffness ? "fast effective stiffness, nearest sixteenth" : "fast effective stiffness, nearer half",
-          [&] {
-            const std::vector<double> xs = describing_points_by_distance();
-            presolve_describing_points(fa_, xs, 0, opt_.fast_local_stiffness ? xs.size() / 16 : xs.size() / 2);
-          });
-  g_.fast_stiffness_positions = fa_.st->positions() - a0;
-  fast_steps_done_ = true;
+void GearAnalysis::count_fast_stiffness_positions(int n) {
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  g_.fast_stiffness_positions += n;
 }
 
 std::string GearAnalysis::fast_curve_preset() const {

@@ -141,18 +141,17 @@ class GearAnalysis {
   CurveSampling fast_sampling();
   void fast_curve_figures(SampledCurve sc);
   void fast_equilibrium();
-  void fast_local_stiffness_and_stall();
+  void fast_local_stiffness();     // on study A
+  void fast_stall(FastSide& side);
+  void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
   int describing_points_first_round() const;
   // The first round's positive-side points (on a mirror-symmetric cell), nearest the stable
   // point first; the nearer half is what study A presolves.
   std::vector<double> describing_points_by_distance() const;
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
-  void presolve_describing_points_on_both_studies();
-  // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset, and
-  // the steps that need only the curve, run on the second thread beside the input's.
+  // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
   std::string fast_curve_preset() const;
-  void fast_steps_beside_the_input();
   double working_amplitude();
   void amplitude_figures();
   void fast_over_temperature(study::SlidingStudy& st, double x);
@@ -197,7 +196,7 @@ class GearAnalysis {
   Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
   int input_curve_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
-  int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_input_thread_ = 0;
+  int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_study_b_ = 0;
   bool fast_stable_ = false;
   bool fast_resolves_ripple_ = true;  // the fast curve has >= 3 samples per shortest cogging period
   study::StudyOptions so_;
@@ -205,7 +204,6 @@ class GearAnalysis {
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
   std::unique_ptr<study::SlidingStudy> curve_st_;  // the fast curve's, when on a mesh of its own
   bool curve_apart_ = false;
-  bool fast_steps_done_ = false;  // the stable point, k_a local and the fast stall, beside the input
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
