@@ -153,7 +153,8 @@ GearFigures GearAnalysis::run() {
     });
   }
   // The input study again, both stages moving: the displacement ratio and the damping.
-  const auto input_rest = steps.add("displacement ratio and damping", {input, near}, [&] {
+  // After the fast stall too: the displacement ratio's force tolerance is a share of it.
+  const auto input_rest = steps.add("displacement ratio and damping", {input, near, far}, [&] {
     if (!fast_stable_) return;
     if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
     if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
