@@ -31,6 +31,9 @@ TEST(AnalysisThreads, TwoThreadsGiveTheFiguresOfOne) {
   EXPECT_EQ(a.k_a, b.k_a);
   EXPECT_EQ(a.k_a_effective, b.k_a_effective);
   EXPECT_EQ(a.ratio_displacement, b.ratio_displacement);
+  EXPECT_EQ(a.fast_stall_force, b.fast_stall_force);
+  EXPECT_EQ(a.fast_equilibrium, b.fast_equilibrium);
+  EXPECT_EQ(a.c_a, b.c_a);
   EXPECT_EQ(a.stall_vs_T, b.stall_vs_T);
   EXPECT_EQ(a.demag_min_margin, b.demag_min_margin);
   EXPECT_EQ(a.positions, b.positions);
