@@ -35,6 +35,19 @@ study::StudyOptions fast() {
   return o;
 }
 
+// The cell with nonlinear AISI 1010 teeth, and the gear analysis's Newton: Krylov steps to the
+// analysis's tolerances.
+model::RegionsModel nonlinear_cell() {
+  model::RegionsModel m = cell(0.5 * mm);
+  m.materials[1] = zg::testing::steel_1010("iron");
+  return m;
+}
+study::StudyOptions krylov_newton() {
+  study::StudyOptions o = fast();
+  o.newton.residual_tol = 1e-4, o.newton.force_tol = 1e-5, o.newton.krylov = true;
+  return o;
+}
+
 double teeth_force_remeshed(double h, double shift) {
   study::MagnetostaticStudy s(study::shifted_model(cell(h), "teeth", shift), fast());
   s.run();
@@ -141,17 +154,15 @@ TEST(Sliding, NewMaterialsScaleTheForceWithBrSquared) {
 }
 
 // A jump back to a position solved before starts from that position's solution (kept with the
-// last 16 solved), not from the last one's: the cell above with nonlinear AISI 1010 teeth,
+// last 64 solved), not from the last one's: the cell above with nonlinear AISI 1010 teeth,
 // swept 0..8 mm in 2 mm steps, then at 8 mm again and back at 2 mm. The start there is the
 // converged solution with its band (the same connectivity: measured first residuals 8.6e-8
 // and 4.0e-6, where the band's unknowns started from their edges' means gave 0.31 and 0.68),
 // so a single Newton step, the one that confirms the forces have settled, ends the solve; and
 // the force is the first visit's to the forces' tolerance (1e-5 of the largest).
 TEST(Sliding, AJumpBackStartsFromTheNearestSolvedPosition) {
-  model::RegionsModel m = cell(0.5 * mm);
-  m.materials[1] = zg::testing::steel_1010("iron");
-  study::StudyOptions o = fast();
-  o.newton.residual_tol = 1e-4, o.newton.force_tol = 1e-5, o.newton.krylov = true;
+  model::RegionsModel m = nonlinear_cell();
+  const study::StudyOptions o = krylov_newton();
   study::SlidingStudy s(m, o, "teeth");
   s.setup();
   double f2 = 0, fmax = 0;
@@ -178,10 +189,8 @@ TEST(Sliding, AJumpBackStartsFromTheNearestSolvedPosition) {
 // gradients on it take every Newton step: no factorisation at all. The force is a fresh
 // study's (new materials, its own factorisations) to the two solves' force tolerances.
 TEST(Sliding, AnotherTemperatureAtTheSamePlaceTakesNoFactorisation) {
-  model::RegionsModel m = cell(0.5 * mm);
-  m.materials[1] = zg::testing::steel_1010("iron");
-  study::StudyOptions o = fast();
-  o.newton.residual_tol = 1e-4, o.newton.force_tol = 1e-5, o.newton.krylov = true;
+  model::RegionsModel m = nonlinear_cell();
+  const study::StudyOptions o = krylov_newton();
   study::SlidingStudy s(m, o, "teeth");
   s.setup();
   s.solve_at(1.3 * mm);

@@ -17,18 +17,23 @@
 namespace {
 constexpr double F0 = 300.0, w = 2e-3, x_star = 1.234e-3;
 double force(double x) { return -F0 * std::tanh((x - x_star) / w); }
+// stable_root on that force from x0 with stiffness k, to 1e-8 m; counts the solves.
+double settle(double x0, double k, int& solves, bool& ok) {
+  solves = 0;
+  return zg::gear::stable_root(
+      [&](double s) {
+        ++solves;
+        return force(s);
+      },
+      x0, k, 10 * w, 1e-12 * F0, 1e-8, ok);
+}
 }  // namespace
 
 TEST(StableRoot, SecantStepsApproachFromOneSideSuperlinearly) {
   const double k_true = F0 / w, k = 2.4 * k_true, x0 = x_star - 0.3 * w, xtol = 1e-8;
   int solves = 0;
   bool ok = false;
-  const double x = zg::gear::stable_root(
-      [&](double s) {
-        ++solves;
-        return force(s);
-      },
-      x0, k, 10 * w, 1e-12 * F0, xtol, ok);
+  const double x = settle(x0, k, solves, ok);
   const double linear = std::log(std::abs(x0 - x_star) / xtol) / std::log(1 / (1 - k_true / k));
   std::printf("%d solves (steps of F/k alone: %.1f), |x - x*| = %.2e m\n", solves, linear, std::abs(x - x_star));
   EXPECT_TRUE(ok);
@@ -40,12 +45,7 @@ TEST(StableRoot, AStepPastTheZeroIsBracketedAndRefined) {
   const double k_true = F0 / w, xtol = 1e-8;
   int solves = 0;
   bool ok = false;
-  const double x = zg::gear::stable_root(
-      [&](double s) {
-        ++solves;
-        return force(s);
-      },
-      x_star + 0.2 * w, 0.4 * k_true, 10 * w, 1e-12 * F0, xtol, ok);
+  const double x = settle(x_star + 0.2 * w, 0.4 * k_true, solves, ok);
   std::printf("%d solves, |x - x*| = %.2e m\n", solves, std::abs(x - x_star));
   EXPECT_TRUE(ok);
   EXPECT_LT(std::abs(x - x_star), xtol);
