@@ -2,8 +2,6 @@
 // threads (gear_analysis_impl.hpp lists the steps and where each lives).
 #include "gear/gear_analysis_impl.hpp"
 
-#include "common/task_graph.hpp"
-
 namespace zg::gear::detail {
 
 GearAnalysis::GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress)
@@ -97,7 +95,7 @@ GearFigures GearAnalysis::run() {
     count_fast_stiffness_positions(fa_.st->positions() - a0);
   });
   // k_a effective's first quadrature round: the nearer half on study A, the rest on study B.
-  const auto describe_near = steps.add("k_a effective, nearer half", {near}, [&] {
+  steps.add("k_a effective, nearer half", {near}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int a0 = fa_.st->positions();
     timed("fast effective stiffness, nearer half", [&] {
@@ -116,7 +114,7 @@ GearFigures GearAnalysis::run() {
     }
     timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
   });
-  const auto describe_far = steps.add("k_a effective, farther half", {near, far}, [&] {
+  steps.add("k_a effective, farther half", {near, far}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int b0 = fb_.st->positions();
     timed("fast effective stiffness, farther half", [&] {
@@ -125,36 +123,10 @@ GearFigures GearAnalysis::run() {
     });
     count_fast_stiffness_positions(fb_.st->positions() - b0);
   });
-  // The device: its static test (two studies), its fast-stage stiffness (two) and its damping,
-  // ahead of the displacement ratio and damping (each part is long: taken when ready, they
-  // leave the short ones to fill the end).
-  if (opt_.device) {
-    const auto plan = steps.add("device plan", {input}, [&] { plan_device(); });
-    const auto plan_fast = steps.add("device fast-stage plan", {plan, near}, [&] {
-      if (device_ && fast_stable_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
-        device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
-                                                                  g_.working_amplitude, device_paired(false));
-    });
-    for (int part : {0, 1})
-      steps.add("device fast-stage stiffness", {plan_fast}, [this, part] {
-        if (device_fast_)
-          timed(part == 0 ? "device fast-stage stiffness, first part" : "device fast-stage stiffness, second part",
-                [&] { device_fast_part(part); });
-      });
-    for (int part : {0, 1})
-      steps.add("device static test", {plan}, [this, part] {
-        if (device_)
-          timed(part == 0 ? "device static test, input at and above its equilibrium"
-                          : "device static test, input below its equilibrium",
-                [&] { device_part(part); });
-      });
-    steps.add("device eddy damping", {plan_fast}, [&] {
-      if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
-    });
-  }
+  if (opt_.device) add_device_steps(steps, input, near);
   // The input study again, both stages moving: the displacement ratio and the damping.
   // After the fast stall too: the displacement ratio's force tolerance is a share of it.
-  const auto input_rest = steps.add("displacement ratio and damping", {input, near, far}, [&] {
+  steps.add("displacement ratio and damping", {input, near, far}, [&] {
     if (!fast_stable_) return;
     if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
     if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
@@ -162,7 +134,6 @@ GearFigures GearAnalysis::run() {
     if (opt_.damping && opt_.damping_along_input > 0)
       timed("eddy damping along the input curve", [&] { damping_along_input(); });
   });
-  (void)far, (void)describe_near, (void)describe_far, (void)input_rest;
   steps.run(g_.threads);
   if (curve_apart_)
     note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
@@ -188,6 +159,34 @@ GearFigures GearAnalysis::run() {
   collect_statistics();
   g_.time_s = seconds_since(t0);
   return g_;
+}
+
+// The device's steps: its static test (two studies), its fast-stage stiffness (two) and its damping,
+// ahead of the displacement ratio and damping (each part is long: taken when ready, they
+// leave the short ones to fill the end).
+void GearAnalysis::add_device_steps(TaskGraph& steps, TaskGraph::Id input, TaskGraph::Id near) {
+  const auto plan = steps.add("device plan", {input}, [&] { plan_device(); });
+  const auto plan_fast = steps.add("device fast-stage plan", {plan, near}, [&] {
+    if (device_ && fast_stable_ && opt_.device_fast_stiffness && g_.working_amplitude > 0)
+      device_fast_ = std::make_unique<DeviceFastStiffnessSweep>(device_design(false), so_, g_.fast_equilibrium,
+                                                                g_.working_amplitude, device_paired(false));
+  });
+  for (int part : {0, 1})
+    steps.add("device fast-stage stiffness", {plan_fast}, [this, part] {
+      if (device_fast_)
+        timed(part == 0 ? "device fast-stage stiffness, first part" : "device fast-stage stiffness, second part",
+              [&] { device_fast_part(part); });
+    });
+  for (int part : {0, 1})
+    steps.add("device static test", {plan}, [this, part] {
+      if (device_)
+        timed(part == 0 ? "device static test, input at and above its equilibrium"
+                        : "device static test, input below its equilibrium",
+              [&] { device_part(part); });
+    });
+  steps.add("device eddy damping", {plan_fast}, [&] {
+    if (device_fast_ && opt_.damping) timed("device eddy damping", [&] { device_damping(); });
+  });
 }
 
 void GearAnalysis::say(const std::string& s) {

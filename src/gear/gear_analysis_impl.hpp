@@ -22,6 +22,7 @@
 #include "study/eddy_damping.hpp"
 #include "study/sliding_study.hpp"
 #include "gear/gear_analysis.hpp"
+#include "common/task_graph.hpp"
 
 namespace zg::gear::detail {
 
@@ -104,6 +105,9 @@ class GearAnalysis {
   GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress);
 
   GearFigures run();
+  // The device's parts as steps of the analysis's graph (run): after the input's steps and
+  // the fast stage's stable point.
+  void add_device_steps(TaskGraph& steps, TaskGraph::Id input, TaskGraph::Id near);
 
  private:
   void say(const std::string& s);
