@@ -1,12 +1,17 @@
 // Issue 13: `mpirun -n 2 zgear batch` gives the summary `zgear batch --jobs 1` gives: the same
 // items with the same status and the same figures (each item is the same child process, only
 // the rank that runs it differs), a broken item failed on whichever rank took it, and a
-// re-run under mpirun skips what the first run finished. Skipped when the build has no MPI.
+// re-run under mpirun skips what the first run finished; an item whose process is killed
+// (as the OOM killer would) costs only that item, which the summary names, and the next run
+// re-runs it alone. Skipped when the build has no MPI.
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli_runner.hpp"
 
@@ -26,6 +31,33 @@ std::string spec(double lo, double hi) {  // stall-only, 2 analyses on the draft
          std::to_string(hi) + "]\ntargets: {min_clearance_mm: 0.5}\nobjective: max_stall_force\n"
          "search: {starts: 1, max_evaluations: 2, input_steps: 8, mesh: draft, confirm: false}\n";
 }
+// The process running `zgear analyze <file>` (a batch item's child), 0 if none.
+pid_t item_process(const fs::path& file) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline");
+    std::string arg;
+    std::vector<std::string> argv;
+    while (std::getline(in, arg, '\0')) argv.push_back(arg);
+    if (argv.size() > 2 && argv[1] == "analyze" && argv[2] == file.string()) return static_cast<pid_t>(std::stol(pid));
+  }
+  return 0;
+}
+
+#ifdef ZGEAR_MPIEXEC
+// As root (CI) OpenMPI wants both variables; more ranks than cores need --oversubscribe.
+// Under AddressSanitizer (.ci/sanitize) the ranks' leak check is off: OpenMPI's own
+// allocations (its dlopen'd components, unnamed in the stacks, so no suppression can name
+// them) are reported at finalize. The one-process runs of these tests keep the check.
+int mpirun_zgear(int ranks, const std::string& args, const fs::path& log) {
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 600 " +
+                          std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n " + std::to_string(ranks) + " " + std::string(ZGEAR_EXE) +
+                          " " + args + " > " + log.string() + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+#endif
 }  // namespace
 
 TEST(BatchMpi, TwoRanksGiveTheOneJobSummary) {
@@ -43,16 +75,7 @@ TEST(BatchMpi, TwoRanksGiveTheOneJobSummary) {
   files += (d.path / "broken.yaml").string();
   const std::string args = "batch " + files + " --no-temperature --out ";
   ASSERT_EQ(run_zgear(args + (d.path / "one").string(), d.path / "one.log"), 1);  // the broken item
-  // As root (CI) OpenMPI wants both variables; more ranks than cores need --oversubscribe.
-  // Under AddressSanitizer (.ci/sanitize) the ranks' leak check is off: OpenMPI's own
-  // allocations (its dlopen'd components, unnamed in the stacks, so no suppression can name
-  // them) are reported at finalize. The one-process runs of this test keep the check.
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 300 " + std::string(ZGEAR_MPIEXEC) +
-                             " --oversubscribe -n 2 " + std::string(ZGEAR_EXE) + " " + args + (d.path / "two").string();
-  const auto run = [&](const std::string& log) {
-    const int st = std::system((mpirun + " > " + (d.path / log).string() + " 2>&1").c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  };
+  const auto run = [&](const std::string& log) { return mpirun_zgear(2, args + (d.path / "two").string(), d.path / log); };
   ASSERT_EQ(run("two.log"), 1) << zg::testing::slurp(d.path / "two.log");
   const auto one = items_of(d.path / "one" / "summary.json"), two = items_of(d.path / "two" / "summary.json");
   ASSERT_EQ(one.size(), 4u);
@@ -68,5 +91,46 @@ TEST(BatchMpi, TwoRanksGiveTheOneJobSummary) {
   const auto again = items_of(d.path / "two" / "summary.json");
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(again[i]["status"], "skipped") << again[i]["item"];
   EXPECT_EQ(again[3]["status"], "failed");
+#endif
+}
+
+TEST(BatchMpi, AKilledItemCostsOnlyItself) {
+#ifndef ZGEAR_MPIEXEC
+  GTEST_SKIP() << "built without MPI";
+#else
+  TempDir d("zgear_batch_mpi_kill");
+  std::string files;
+  for (const char* n : {"first", "victim", "last"}) {
+    fs::copy_file(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml", d.path / (std::string(n) + ".yaml"));
+    files += (d.path / (std::string(n) + ".yaml")).string() + " ";
+  }
+  const fs::path out = d.path / "out", victim = d.path / "victim.yaml";
+  const std::string args = "batch " + files + "--mesh coarse --no-temperature --out " + out.string();
+  int code = -1;
+  std::thread job([&] { code = mpirun_zgear(2, args, d.path / "kill.log"); });
+  // SIGKILL the victim's process once it runs (no handler, no clean-up: what the OOM killer does).
+  pid_t pid = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(pid = item_process(victim)) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(600))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (pid) kill(pid, SIGKILL);
+  job.join();
+  ASSERT_NE(pid, 0) << "the victim's process was never seen: " << zg::testing::slurp(d.path / "kill.log");
+  EXPECT_EQ(code, 1) << zg::testing::slurp(d.path / "kill.log");  // one item failed, the job finished
+  const auto rows = items_of(out / "summary.json");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0]["status"], "ok");
+  EXPECT_EQ(rows[1]["status"], "failed");
+  EXPECT_EQ(rows[1]["exit_code"], 128 + SIGKILL);
+  EXPECT_EQ(rows[1]["error"].get<std::string>().rfind("killed by signal 9", 0), 0u) << rows[1]["error"];
+  EXPECT_EQ(rows[2]["status"], "ok");
+  EXPECT_FALSE(fs::exists(out / "victim" / "done"));
+  // The next run re-runs the victim alone and gives it the others' figures (the same design).
+  ASSERT_EQ(mpirun_zgear(2, args, d.path / "again.log"), 0) << zg::testing::slurp(d.path / "again.log");
+  const auto again = items_of(out / "summary.json");
+  EXPECT_EQ(again[0]["status"], "skipped");
+  EXPECT_EQ(again[1]["status"], "ok");
+  EXPECT_EQ(again[2]["status"], "skipped");
+  EXPECT_EQ(again[1]["figures"]["stall_force_N"], rows[0]["figures"]["stall_force_N"]);
 #endif
 }

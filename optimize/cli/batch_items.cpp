@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -203,6 +204,12 @@ void finish(Item& it, const fs::path& dir, int st) {
   } else {
     it.status = "failed";
     it.error = last_line(dir / "log.txt");
+    if (WIFSIGNALED(st)) {
+      // Killed (the OOM killer, a user, a crash): say so; its last line is only where it was.
+      const int sig = WTERMSIG(st);
+      const char* name = strsignal(sig);
+      it.error = fmt::format("killed by signal {} ({}){}", sig, name ? name : "?", it.error.empty() ? "" : "; last output: " + it.error);
+    }
     if (it.error.empty()) it.error = fmt::format("exit status {}", it.exit_code);
     it.figures = key_figures(it, dir);
   }
