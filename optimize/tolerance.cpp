@@ -53,60 +53,80 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-ToleranceSpread tolerance_spread(const SizingSpec& spec, const YAML::Node& design_doc, const std::string& design_name,
-                                 int samples, unsigned seed, const Progress& progress) {
+TolerancePlan plan_tolerance_spread(const SizingSpec& spec, const YAML::Node& design_doc, const std::string& design_name,
+                                    int samples, unsigned seed) {
   if (spec.tolerances.empty()) throw std::invalid_argument("tolerance_spread: the spec gives no tolerances");
-  const auto t0 = std::chrono::steady_clock::now();
-  const SizingSpec s = spec_for(spec, design_doc);
-  const bool fast = needs_fast_stage(s);
-  ToleranceSpread t;
-  t.design = design_name, t.items = s.tolerances, t.seed = seed;
-  const size_t k = s.tolerances.size();
-  const auto say = [&](const std::string& m) {
-    if (progress) progress(m);
-  };
-  say("nominal design");
-  const Evaluation nominal = perturbed(s, std::vector<double>(k, 0.0));
-  if (!nominal.ok) throw std::runtime_error("the nominal design's analysis failed: " + nominal.reason);
-  const std::vector<double> f0 = figures_of(nominal, fast);
-  const std::vector<std::pair<const char*, const char*>> names{
-      {"stall force", "N"}, {"fast-stage stiffness k_a (effective)", "N/mm"}, {"natural frequency (effective)", "Hz"}};
-  for (size_t j = 0; j < f0.size(); ++j) {
-    ToleranceFigure f;
-    f.name = names[j].first, f.unit = names[j].second, f.nominal = f0[j];
-    t.figures.push_back(f);
-  }
-  // First order: each tolerance alone at +1 half-width.
-  for (size_t i = 0; i < k; ++i) {
-    say(fmt::format("sensitivity {}/{}: {}", i + 1, k, s.tolerances[i].key));
-    std::vector<double> u(k, 0.0);
-    u[i] = 1;
-    const Evaluation e = perturbed(s, u);
-    if (!e.ok) throw std::runtime_error("the analysis at +" + s.tolerances[i].key + " failed: " + e.reason);
-    const auto f = figures_of(e, fast);
-    for (size_t j = 0; j < f.size(); ++j) t.figures[j].effect.push_back(f[j] - f0[j]);
-  }
-  for (ToleranceFigure& f : t.figures) {
-    double v = 0;
-    for (double d : f.effect) v += d * d / 3;
-    f.linear_std = std::sqrt(v);
+  TolerancePlan p;
+  p.spec = spec_for(spec, design_doc);
+  p.design = design_name, p.seed = seed;
+  p.fast = needs_fast_stage(p.spec);
+  const size_t k = p.spec.tolerances.size();
+  p.points.assign(1, std::vector<double>(k, 0.0));
+  for (size_t i = 0; i < k; ++i) {  // first order: each tolerance alone at +1 half-width
+    p.points.emplace_back(k, 0.0);
+    p.points.back()[i] = 1;
   }
   // Monte-Carlo: every tolerance uniform in [-1, 1] half-widths, drawn from `seed` (mt19937_64
-  // is specified bit for bit, and the conversion below is exact: reproducible anywhere).
+  // is specified bit for bit, and the conversion below is exact: reproducible anywhere, on
+  // any rank).
   std::mt19937_64 gen(seed);
   const auto uniform = [&] { return 2 * (static_cast<double>(gen() >> 11) * 0x1.0p-53) - 1; };
   for (int n = 0; n < samples; ++n) {
     std::vector<double> u(k);
     for (double& x : u) x = uniform();
-    say(fmt::format("Monte-Carlo sample {}/{}", n + 1, samples));
-    const Evaluation e = perturbed(s, u);
-    if (!e.ok) {
+    p.points.push_back(std::move(u));
+  }
+  return p;
+}
+
+std::string tolerance_point_label(const TolerancePlan& plan, size_t i) {
+  const size_t k = plan.spec.tolerances.size();
+  if (i == 0) return "nominal design";
+  if (i <= k) return fmt::format("sensitivity {}/{}: {}", i, k, plan.spec.tolerances[i - 1].key);
+  return fmt::format("Monte-Carlo sample {}/{}", i - k, plan.points.size() - 1 - k);
+}
+
+TolerancePoint analyse_tolerance_point(const TolerancePlan& plan, size_t i) {
+  const Evaluation e = perturbed(plan.spec, plan.points.at(i));
+  TolerancePoint r;
+  r.ok = e.ok, r.reason = e.reason;
+  if (e.ok) r.figures = figures_of(e, plan.fast);
+  return r;
+}
+
+namespace {
+void stop_if_failed(const TolerancePlan& plan, const TolerancePoint& r, size_t i) {
+  if (r.ok || i > plan.spec.tolerances.size()) return;
+  if (i == 0) throw std::runtime_error("the nominal design's analysis failed: " + r.reason);
+  throw std::runtime_error("the analysis at +" + plan.spec.tolerances[i - 1].key + " failed: " + r.reason);
+}
+}  // namespace
+
+ToleranceSpread assemble_tolerance_spread(const TolerancePlan& plan, const std::vector<TolerancePoint>& points, double time_s) {
+  if (points.size() != plan.points.size()) throw std::invalid_argument("assemble_tolerance_spread: one result per point");
+  for (size_t i = 0; i < points.size(); ++i) stop_if_failed(plan, points[i], i);
+  const size_t k = plan.spec.tolerances.size();
+  ToleranceSpread t;
+  t.design = plan.design, t.items = plan.spec.tolerances, t.seed = plan.seed;
+  const std::vector<double>& f0 = points[0].figures;
+  const std::vector<std::pair<const char*, const char*>> names{
+      {"stall force", "N"}, {"fast-stage stiffness k_a (effective)", "N/mm"}, {"natural frequency (effective)", "Hz"}};
+  for (size_t j = 0; j < f0.size(); ++j) {
+    ToleranceFigure f;
+    f.name = names[j].first, f.unit = names[j].second, f.nominal = f0[j];
+    for (size_t i = 1; i <= k; ++i) f.effect.push_back(points[i].figures[j] - f0[j]);
+    double v = 0;
+    for (double d : f.effect) v += d * d / 3;
+    f.linear_std = std::sqrt(v);
+    t.figures.push_back(f);
+  }
+  for (size_t i = k + 1; i < points.size(); ++i) {
+    if (!points[i].ok) {
       ++t.failed;
       continue;
     }
-    t.draws.push_back(u);
-    const auto f = figures_of(e, fast);
-    for (size_t j = 0; j < f.size(); ++j) t.figures[j].samples.push_back(f[j]);
+    t.draws.push_back(plan.points[i]);
+    for (size_t j = 0; j < t.figures.size(); ++j) t.figures[j].samples.push_back(points[i].figures[j]);
   }
   for (ToleranceFigure& f : t.figures) {
     if (f.samples.empty()) continue;
@@ -119,8 +139,21 @@ ToleranceSpread tolerance_spread(const SizingSpec& spec, const YAML::Node& desig
     f.min = *std::min_element(f.samples.begin(), f.samples.end());
     f.max = *std::max_element(f.samples.begin(), f.samples.end());
   }
-  t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.time_s = time_s;
   return t;
+}
+
+ToleranceSpread tolerance_spread(const SizingSpec& spec, const YAML::Node& design_doc, const std::string& design_name,
+                                 int samples, unsigned seed, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const TolerancePlan plan = plan_tolerance_spread(spec, design_doc, design_name, samples, seed);
+  std::vector<TolerancePoint> points;
+  for (size_t i = 0; i < plan.points.size(); ++i) {
+    if (progress) progress(tolerance_point_label(plan, i));
+    points.push_back(analyse_tolerance_point(plan, i));
+    stop_if_failed(plan, points.back(), i);  // no draws after a failed nominal or sensitivity
+  }
+  return assemble_tolerance_spread(plan, points, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 void write_tolerance_outputs(const ToleranceSpread& t, const std::string& dir) {

@@ -31,8 +31,34 @@ struct ToleranceSpread {
   double time_s = 0;
 };
 
+// The spread's analyses, each independent of the others: the nominal design, each tolerance
+// alone at +1 half-width, then the Monte-Carlo draws (offsets in half-widths, -1..1).
 // `design_doc` is assessed (its counts must realise one of the spec's combinations, or it is
-// the base); `samples` Monte-Carlo draws from `seed`.
+// the base); `samples` draws from `seed`.
+struct TolerancePlan {
+  SizingSpec spec;                         // as seen from the assessed design
+  std::string design;
+  unsigned seed = 0;
+  bool fast = false;                       // the fast stage's figures too (the spec reads them)
+  std::vector<std::vector<double>> points;  // nominal, 1 + k sensitivities, then the draws
+};
+TolerancePlan plan_tolerance_spread(const SizingSpec& spec, const YAML::Node& design_doc, const std::string& design_name,
+                                    int samples, unsigned seed);
+std::string tolerance_point_label(const TolerancePlan& plan, size_t i);  // for progress lines
+
+struct TolerancePoint {
+  bool ok = false;
+  std::string reason;            // why the analysis failed
+  std::vector<double> figures;   // stall force (N) [, k_a effective (N/mm), f_n (Hz)]
+};
+TolerancePoint analyse_tolerance_point(const TolerancePlan& plan, size_t i);
+
+// The figures from every point's result (in plan order). Throws when the nominal design's or a
+// sensitivity's analysis failed; failed Monte-Carlo draws are counted and left out.
+ToleranceSpread assemble_tolerance_spread(const TolerancePlan& plan, const std::vector<TolerancePoint>& points, double time_s);
+
+// Plan, analyse every point in order, assemble (stops at the first failed nominal or
+// sensitivity analysis).
 ToleranceSpread tolerance_spread(const SizingSpec& spec, const YAML::Node& design_doc, const std::string& design_name,
                                  int samples, unsigned seed, const Progress& progress = {});
 

@@ -85,3 +85,37 @@ TEST(OptimizeMpi, TwoRanksGiveTheOneRankRun) {
               two["time_s"].get<double>());
 #endif
 }
+
+// `--spread` under mpirun: the spread's points dealt over the ranks, rank 0 assembling them:
+// the one-rank outputs (tolerance.csv byte for byte, tolerance.json but its time).
+TEST(OptimizeMpi, SpreadOnTwoRanksIsTheOneRankSpread) {
+#ifndef ZGEAR_MPIEXEC
+  GTEST_SKIP() << "built without MPI";
+#else
+  TempDir d("zgear_spread_mpi");
+  const fs::path spec = d.path / "spec.yaml";
+  // Two tolerances (a remanence, a dimension that re-meshes) and three draws: six analyses on
+  // the coarse mesh, the stall force only.
+  std::ofstream(spec) << "model: gear_spec\nbase: " << ZGEAR_SOURCE_DIR << "/designs/gear-n4-compact.yaml\n"
+                      << "parameters: {input.tooth.pitch_fraction: [0.4, 0.7]}\n"
+                      << "targets: {min_clearance_mm: 0.5}\n"
+                      << "tolerances: {stator.magnet.Br_percent: 0.5, input.tooth.length_mm: 0.05}\n"
+                      << "search: {input_steps: 8, mesh: coarse, confirm: false}\n";
+  const std::string args = "optimize " + spec.string() + " --spread 3 --out ";
+  ASSERT_EQ(run_zgear(args + (d.path / "one").string(), d.path / "one.log"), 0) << slurp(d.path / "one.log");
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 600 " +
+                             std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n 2 " + std::string(ZGEAR_EXE) + " " + args +
+                             (d.path / "two").string() + " > " + (d.path / "two.log").string() + " 2>&1";
+  const int st = std::system(mpirun.c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp(d.path / "two.log");
+  EXPECT_EQ(slurp(d.path / "one" / "tolerance.csv"), slurp(d.path / "two" / "tolerance.csv"));
+  const auto json_of = [&](const char* run) {
+    std::ifstream in(d.path / run / "tolerance.json");
+    return without_times(nlohmann::json::parse(in));
+  };
+  const nlohmann::json one = json_of("one"), two = json_of("two");
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one["samples"], 3);
+  EXPECT_NE(slurp(d.path / "two.log").find("on 2 ranks"), std::string::npos) << slurp(d.path / "two.log");
+#endif
+}

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cli/optimize_commands.hpp"
 #include "common/input_error.hpp"
@@ -36,7 +37,8 @@ void add_optimize_command(CLI::App& app) {
       "resumes from it). Exit 1 when no design is feasible or the winner fails its confirmation.\n"
       "--pareto: the mass-vs-stall-force (or vs effective-mass) front instead; --spread: the tolerance spread of one design.\n"
       "Under mpirun -n N: the first round's starts run one per rank (DIR on a file system all ranks share), then\n"
-      "rank 0 runs the whole search from their caches: the one-rank result.");
+      "rank 0 runs the whole search from their caches: the one-rank result; with --spread, point i of the\n"
+      "spread's analyses runs on rank i mod N and rank 0 writes the one-rank outputs.");
   c->add_option("spec", a->spec, "sizing spec (YAML, model: gear_spec)")->required();
   c->add_option("--out", a->out, "output directory")->required();
   c->add_option("--pareto", a->pareto,
@@ -67,10 +69,9 @@ void add_optimize_command(CLI::App& app) {
         throw CLI::ValidationError("--pareto", "expected FROM:TO:LEVELS with 0 < FROM < TO (N or kg) and LEVELS >= 2, got '" + a->pareto + "'");
     }
     const bool ranks = launched_by_mpirun();
-    if (ranks && (!a->pareto.empty() || a->spread > 0))
-      throw CLI::ValidationError(!a->pareto.empty() ? "--pareto" : "--spread",
-                                 "under mpirun optimize spreads one search's starts over the ranks; run --pareto and "
-                                 "--spread without mpirun");
+    if (ranks && !a->pareto.empty())
+      throw CLI::ValidationError("--pareto", "under mpirun optimize spreads one search's starts or --spread's analyses "
+                                             "over the ranks; run --pareto without mpirun");
     const opt::SizingSpec spec = opt::load_sizing_spec(a->spec);  // InputError: exit 2, nothing written
     Progress progress(*c);
     if (a->spread > 0) {
@@ -83,8 +84,14 @@ void add_optimize_command(CLI::App& app) {
         opt::absolutise_files(doc, std::filesystem::absolute(a->spread_design).parent_path());
         name = a->spread_design;
       }
-      const opt::ToleranceSpread t = opt::tolerance_spread(spec, doc, name, a->spread, a->spread_seed,
-                                                           [&](const std::string& s) { progress(s); });
+      std::optional<opt::ToleranceSpread> spread;
+      if (ranks) {
+        spread = tolerance_spread_on_ranks(spec, doc, name, a->spread, a->spread_seed, progress);
+        if (!spread) return;  // a rank > 0: its points are in rank 0's spread
+      } else {
+        spread = opt::tolerance_spread(spec, doc, name, a->spread, a->spread_seed, [&](const std::string& s) { progress(s); });
+      }
+      const opt::ToleranceSpread& t = *spread;
       progress.finish();
       opt::write_tolerance_outputs(t, a->out);
       std::cout << "wrote " << a->out << "/tolerance.json, tolerance.csv, tolerance.md\n";

@@ -1,5 +1,6 @@
 #include "cli/optimize_ranks.hpp"
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -30,7 +31,45 @@ opt::Calibration from_text(const std::string& s) {
   c.x = j.at("x").get<std::vector<double>>(), c.combo = j.at("combo");
   return c;
 }
+constexpr int kSpreadResults = 3;  // rank > 0 -> rank 0: its points' results
 }  // namespace
+
+std::optional<opt::ToleranceSpread> tolerance_spread_on_ranks(const opt::SizingSpec& spec, const YAML::Node& design_doc,
+                                                              const std::string& design_name, int samples, unsigned seed,
+                                                              Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MpiSession mpi;  // throws when built without MPI
+  // Every rank plans the same points (the draws are reproducible from the seed).
+  const opt::TolerancePlan plan = opt::plan_tolerance_spread(spec, design_doc, design_name, samples, seed);
+  nlohmann::json mine = nlohmann::json::array();
+  for (size_t i = static_cast<size_t>(mpi.rank()); i < plan.points.size(); i += static_cast<size_t>(mpi.size())) {
+    if (mpi.rank() == 0)
+      progress(fmt::format("{} (rank 0 of {}; the others take every {}th point)", opt::tolerance_point_label(plan, i),
+                           mpi.size(), mpi.size()));
+    opt::TolerancePoint r;
+    try {
+      r = opt::analyse_tolerance_point(plan, i);
+    } catch (const std::exception& e) {  // rank 0 must still hear from this rank
+      r.ok = false, r.reason = e.what();
+    }
+    mine.push_back({{"index", i}, {"ok", r.ok}, {"reason", r.reason}, {"figures", r.figures}});
+  }
+  if (mpi.rank() != 0) {
+    mpi.send(mine.dump(), 0, kSpreadResults);
+    return std::nullopt;
+  }
+  std::vector<opt::TolerancePoint> all(plan.points.size());
+  const auto take = [&](const nlohmann::json& results) {
+    for (const auto& r : results) {
+      opt::TolerancePoint& p = all.at(r.at("index").get<size_t>());
+      p.ok = r.at("ok"), p.reason = r.at("reason"), p.figures = r.at("figures").get<std::vector<double>>();
+    }
+  };
+  take(mine);
+  for (int from = 1; from < mpi.size(); ++from) take(nlohmann::json::parse(mpi.receive(from, kSpreadResults, nullptr)));
+  progress.note(fmt::format("the spread's {} analyses ran on {} ranks", plan.points.size(), mpi.size()));
+  return opt::assemble_tolerance_spread(plan, all, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
 
 std::optional<opt::SizingRun> run_sizing_on_ranks(const opt::SizingSpec& spec, const std::string& out, Progress& progress,
                                                   const std::function<void(const opt::SizingRun&)>& after) {
