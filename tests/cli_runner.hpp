@@ -56,4 +56,19 @@ inline Run run_zgear_split(const std::string& args, const std::filesystem::path&
   return r;
 }
 
+#ifdef ZGEAR_MPIEXEC
+// `mpirun -n ranks zgear args` (exit status as run_zgear). As root (CI) OpenMPI wants both
+// variables; more ranks than cores need --oversubscribe. Under AddressSanitizer (.ci/sanitize)
+// the ranks' leak check is off: OpenMPI's own allocations (its dlopen'd components, unnamed in
+// the stacks, so no suppression can name them) are reported at finalize; the tests' one-process
+// runs keep the check.
+inline int mpirun_zgear(int ranks, const std::string& args, const std::filesystem::path& log) {
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" "
+                          "timeout 600 " + std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n " + std::to_string(ranks) + " " +
+                          std::string(ZGEAR_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+#endif
+
 }  // namespace zg::testing

@@ -18,6 +18,9 @@
 namespace fs = std::filesystem;
 using zg::testing::run_zgear;
 using zg::testing::TempDir;
+#ifdef ZGEAR_MPIEXEC
+using zg::testing::mpirun_zgear;
+#endif
 
 namespace {
 const std::string kBase = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml";
@@ -45,19 +48,6 @@ pid_t item_process(const fs::path& file) {
   return 0;
 }
 
-#ifdef ZGEAR_MPIEXEC
-// As root (CI) OpenMPI wants both variables; more ranks than cores need --oversubscribe.
-// Under AddressSanitizer (.ci/sanitize) the ranks' leak check is off: OpenMPI's own
-// allocations (its dlopen'd components, unnamed in the stacks, so no suppression can name
-// them) are reported at finalize. The one-process runs of these tests keep the check.
-int mpirun_zgear(int ranks, const std::string& args, const fs::path& log) {
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 600 " +
-                          std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n " + std::to_string(ranks) + " " + std::string(ZGEAR_EXE) +
-                          " " + args + " > " + log.string() + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
-#endif
 }  // namespace
 
 TEST(BatchMpi, TwoRanksGiveTheOneJobSummary) {

@@ -40,6 +40,20 @@ nlohmann::json without_times(nlohmann::json j) {
   }
   return j;
 }
+// A sizing spec on the compact n = 4 gear, then `rest` (its parameters, targets, search...).
+std::string n4_spec(const std::string& rest) {
+  return "model: gear_spec\nbase: " + std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml\n" + rest;
+}
+#ifdef ZGEAR_MPIEXEC
+// DIR/spec.yaml holding `spec`, then `zgear optimize DIR/spec.yaml OPTIONS --out DIR/one` on one
+// process and under `mpirun -n 2` into DIR/two; both must succeed.
+void run_on_one_and_two_ranks(const fs::path& dir, const std::string& spec, const std::string& options) {
+  std::ofstream(dir / "spec.yaml") << spec;
+  const std::string args = "optimize " + (dir / "spec.yaml").string() + " " + options + " --out ";
+  ASSERT_EQ(run_zgear(args + (dir / "one").string(), dir / "one.log"), 0) << slurp(dir / "one.log");
+  ASSERT_EQ(zg::testing::mpirun_zgear(2, args + (dir / "two").string(), dir / "two.log"), 0) << slurp(dir / "two.log");
+}
+#endif
 }  // namespace
 
 TEST(OptimizeMpi, TwoRanksGiveTheOneRankRun) {
@@ -47,25 +61,15 @@ TEST(OptimizeMpi, TwoRanksGiveTheOneRankRun) {
   GTEST_SKIP() << "built without MPI";
 #else
   TempDir d("zgear_optimize_mpi");
-  const fs::path spec = d.path / "spec.yaml";
   // Three starts (the base point and two Latin-hypercube points) of four analyses each, on the
   // coarse mesh, the stall force only: a few seconds of analyses.
-  std::ofstream(spec) << "model: gear_spec\nbase: " << ZGEAR_SOURCE_DIR << "/designs/gear-n4-compact.yaml\n"
-                      << "parameters:\n  input.tooth.pitch_fraction: [0.4, 0.8]\n"
-                      << "targets: {min_clearance_mm: 0.5}\nobjective: max_stall_force\n"
-                      << "search: {starts: 3, max_evaluations: 12, input_steps: 8, mesh: coarse, confirm: false, "
-                         "parallel_starts: 1}\n";
-  const std::string args = "optimize " + spec.string() + " --out ";
-  ASSERT_EQ(run_zgear(args + (d.path / "one").string(), d.path / "one.log"), 0) << slurp(d.path / "one.log");
-  // As root (CI) OpenMPI wants both variables; more ranks than cores need --oversubscribe.
-  // Under AddressSanitizer (.ci/sanitize) the ranks' leak check is off: OpenMPI's own
-  // allocations (its dlopen'd components, unnamed in the stacks, so no suppression can name
-  // them) are reported at finalize. The one-process runs of this test keep the check.
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 600 " +
-                             std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n 2 " + std::string(ZGEAR_EXE) + " " + args +
-                             (d.path / "two").string() + " > " + (d.path / "two.log").string() + " 2>&1";
-  const int st = std::system(mpirun.c_str());
-  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp(d.path / "two.log");
+  run_on_one_and_two_ranks(d.path,
+                           n4_spec("parameters:\n  input.tooth.pitch_fraction: [0.4, 0.8]\n"
+                                   "targets: {min_clearance_mm: 0.5}\nobjective: max_stall_force\n"
+                                   "search: {starts: 3, max_evaluations: 12, input_steps: 8, mesh: coarse, confirm: false, "
+                                   "parallel_starts: 1}\n"),
+                           "");
+  if (::testing::Test::HasFatalFailure()) return;
 
   EXPECT_EQ(slurp(d.path / "one" / "best.yaml"), slurp(d.path / "two" / "best.yaml"));
   EXPECT_EQ(history_without_times(d.path / "one" / "history.csv"), history_without_times(d.path / "two" / "history.csv"));
@@ -93,21 +97,15 @@ TEST(OptimizeMpi, SpreadOnTwoRanksIsTheOneRankSpread) {
   GTEST_SKIP() << "built without MPI";
 #else
   TempDir d("zgear_spread_mpi");
-  const fs::path spec = d.path / "spec.yaml";
   // Two tolerances (a remanence, a dimension that re-meshes) and three draws: six analyses on
   // the coarse mesh, the stall force only.
-  std::ofstream(spec) << "model: gear_spec\nbase: " << ZGEAR_SOURCE_DIR << "/designs/gear-n4-compact.yaml\n"
-                      << "parameters: {input.tooth.pitch_fraction: [0.4, 0.7]}\n"
-                      << "targets: {min_clearance_mm: 0.5}\n"
-                      << "tolerances: {stator.magnet.Br_percent: 0.5, input.tooth.length_mm: 0.05}\n"
-                      << "search: {input_steps: 8, mesh: coarse, confirm: false}\n";
-  const std::string args = "optimize " + spec.string() + " --spread 3 --out ";
-  ASSERT_EQ(run_zgear(args + (d.path / "one").string(), d.path / "one.log"), 0) << slurp(d.path / "one.log");
-  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 600 " +
-                             std::string(ZGEAR_MPIEXEC) + " --oversubscribe -n 2 " + std::string(ZGEAR_EXE) + " " + args +
-                             (d.path / "two").string() + " > " + (d.path / "two.log").string() + " 2>&1";
-  const int st = std::system(mpirun.c_str());
-  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp(d.path / "two.log");
+  run_on_one_and_two_ranks(d.path,
+                           n4_spec("parameters: {input.tooth.pitch_fraction: [0.4, 0.7]}\n"
+                                   "targets: {min_clearance_mm: 0.5}\n"
+                                   "tolerances: {stator.magnet.Br_percent: 0.5, input.tooth.length_mm: 0.05}\n"
+                                   "search: {input_steps: 8, mesh: coarse, confirm: false}\n"),
+                           "--spread 3");
+  if (::testing::Test::HasFatalFailure()) return;
   EXPECT_EQ(slurp(d.path / "one" / "tolerance.csv"), slurp(d.path / "two" / "tolerance.csv"));
   const auto json_of = [&](const char* run) {
     std::ifstream in(d.path / run / "tolerance.json");
