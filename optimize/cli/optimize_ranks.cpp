@@ -1,6 +1,7 @@
 #include "cli/optimize_ranks.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -44,7 +45,7 @@ std::optional<opt::ToleranceSpread> tolerance_spread_on_ranks(const opt::SizingS
   nlohmann::json mine = nlohmann::json::array();
   for (size_t i = static_cast<size_t>(mpi.rank()); i < plan.points.size(); i += static_cast<size_t>(mpi.size())) {
     if (mpi.rank() == 0)
-      progress(fmt::format("{} (rank 0 of {}; the others take every {}th point)", opt::tolerance_point_label(plan, i),
+      progress(fmt::format("{} (on rank 0 of {}: point i runs on rank i mod {})", opt::tolerance_point_label(plan, i),
                            mpi.size(), mpi.size()));
     opt::TolerancePoint r;
     try {
@@ -52,7 +53,10 @@ std::optional<opt::ToleranceSpread> tolerance_spread_on_ranks(const opt::SizingS
     } catch (const std::exception& e) {  // rank 0 must still hear from this rank
       r.ok = false, r.reason = e.what();
     }
-    mine.push_back({{"index", i}, {"ok", r.ok}, {"reason", r.reason}, {"figures", r.figures}});
+    // Figures as hexadecimal floats: exact, and a NaN survives (JSON has none).
+    std::vector<std::string> figures;
+    for (double v : r.figures) figures.push_back(fmt::format("{:a}", v));
+    mine.push_back({{"index", i}, {"ok", r.ok}, {"reason", r.reason}, {"figures", figures}});
   }
   if (mpi.rank() != 0) {
     mpi.send(mine.dump(), 0, kSpreadResults);
@@ -62,7 +66,8 @@ std::optional<opt::ToleranceSpread> tolerance_spread_on_ranks(const opt::SizingS
   const auto take = [&](const nlohmann::json& results) {
     for (const auto& r : results) {
       opt::TolerancePoint& p = all.at(r.at("index").get<size_t>());
-      p.ok = r.at("ok"), p.reason = r.at("reason"), p.figures = r.at("figures").get<std::vector<double>>();
+      p.ok = r.at("ok"), p.reason = r.at("reason");
+      for (const auto& v : r.at("figures")) p.figures.push_back(std::strtod(v.get<std::string>().c_str(), nullptr));
     }
   };
   take(mine);
