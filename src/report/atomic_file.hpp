@@ -1,5 +1,6 @@
 // Output files appear whole or not at all: write to a temporary name beside the target,
-// then rename (atomic on POSIX within one file system).
+// flush it to the disk (fsync), then rename (atomic on POSIX within one file system) and
+// fsync the directory, so that a crash or a power cut leaves the old file or the new one.
 #pragma once
 #include <functional>
 #include <ostream>
@@ -7,7 +8,7 @@
 
 namespace zg::report {
 
-// Calls write(stream) on a temporary file next to `path`, then renames it to `path`.
+// Calls write(stream) on a temporary file next to `path`, syncs it, then renames it to `path`.
 // Throws std::runtime_error (and leaves nothing behind) when writing fails.
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
