@@ -144,4 +144,31 @@ SlidingMesh join_strips(const std::vector<StripMesh>& strips, const std::vector<
   return m;
 }
 
+double band_lattice(const std::vector<StripMesh>& strips, int moving) {
+  if (moving < 0 || moving >= static_cast<int>(strips.size())) throw std::invalid_argument("band_lattice: no such strip");
+  const double L = strips[moving].period, z0 = strips.front().z0, tol = 1e-9 * L;
+  std::vector<double> z;  // node offsets from z0, in [0, L)
+  const auto add = [&](const StripMesh& s, const std::vector<int>& line) {
+    for (int v : line)
+      if (s.master[v] < 0) z.push_back(s.mesh.nodes[v].z - z0);
+  };
+  const StripMesh& m = strips[moving];
+  if (moving > 0) add(m, m.bottom), add(strips[moving - 1], strips[moving - 1].top);
+  if (moving + 1 < static_cast<int>(strips.size())) add(m, m.top), add(strips[moving + 1], strips[moving + 1].bottom);
+  if (z.empty()) return 0;
+  // The finest spacing on the lines bounds N from below; its multiples up to 4x are tried
+  // (a line of spacing L / N whose neighbour has L / 2N or L / 4N in places).
+  std::sort(z.begin(), z.end());
+  double finest = L;
+  for (size_t i = 1; i < z.size(); ++i)
+    if (z[i] - z[i - 1] > tol) finest = std::min(finest, z[i] - z[i - 1]);
+  const long n0 = std::lround(L / finest);
+  for (long n = std::max(1L, n0); n <= 4 * std::max(1L, n0) && n <= (1L << 16); ++n) {
+    const double S = L / static_cast<double>(n);
+    const bool on = std::all_of(z.begin(), z.end(), [&](double v) { return std::abs(v - S * std::round(v / S)) < tol; });
+    if (on) return S;
+  }
+  return 0;
+}
+
 }  // namespace zg::mesh

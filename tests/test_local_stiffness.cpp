@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "gear/local_stiffness.hpp"
 
@@ -61,4 +62,23 @@ TEST(LocalStiffness, FivePointStencilErrorIsFourthOrder) {
     EXPECT_GE(s.uncertainty, std::abs(s.k - exact)) << delta;  // the central difference is worse
     EXPECT_EQ(s.solves, 4);
   }
+}
+
+// The staggered four-point stencil (points S apart, at x -+ S/2 and -+ 3S/2): its error is
+// (3/640) (k S)^4 of each term, asserted within 1.2 x that bound; exact for a quartic.
+TEST(LocalStiffness, StaggeredStencilErrorIsFourthOrder) {
+  const double exact = a * k1 + b * k2;
+  for (double S : {0.19e-3, 0.096e-3}) {
+    const auto s = zg::gear::local_stiffness_staggered(force, 0.0, S);
+    const double bound = 3.0 / 640 * (a * k1 * std::pow(k1 * S, 4) + b * k2 * std::pow(k2 * S, 4));
+    std::printf("S %.3f mm: k %.6f, exact %.6f N/m, error %.2e (bound %.2e)\n", S * 1e3, s.k, exact,
+                std::abs(s.k - exact), bound);
+    EXPECT_LE(std::abs(s.k - exact), 1.2 * bound) << S;
+    EXPECT_GE(s.uncertainty, std::abs(s.k - exact)) << S;
+    EXPECT_EQ(s.solves, 4);
+  }
+  const auto quartic = [](double x) { return 3 - 2 * x + 5 * x * x - 7 * x * x * x + 11 * x * x * x * x; };
+  const auto q = zg::gear::local_stiffness_staggered(quartic, 0.3, 0.05);
+  const double dq = -(-2 + 10 * 0.3 - 21 * 0.09 + 44 * 0.027);
+  EXPECT_NEAR(q.k, dq, 1e-12 * std::abs(dq));
 }

@@ -78,9 +78,14 @@ struct GearFigures {
   std::string fast_curve_mesh;
   double input_slope_change = 0;
   // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
-  // five-point stencil minus its central difference (N/m), the describing function's
+  // stencil minus its central difference (N/m), the describing function's
   // quadrature points and its measured change from half of them (fraction).
   double k_a_uncertainty = 0, k_a_effective_change = 0;
+  // The local k_a's stencil: the spacing of its points (m) and whether it is the band's
+  // lattice (points at x -+ S/2, -+ 3S/2: the band's error cancels) or the fallback
+  // (x -+ delta, -+ 2 delta with delta a sixteenth of the fast curve's spacing).
+  double k_a_stencil_step = 0;
+  bool k_a_on_band_lattice = false;
   int describing_points = 0, fast_stiffness_positions = 0;
   // k_a effective against the fast stage's amplitude (AnalysisOptions::amplitude_curve): from
   // a grid of direct solves between the stable point and the slip amplitude (the fast stall's

@@ -7,6 +7,10 @@ namespace zg::gear::detail {
 
 double GearAnalysis::fast_force(FastSide& side, double x) {
   if (odd_ && x < 0) return -fast_force(side, -x);
+  return fast_force_solved(side, x);
+}
+
+double GearAnalysis::fast_force_solved(FastSide& side, double x) {
   const auto it = side.memo.find(x);
   if (it != side.memo.end()) return it->second;
   return side.memo[x] = per_device_ * side.st->solve_at(x)[i_fast_];
@@ -17,6 +21,11 @@ double GearAnalysis::fast_force(FastSide& side, double x) {
 // sweep: each start extrapolated from the two before).
 double GearAnalysis::fast_force_jump(FastSide& side, double x) {
   if (odd_ && x < 0) return -fast_force_jump(side, -x);
+  warm_start_from_curve(side, x);
+  return fast_force(side, x);
+}
+
+void GearAnalysis::warm_start_from_curve(FastSide& side, double x) {
   const int n = static_cast<int>(fast_solutions_.size());
   if (n > 1 && !side.memo.count(x)) {
     const double u = (x - std::floor(x / lf_) * lf_) / lf_ * n;
@@ -29,7 +38,6 @@ double GearAnalysis::fast_force_jump(FastSide& side, double x) {
     else if (a.size() > 0 || b)
       side.st->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
   }
-  return fast_force(side, x);
 }
 
 CurveSampling GearAnalysis::fast_sampling() {
@@ -115,13 +123,30 @@ void GearAnalysis::fast_equilibrium() {
   }
 }
 
-// Study A: the local k_a by a five-point stencil at the stable point.
+// Study A: the local k_a by a stencil at the stable point, every point solved (none mirrored,
+// on a mirror-symmetric cell too: the discrete cell is not exactly symmetric, F_h(0) is some
+// 0.04 N per cell on the prototype, and a mirrored point would put that even part into the
+// slope as F_h(0) / delta: +2.6 % on the prototype at draft, growing as the mesh is refined
+// with delta).
+// Where the band's nodes lie on a lattice S (the usual case: the mesher bisects the band
+// lines into period / 2^k) and S is at most a quarter of the curve's spacing, the points are
+// x -+ S/2, -+ 3S/2: the sliding band's sawtooth error (a jump at every re-zip, a drift
+// between: on the prototype at draft ~0.04 N per 0.19 mm, 1 % of the local slope) is the same
+// at all four and cancels; S <= h/4 keeps the stencil's error within (3/640)(pi/4)^4 = 2e-3 of
+// the slope of the shortest ripple the curve resolves (two spacings). Else x -+ h/16, -+ h/8.
 void GearAnalysis::fast_local_stiffness() {
-  const double h = h_fast_;
-  if (odd_ && g_.fast_equilibrium == 0) fast_force_jump(fa_, h / 8);  // where the stencil starts (its negative side is mirrored)
-  // A sixteenth of the sample spacing: the stencil resolves ripple down to ~2 spacings
-  // ((k delta)^4 / 30 < 1e-3 there), and its steps stay above the band's re-meshing jitter.
-  const LocalStiffness loc = local_stiffness([&](double x) { return fast_force(fa_, x); }, g_.fast_equilibrium, h / 16);
+  const double h = h_fast_, x0 = g_.fast_equilibrium, S = fa_.st->band_lattice();
+  const auto F = [&](double x) { return fast_force_solved(fa_, x); };
+  LocalStiffness loc;
+  if (S > 0 && S <= h / 4) {
+    warm_start_from_curve(fa_, x0 - 1.5 * S);
+    loc = local_stiffness_staggered(F, x0, S);
+    g_.k_a_stencil_step = S, g_.k_a_on_band_lattice = true;
+  } else {
+    warm_start_from_curve(fa_, x0 - h / 8);
+    loc = local_stiffness(F, x0, h / 16);
+    g_.k_a_stencil_step = h / 16, g_.k_a_on_band_lattice = false;
+  }
   g_.k_a = loc.k;
   g_.k_a_uncertainty = loc.uncertainty;
   if (!fast_resolves_ripple_ && !(loc.k > 0))

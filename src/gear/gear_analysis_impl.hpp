@@ -141,7 +141,9 @@ class GearAnalysis {
     std::map<double, double> memo;
   };
   double fast_force(FastSide& side, double x);
+  double fast_force_solved(FastSide& side, double x);  // at x itself, even where the cell is odd
   double fast_force_jump(FastSide& side, double x);
+  void warm_start_from_curve(FastSide& side, double x);
   CurveSampling fast_sampling();
   void fast_curve_figures(SampledCurve sc);
   void fast_equilibrium();

@@ -22,6 +22,17 @@ LocalStiffness local_stiffness(const ForceAt& F, double x, double delta) {
   return s;
 }
 
+LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S) {
+  if (!(S > 0)) throw std::invalid_argument("local_stiffness_staggered: S must be > 0");
+  const double f_m3 = F(x - 1.5 * S), f_m1 = F(x - 0.5 * S), f_p1 = F(x + 0.5 * S), f_p3 = F(x + 1.5 * S);
+  LocalStiffness s;
+  s.solves = 4;
+  s.k_central = -(f_p1 - f_m1) / S;
+  s.k = -(27 * (f_p1 - f_m1) - (f_p3 - f_m3)) / (24 * S);
+  s.uncertainty = std::abs(s.k - s.k_central);
+  return s;
+}
+
 DescribingStiffness describing_stiffness_by_solves(const ForceAt& F, double x0, double X, int m0, double tol,
                                                    int max_doublings) {
   if (!(X > 0) || m0 < 8 || m0 % 4 != 0)

@@ -18,6 +18,11 @@ struct LocalStiffness {
 };
 // -dF/dx at x from F at x -+ delta and x -+ 2 delta.
 LocalStiffness local_stiffness(const ForceAt& F, double x, double delta);
+// -dF/dx at x from F at x -+ S/2 and x -+ 3S/2 (fourth order in S: the error is
+// 3/640 S^4 F^(5), (3/640) (k S)^4 of a harmonic of wavenumber k); k_central from x -+ S/2.
+// Its four points lie S apart: on a sliding band of lattice S (mesh::band_lattice) they carry
+// the same band error, which their differences cancel.
+LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S);
 
 struct DescribingStiffness {
   double k = 0;          // N/m: the describing-function stiffness at amplitude X

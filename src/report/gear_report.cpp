@@ -229,6 +229,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"input_slope_change", g.input_slope_change},
                          {"fast_stiffness_positions", g.fast_stiffness_positions},
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
+                         {"k_a_stencil_step_mm", g.k_a_stencil_step * 1e3},
+                         {"k_a_stencil_on_band_lattice", g.k_a_on_band_lattice},
                          {"k_a_effective_quadrature_points", g.describing_points},
                          {"k_a_effective_change", g.k_a_effective_change},
                          {"converged", g.curves_converged},
@@ -238,8 +240,9 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           "curve is not: it serves the gearing harmonic, cogging and plots, and is solved on fast_curve_mesh); input "
                           "slope change: "
                           "largest change of the interpolant's slope between the two, fraction of the largest slope; "
-                          "k_a from a five-point stencil at the stable point (uncertainty: its difference from the "
-                          "central difference); k_a effective from the describing function's trapezoid quadrature "
+                                      "k_a from a stencil at the stable point, every point solved (on the band lattice: "
+                          "x -+ S/2, -+ 3S/2 with S = k_a_stencil_step_mm, where the sliding band's error cancels; else "
+                          "x -+ d, -+ 2d; uncertainty: its difference from the central difference); k_a effective from the describing function's trapezoid quadrature "
                           "(change: from half the points); converged: input curve and k_a effective within "
                           "tolerance"}};
   nlohmann::json steps = nlohmann::json::object();
@@ -379,9 +382,10 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
       fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e})", g.input_curve.shift.size(), g.input_curve_error,
                   g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error));
   row("fast-stage stiffnesses (direct solves)",
-      fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference); k_a effective from {} quadrature "
-                  "points, {:.1e} from half of them",
-                  g.fast_stiffness_positions, g.k_a_uncertainty * 1e-3, g.describing_points, g.k_a_effective_change));
+      fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}); k_a "
+                  "effective from {} quadrature points, {:.1e} from half of them",
+                  g.fast_stiffness_positions, g.k_a_uncertainty * 1e-3, g.k_a_stencil_step * 1e3,
+                  g.k_a_on_band_lattice ? ", on the band's lattice" : "", g.describing_points, g.k_a_effective_change));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
   return s;

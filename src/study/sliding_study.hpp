@@ -77,6 +77,9 @@ class SlidingStudy {
   int foreign_chords() const { return foreign_chords_; }
   int positions() const { return positions_; }
   double band_thickness() const { return band_thickness_; }
+  // After setup: the spacing of the lattice the moving body's band nodes lie on (m; 0: none),
+  // mesh::band_lattice. Forces solved at shifts a multiple of it apart carry the same band error.
+  double band_lattice() const { return strips_.empty() ? 0 : mesh::band_lattice(strips_, moving_strip_); }
   // Wall time per stage of solve_at, summed over positions (s): what a benchmark prints.
   struct StageTimes {
     double build = 0;     // band zip, FE space, system pattern
