@@ -133,6 +133,15 @@ std::vector<double> vertices_on_line(const CDT& cdt, double zl, double tol) {
   return rs;
 }
 
+// z coordinates of the vertices lying on the line r = rl.
+std::vector<double> vertices_on_line_r(const CDT& cdt, double rl, double tol) {
+  std::vector<double> zs;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if (std::abs(v->point().x() - rl) < tol) zs.push_back(v->point().y());
+  std::sort(zs.begin(), zs.end());
+  return zs;
+}
+
 // Points of `from` with no counterpart in `to` (within tol).
 std::vector<double> missing(const std::vector<double>& from, const std::vector<double>& to,
                             double tol) {
@@ -172,17 +181,35 @@ TriMesh generate_mesh(const MeshSpec& spec) {
   const SizedCriteria criteria(s * s, &field);
   CGAL::refine_Delaunay_mesh_2(cdt, criteria);
 
-  if (d.kind == Domain::Kind::Box && d.periodic_z) {
+  if (d.kind == Domain::Kind::Box && (d.periodic_z || d.uniform_bottom || d.uniform_top)) {
     // CGAL splits encroached boundary segments on each edge independently; insert on each
-    // periodic edge the points the other edge has, refine again, until the sets agree.
-    const double tol = 1e-9 * extent;
+    // periodic edge the points the other edge has, and on a uniform line every point of the
+    // finest bisection it has anywhere; refine again, until nothing is missing.
+    const double tol = 1e-9 * extent, length = d.z_max - d.z_min;
+    const auto uniform = [&](double r) {
+      const auto zs = vertices_on_line_r(cdt, r, tol);
+      double finest = length;
+      for (size_t i = 1; i < zs.size(); ++i) finest = std::min(finest, zs[i] - zs[i - 1]);
+      const int m = static_cast<int>(std::ceil(std::log2(length / finest) - 1e-6));
+      if (m > 20) throw std::runtime_error("a uniform line would need more than 2^20 segments");
+      const long n = 1L << m;
+      std::vector<double> want;
+      for (long k = 0; k <= n; ++k) want.push_back(d.z_min + length * static_cast<double>(k) / static_cast<double>(n));
+      return missing(want, zs, tol);
+    };
     for (int round = 0;; ++round) {
-      const auto lo = vertices_on_line(cdt, d.z_min, tol), hi = vertices_on_line(cdt, d.z_max, tol);
-      const auto add_lo = missing(hi, lo, tol), add_hi = missing(lo, hi, tol);
-      if (add_lo.empty() && add_hi.empty()) break;
-      if (round == 20) throw std::runtime_error("periodic edges could not be matched");
-      for (double r : add_lo) cdt.insert(P2(r, d.z_min));
-      for (double r : add_hi) cdt.insert(P2(r, d.z_max));
+      bool added = false;
+      for (const auto& [on, r] : {std::pair{d.uniform_bottom, d.r_min}, std::pair{d.uniform_top, d.r_max}}) {
+        if (!on) continue;
+        for (double z : uniform(r)) cdt.insert(P2(r, z)), added = true;
+      }
+      if (d.periodic_z) {
+        const auto lo = vertices_on_line(cdt, d.z_min, tol), hi = vertices_on_line(cdt, d.z_max, tol);
+        for (double r : missing(hi, lo, tol)) cdt.insert(P2(r, d.z_min)), added = true;
+        for (double r : missing(lo, hi, tol)) cdt.insert(P2(r, d.z_max)), added = true;
+      }
+      if (!added) break;
+      if (round == 20) throw std::runtime_error("periodic edges or uniform lines could not be matched");
       CGAL::refine_Delaunay_mesh_2(cdt, criteria);
     }
   }

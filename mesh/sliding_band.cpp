@@ -147,28 +147,26 @@ SlidingMesh join_strips(const std::vector<StripMesh>& strips, const std::vector<
 double band_lattice(const std::vector<StripMesh>& strips, int moving) {
   if (moving < 0 || moving >= static_cast<int>(strips.size())) throw std::invalid_argument("band_lattice: no such strip");
   const double L = strips[moving].period, z0 = strips.front().z0, tol = 1e-9 * L;
-  std::vector<double> z;  // node offsets from z0, in [0, L)
-  const auto add = [&](const StripMesh& s, const std::vector<int>& line) {
-    for (int v : line)
-      if (s.master[v] < 0) z.push_back(s.mesh.nodes[v].z - z0);
+  // Each line facing a band next to the moving strip must be uniform from z0 (its nodes
+  // z0 + k L / n); the lattice is then the coarsest line's spacing, if the others divide it.
+  std::vector<long> counts;
+  const auto uniform = [&](const StripMesh& s, const std::vector<int>& line) {
+    const long n = static_cast<long>(line.size()) - 1;
+    if (n < 1) return false;
+    for (size_t k = 0; k < line.size(); ++k)
+      if (std::abs(s.mesh.nodes[line[k]].z - z0 - L * static_cast<double>(k) / static_cast<double>(n)) > tol) return false;
+    counts.push_back(n);
+    return true;
   };
   const StripMesh& m = strips[moving];
-  if (moving > 0) add(m, m.bottom), add(strips[moving - 1], strips[moving - 1].top);
-  if (moving + 1 < static_cast<int>(strips.size())) add(m, m.top), add(strips[moving + 1], strips[moving + 1].bottom);
-  if (z.empty()) return 0;
-  // The finest spacing on the lines bounds N from below; its multiples up to 4x are tried
-  // (a line of spacing L / N whose neighbour has L / 2N or L / 4N in places).
-  std::sort(z.begin(), z.end());
-  double finest = L;
-  for (size_t i = 1; i < z.size(); ++i)
-    if (z[i] - z[i - 1] > tol) finest = std::min(finest, z[i] - z[i - 1]);
-  const long n0 = std::lround(L / finest);
-  for (long n = std::max(1L, n0); n <= 4 * std::max(1L, n0) && n <= (1L << 16); ++n) {
-    const double S = L / static_cast<double>(n);
-    const bool on = std::all_of(z.begin(), z.end(), [&](double v) { return std::abs(v - S * std::round(v / S)) < tol; });
-    if (on) return S;
-  }
-  return 0;
+  const int last = static_cast<int>(strips.size()) - 1;
+  if (moving > 0 && !(uniform(m, m.bottom) && uniform(strips[moving - 1], strips[moving - 1].top))) return 0;
+  if (moving < last && !(uniform(m, m.top) && uniform(strips[moving + 1], strips[moving + 1].bottom))) return 0;
+  if (counts.empty()) return 0;
+  const long n = *std::min_element(counts.begin(), counts.end());
+  for (long c : counts)
+    if (c % n != 0) return 0;
+  return L / static_cast<double>(n);
 }
 
 }  // namespace zg::mesh

@@ -44,13 +44,13 @@ struct SlidingMesh {
 SlidingMesh join_strips(const std::vector<StripMesh>& strips, const std::vector<double>& shifts,
                         int band_label);
 
-// The band lattice of strip `moving` (index into `strips`): the largest spacing S = period / N
-// (N an integer up to 1 << 16) such that every node of the lines facing the bands on either side
-// of it lies at z0 + k S, z0 the first strip's, within 1e-9 of the period; 0 if there is none.
-// Two shifts of the moving strip that differ by a multiple of S put every band node at the same
-// lattice phase: a uniform band line (the mesher's bisection makes period / 2^k) then gives the
-// same band, relabelled, and so the same band error — the sawtooth a sliding band adds to
-// forces between two re-zips cancels from differences of forces taken S apart.
+// The band lattice of strip `moving` (index into `strips`): where every line facing a band
+// on either side of it is uniform from the first strip's z0 (nodes z0 + k period / n_line,
+// within 1e-9 of the period; mesh::Domain::uniform_bottom / uniform_top) and the coarsest
+// line's count divides the others', that line's spacing S; else 0. A shift by S maps every
+// such line onto itself: each band is the same, relabelled, so the sawtooth a sliding band
+// adds to forces between two re-zips is the same at shifts S apart and cancels from their
+// differences (to the field's change over S).
 double band_lattice(const std::vector<StripMesh>& strips, int moving);
 
 }  // namespace zg::mesh

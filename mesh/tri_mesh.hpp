@@ -28,6 +28,10 @@ struct Domain {
   // Box: r in [r_min, r_max], z in [z_min, z_max].
   double r_min = 0, r_max = 0, z_min = 0, z_max = 0;
   bool periodic_z = false;  // Box only: node positions on z_min and z_max made identical
+  // Box only: the line r = r_min (r = r_max) gets uniformly spaced nodes, z_min + k (z_max -
+  // z_min) / 2^m, m the least that the mesher's refinement asks for anywhere along it: a
+  // sliding band's line, whose band is then the same, relabelled, every 2^-m of the length.
+  bool uniform_bottom = false, uniform_top = false;
   int boundary_segments = 96;  // HalfDisk: polygon segments of the arc
 };
 

@@ -53,6 +53,36 @@ double teeth_force_remeshed(double h, double shift) {
   s.run();
   return s.result().bodies[1].fz;
 }
+
+// Least-squares polynomial of `degree` in the sample index (normal equations, Gaussian
+// elimination): the largest deviation of f from it, and its coefficients in c (c[0] + c[1] k + ...).
+double deviation_from_polynomial(const std::vector<double>& f, int degree, std::vector<double>& c) {
+  const int n = static_cast<int>(f.size()), m = degree + 1;
+  std::vector<std::vector<double>> A(m, std::vector<double>(m + 1, 0.0));
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < m; ++j) A[i][j] += std::pow(k, i + j);
+      A[i][m] += std::pow(k, i) * f[k];
+    }
+  for (int i = 0; i < m; ++i)
+    for (int r = i + 1; r < m; ++r) {
+      const double q = A[r][i] / A[i][i];
+      for (int j = i; j <= m; ++j) A[r][j] -= q * A[i][j];
+    }
+  c.assign(m, 0.0);
+  for (int i = m - 1; i >= 0; --i) {
+    double v = A[i][m];
+    for (int j = i + 1; j < m; ++j) v -= A[i][j] * c[j];
+    c[i] = v / A[i][i];
+  }
+  double dev = 0;
+  for (int k = 0; k < n; ++k) {
+    double p = 0;
+    for (int i = m - 1; i >= 0; --i) p = p * k + c[i];
+    dev = std::max(dev, std::abs(f[k] - p));
+  }
+  return dev;
+}
 }  // namespace
 
 // The sliding-band force against independent re-meshed solves of the shifted model.
@@ -101,28 +131,8 @@ TEST(Sliding, NoRemeshNoiseAndConverges) {
       for (double z = 0; z < 10 * mm; z += 0.5 * mm) amp = std::max(amp, std::abs(s.solve_at(z)[1]));
     std::vector<double> f;
     for (int k = 0; k <= 10; ++k) f.push_back(s.solve_at(2.5 * mm + 0.01 * mm * k)[1]);
-    // Least-squares quadratic in the step index.
-    double S[5] = {0}, T[3] = {0};
-    for (int k = 0; k <= 10; ++k) {
-      double p = 1;
-      for (int j = 0; j < 5; ++j) S[j] += p, p *= k;
-      T[0] += f[k], T[1] += k * f[k], T[2] += k * k * f[k];
-    }
-    // Solve the 3x3 normal equations by Cramer's rule.
-    const double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}};
-    auto det3 = [](const double a[3][3]) {
-      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    };
-    double c[3];
-    for (int j = 0; j < 3; ++j) {
-      double A[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int q = 0; q < 3; ++q) A[r][q] = q == j ? T[r] : M[r][q];
-      c[j] = det3(A) / det3(M);
-    }
-    double dev = 0;
-    for (int k = 0; k <= 10; ++k) dev = std::max(dev, std::abs(f[k] - (c[0] + c[1] * k + c[2] * k * k)));
+    std::vector<double> c;
+    const double dev = deviation_from_polynomial(f, 2, c);
     std::printf("h %.2f mm: amplitude %.4f N, slope %.3f N/mm, deviation from smooth %.2e N = %.2e of amplitude, "
                 "%d analyses for %d positions, %d unknowns\n",
                 h / mm, amp, c[1] / 0.01, dev, dev / amp, s.analyses(), 20 + 11, s.unknowns());
@@ -210,4 +220,37 @@ TEST(Sliding, AnotherTemperatureAtTheSamePlaceTakesNoFactorisation) {
   EXPECT_EQ(r.factorizations, 0);
   EXPECT_GE(r.krylov_on_held, 1);
   EXPECT_NEAR(f, f_fresh, 2 * o.newton.force_tol * std::abs(f_fresh));
+}
+
+// With uniform band lines the band's nodes lie on a lattice (period / 2^k), and between two
+// re-zips the band adds a sawtooth to the force: a drift, then a jump where nodes pass each other. Forces a lattice spacing S apart carry the same band error, so their
+// difference is smooth where the force itself is not: 19 shifts S/6 apart over three lattice
+// cells, the force's deviation from a smooth (quartic) fit (its jumps) against that of
+// F(x + S) - F(x).
+TEST(Sliding, ForcesABandLatticeApartCarryTheSameBandError) {
+  study::SlidingStudy s(cell(0.5 * mm), fast(), "teeth");
+  s.set_uniform_band_lines(true);
+  s.setup();
+  const double S = s.band_lattice(), period = 20 * mm;
+  const double N = period / S;
+  std::printf("band lattice %.6f mm = period / %.3f\n", S / mm, N);
+  ASSERT_GT(S, 0);
+  EXPECT_NEAR(N, std::round(N), 1e-6);
+  std::vector<double> f, d;
+  for (int j = 0; j <= 18; ++j) {
+    const double x = 2.5 * mm + j * S / 6;
+    const double fx = s.solve_at(x)[1];
+    f.push_back(fx);
+    d.push_back(s.solve_at(x + S)[1] - fx);
+  }
+  std::vector<double> cf, cd;
+  const double dev_f = deviation_from_polynomial(f, 4, cf), dev_d = deviation_from_polynomial(d, 4, cd);
+  std::printf("force: deviation from smooth %.3e N; F(x + S) - F(x): %.3e N\n", dev_f, dev_d);
+  // Not to zero: the band's error at a re-zip depends on the field there, which a shift of S
+  // moves by the phase 2 pi S / lambda of the force's period (10 mm, two teeth per 20 mm):
+  // the jumps of F(x + S) - F(x) are that fraction of F's (measured 0.100 at 2 pi S / lambda
+  // = 0.098). Asserted within twice that fraction.
+  const double lambda = 10 * mm, fraction = 2 * M_PI * S / lambda;
+  std::printf("ratio %.3f, the field's phase over S %.3f\n", dev_d / dev_f, fraction);
+  EXPECT_LT(dev_d, 2 * fraction * dev_f);
 }

@@ -125,6 +125,12 @@ void SlidingStudy::setup() {
   for (const auto& s : strip_specs_) strips_.push_back(mesh::mesh_strip(s));
 }
 
+void SlidingStudy::set_uniform_band_lines(bool on) {
+  const double R = model_.boundary.r_max;
+  for (auto& s : strip_specs_)
+    s.domain.uniform_bottom = on && s.domain.r_min > 0, s.domain.uniform_top = on && s.domain.r_max < R;
+}
+
 std::unique_ptr<SlidingStudy> SlidingStudy::twin() const {
   auto t = std::make_unique<SlidingStudy>(model_, opt_, moving_);
   t->strips_ = strips_;

@@ -77,8 +77,13 @@ class SlidingStudy {
   int foreign_chords() const { return foreign_chords_; }
   int positions() const { return positions_; }
   double band_thickness() const { return band_thickness_; }
-  // After setup: the spacing of the lattice the moving body's band nodes lie on (m; 0: none),
-  // mesh::band_lattice. Forces solved at shifts a multiple of it apart carry the same band error.
+  // Before setup: mesh the band lines uniform (mesh::Domain::uniform_bottom / top), each with
+  // the segments its finest part needs (a few more nodes where the mesher would have spaced
+  // them wider), so that band_lattice is not 0.
+  void set_uniform_band_lines(bool on);
+  // After setup: the spacing of the moving body's band lattice (m), mesh::band_lattice; 0 if
+  // the lines are not uniform. Forces solved at shifts a multiple of it apart carry the same
+  // band error.
   double band_lattice() const { return strips_.empty() ? 0 : mesh::band_lattice(strips_, moving_strip_); }
   // Wall time per stage of solve_at, summed over positions (s): what a benchmark prints.
   struct StageTimes {
