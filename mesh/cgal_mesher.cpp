@@ -124,22 +124,16 @@ void insert_rect(CDT& cdt, double r0, double r1, double z0, double z1) {
   cdt.insert_constraint(e, a);
 }
 
-// r coordinates of the vertices lying on the line z = zl.
-std::vector<double> vertices_on_line(const CDT& cdt, double zl, double tol) {
-  std::vector<double> rs;
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
-    if (std::abs(v->point().y() - zl) < tol) rs.push_back(v->point().x());
-  std::sort(rs.begin(), rs.end());
-  return rs;
-}
-
-// z coordinates of the vertices lying on the line r = rl.
-std::vector<double> vertices_on_line_r(const CDT& cdt, double rl, double tol) {
-  std::vector<double> zs;
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
-    if (std::abs(v->point().x() - rl) < tol) zs.push_back(v->point().y());
-  std::sort(zs.begin(), zs.end());
-  return zs;
+// The other coordinate of the vertices on the line z = at (along_z false: their r, sorted) or
+// r = at (along_z true: their z, sorted).
+std::vector<double> vertices_on_line(const CDT& cdt, bool along_z, double at, double tol) {
+  std::vector<double> out;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    const double r = v->point().x(), z = v->point().y();
+    if (std::abs((along_z ? r : z) - at) < tol) out.push_back(along_z ? z : r);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 // Points of `from` with no counterpart in `to` (within tol).
@@ -187,7 +181,7 @@ TriMesh generate_mesh(const MeshSpec& spec) {
     // finest bisection it has anywhere; refine again, until nothing is missing.
     const double tol = 1e-9 * extent, length = d.z_max - d.z_min;
     const auto uniform = [&](double r) {
-      const auto zs = vertices_on_line_r(cdt, r, tol);
+      const auto zs = vertices_on_line(cdt, true, r, tol);
       double finest = length;
       for (size_t i = 1; i < zs.size(); ++i) finest = std::min(finest, zs[i] - zs[i - 1]);
       const int m = static_cast<int>(std::ceil(std::log2(length / finest) - 1e-6));
@@ -204,7 +198,7 @@ TriMesh generate_mesh(const MeshSpec& spec) {
         for (double z : uniform(r)) cdt.insert(P2(r, z)), added = true;
       }
       if (d.periodic_z) {
-        const auto lo = vertices_on_line(cdt, d.z_min, tol), hi = vertices_on_line(cdt, d.z_max, tol);
+        const auto lo = vertices_on_line(cdt, false, d.z_min, tol), hi = vertices_on_line(cdt, false, d.z_max, tol);
         for (double r : missing(hi, lo, tol)) cdt.insert(P2(r, d.z_min)), added = true;
         for (double r : missing(lo, hi, tol)) cdt.insert(P2(r, d.z_max)), added = true;
       }

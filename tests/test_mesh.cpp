@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "mesh/sliding_band.hpp"
 #include "mesh/tri_mesh.hpp"
 
 using namespace zg::mesh;
@@ -105,4 +107,43 @@ TEST(Mesh, RejectsOverlapsAndOutside) {
   s = gear_like_cell();
   s.rects.push_back({0.045, 0.06, 0.0, 0.01, 4, 0});
   EXPECT_THROW(generate_mesh(s), std::invalid_argument);
+}
+
+// Uniform band lines (Domain::uniform_bottom / uniform_top): the gear-like cell cut into three
+// strips at r = 20.3, 20.7, 26.7 and 27.1 mm (bands inside the 1 mm gaps). With the flags every
+// band line's nodes are z0 + k L / n, n a power of two, and mesh::band_lattice gives the
+// coarsest line's spacing; without them the mesher spaces the lines as the nearby features
+// ask (the teeth's corners), and there is no lattice.
+TEST(Mesh, UniformBandLinesGiveABandLattice) {
+  const MeshSpec cell = gear_like_cell();
+  const double L = cell.domain.z_max - cell.domain.z_min;
+  const std::vector<std::pair<double, double>> cuts{{0.0, 0.0203}, {0.0207, 0.0267}, {0.0271, 0.05}};
+  for (bool uniform : {true, false}) {
+    std::vector<StripMesh> strips;
+    for (size_t k = 0; k < cuts.size(); ++k) {
+      MeshSpec s = cell;
+      s.domain.r_min = cuts[k].first, s.domain.r_max = cuts[k].second;
+      s.rects.clear();
+      for (const auto& q : cell.rects)
+        if (q.r0 >= s.domain.r_min && q.r1 <= s.domain.r_max) s.rects.push_back(q);
+      s.domain.uniform_bottom = uniform && k > 0, s.domain.uniform_top = uniform && k + 1 < cuts.size();
+      strips.push_back(mesh_strip(s));
+    }
+    const double S = band_lattice(strips, 1);
+    std::printf("%s lines: band lattice %.5f mm\n", uniform ? "uniform" : "mesher's", S * 1e3);
+    if (!uniform) {
+      EXPECT_EQ(S, 0.0);
+      continue;
+    }
+    long coarsest = 1L << 30;
+    const auto check = [&](const StripMesh& st, const std::vector<int>& line) {
+      const long n = static_cast<long>(line.size()) - 1;
+      EXPECT_EQ(n & (n - 1), 0) << n;  // a power of two
+      for (size_t i = 0; i < line.size(); ++i) EXPECT_NEAR(st.mesh.nodes[line[i]].z, L * i / n, 1e-12);
+      coarsest = std::min(coarsest, n);
+    };
+    check(strips[0], strips[0].top), check(strips[1], strips[1].bottom);
+    check(strips[1], strips[1].top), check(strips[2], strips[2].bottom);
+    EXPECT_NEAR(S, L / coarsest, 1e-15);
+  }
 }
