@@ -134,12 +134,23 @@ void GearAnalysis::fast_equilibrium() {
 // between: on the prototype at draft ~0.04 N per 0.19 mm, 1 % of the local slope) is the same
 // at all four and cancels; S <= h/4 keeps the stencil's error within (3/640)(pi/4)^4 = 2e-3 of
 // the slope of the shortest ripple the curve resolves (two spacings). Else x -+ h/16, -+ h/8.
+// On a mirror plane (x0 = 0 or half a period on an odd cell) the outer negative point is not
+// solved but taken from the odd part and the inner points' even part: F_h(x0 - 3S/2) =
+// -F_h(x0 + 3S/2) + 2 e(3S/2) with e(3S/2) ~ e(S/2) = (F_h(x0 - S/2) + F_h(x0 + S/2)) / 2; the
+// even part's change over S enters the slope with weight 1/24 (~1e-5 of k_a on the prototype).
 void GearAnalysis::fast_local_stiffness() {
   const double h = h_fast_, x0 = g_.fast_equilibrium, S = fa_.st->band_lattice();
-  const auto F = [&](double x) { return fast_force_solved(fa_, x); };
+  const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
+  const auto F = [&](double x) {
+    if (on_mirror && x == x0 - 1.5 * S) {
+      const double fm = fast_force_solved(fa_, x0 - 0.5 * S), fp = fast_force_solved(fa_, x0 + 0.5 * S);
+      return -fast_force_solved(fa_, x0 + 1.5 * S) + fm + fp;
+    }
+    return fast_force_solved(fa_, x);
+  };
   LocalStiffness loc;
   if (S > 0 && S <= h / 4) {
-    warm_start_from_curve(fa_, x0 - 1.5 * S);
+    warm_start_from_curve(fa_, on_mirror ? x0 - 0.5 * S : x0 - 1.5 * S);
     loc = local_stiffness_staggered(F, x0, S);
     g_.k_a_stencil_step = S, g_.k_a_on_band_lattice = true;
   } else {
