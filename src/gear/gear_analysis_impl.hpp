@@ -131,11 +131,11 @@ class GearAnalysis {
   // take ~4 samples per ripple period (the prototype: 176-352 positions), while the curve
   // only serves the gearing harmonic, cogging, the plots and the peak's neighbourhood. The
   // figures that see the ripple come from direct solves: the peak by a parabola, the local
-  // k_a by a five-point stencil at the stable point, k_a effective by the describing
+  // k_a by a stencil on the band lattice at the stable point, k_a effective by the describing
   // function's quadrature on the working stroke, each with its measured convergence.
   // A fast-stage study and the forces it has solved (the fast stage's force at x, solved once
   // per position and study; on a mirror-symmetric cell the negative shifts are the positive
-  // ones' mirror images).
+  // ones' mirror images in fast_force, and solved in fast_force_solved: the local k_a's stencil).
   struct FastSide {
     std::unique_ptr<study::SlidingStudy> st;
     std::map<double, double> memo;
