@@ -123,13 +123,13 @@ void GearAnalysis::fast_equilibrium() {
   }
 }
 
-// Study A: the local k_a by a stencil at the stable point, every point solved (none mirrored,
-// on a mirror-symmetric cell too: the discrete cell is not exactly symmetric, F_h(0) is some
+// Study A: the local k_a by a stencil at the stable point, no point simply mirrored (on a
+// mirror-symmetric cell neither: the discrete cell is not exactly symmetric, F_h(0) is some
 // 0.04 N per cell on the prototype, and a mirrored point would put that even part into the
-// slope as F_h(0) / delta: +2.6 % on the prototype at draft, growing as the mesh is refined
+// slope as F_h(0) / delta: +2 % on the prototype at draft, not shrinking as the mesh is refined
 // with delta).
-// Where the band's nodes lie on a lattice S (the usual case: the mesher bisects the band
-// lines into period / 2^k) and S is at most a quarter of the curve's spacing, the points are
+// Where the band lines are uniform (study A meshes them so: gear_analysis.cpp), their lattice
+// S (mesh::band_lattice), and S is at most a quarter of the curve's spacing, the points are
 // x -+ S/2, -+ 3S/2: the sliding band's sawtooth error (a jump at every re-zip, a drift
 // between: on the prototype at draft ~0.04 N per 0.19 mm, 1 % of the local slope) is the same
 // at all four and cancels; S <= h/4 keeps the stencil's error within (3/640)(pi/4)^4 = 2e-3 of
