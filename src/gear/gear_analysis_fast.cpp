@@ -141,17 +141,11 @@ void GearAnalysis::fast_equilibrium() {
 void GearAnalysis::fast_local_stiffness() {
   const double h = h_fast_, x0 = g_.fast_equilibrium, S = fa_.st->band_lattice();
   const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
-  const auto F = [&](double x) {
-    if (on_mirror && x == x0 - 1.5 * S) {
-      const double fm = fast_force_solved(fa_, x0 - 0.5 * S), fp = fast_force_solved(fa_, x0 + 0.5 * S);
-      return -fast_force_solved(fa_, x0 + 1.5 * S) + fm + fp;
-    }
-    return fast_force_solved(fa_, x);
-  };
+  const auto F = [&](double x) { return fast_force_solved(fa_, x); };
   LocalStiffness loc;
   if (S > 0 && S <= h / 4) {
     warm_start_from_curve(fa_, on_mirror ? x0 - 0.5 * S : x0 - 1.5 * S);
-    loc = local_stiffness_staggered(F, x0, S);
+    loc = local_stiffness_staggered(F, x0, S, on_mirror);
     g_.k_a_stencil_step = S, g_.k_a_on_band_lattice = true;
   } else {
     warm_start_from_curve(fa_, x0 - h / 8);

@@ -22,11 +22,14 @@ LocalStiffness local_stiffness(const ForceAt& F, double x, double delta) {
   return s;
 }
 
-LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S) {
+LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S, bool odd_about_x) {
   if (!(S > 0)) throw std::invalid_argument("local_stiffness_staggered: S must be > 0");
-  const double f_m3 = F(x - 1.5 * S), f_m1 = F(x - 0.5 * S), f_p1 = F(x + 0.5 * S), f_p3 = F(x + 1.5 * S);
+  // Ascending, as a sweep.
+  const double f_m3_solved = odd_about_x ? 0 : F(x - 1.5 * S);
+  const double f_m1 = F(x - 0.5 * S), f_p1 = F(x + 0.5 * S), f_p3 = F(x + 1.5 * S);
+  const double f_m3 = odd_about_x ? -f_p3 + f_m1 + f_p1 : f_m3_solved;
   LocalStiffness s;
-  s.solves = 4;
+  s.solves = odd_about_x ? 3 : 4;
   s.k_central = -(f_p1 - f_m1) / S;
   s.k = -(27 * (f_p1 - f_m1) - (f_p3 - f_m3)) / (24 * S);
   s.uncertainty = std::abs(s.k - s.k_central);

@@ -21,8 +21,10 @@ LocalStiffness local_stiffness(const ForceAt& F, double x, double delta);
 // -dF/dx at x from F at x -+ S/2 and x -+ 3S/2 (fourth order in S: the error is
 // 3/640 S^4 F^(5), (3/640) (k S)^4 of a harmonic of wavenumber k); k_central from x -+ S/2.
 // Its four points lie S apart: on a sliding band of lattice S (mesh::band_lattice) they carry
-// the same band error, which their differences cancel.
-LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S);
+// the same band error, which their differences cancel. `odd_about_x` (a mirror plane at x):
+// F(x - 3S/2) is not asked for but taken as -F(x + 3S/2) + F(x - S/2) + F(x + S/2), the outer
+// point's odd part plus the inner pair's even part (3 solves).
+LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S, bool odd_about_x = false);
 
 struct DescribingStiffness {
   double k = 0;          // N/m: the describing-function stiffness at amplitude X
