@@ -27,14 +27,14 @@ int main(int argc, char** argv) {
               "Nwt/pos", "fac/pos", "solves", "analyses", "err in", "keff chg", "cell s", "device s", "dev. unk.");
   for (const auto& f : files) {
     gear::GearDesign d = gear::load_gear_design(f);
-    if (preset != "-") d.mesh_quality = preset;
+    if (preset != "-") d.mesh_quality = gear::parse_mesh_preset(preset);
     gear::AnalysisOptions o;
     o.threads = threads;
     o.device = f.find("ztva-prototype") != std::string::npos;
     const gear::GearFigures g = gear::analyze_gear(d, o);
     const std::string name = f.substr(f.find_last_of('/') + 1);
     std::printf("%-26s %6s %3d %9d %5d %8.2f %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
-                d.mesh_quality.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
+                gear::to_string(d.mesh_quality).c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
                 double(g.factorizations) / g.positions, g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
                 g.k_a_effective_change, g.time_s - (threads < 2 ? g.device_time_s : 0),
                 g.device_time_s, g.device_unknowns);

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   if (!std::getenv("ZG_DEFAULT_MALLOC")) keep_freed_memory_in_the_heap();
   const std::string file = argc > 1 ? argv[1] : std::string(ZGEAR_DATA_DIR) + "/../designs/ztva-prototype.yaml";
   gear::GearDesign d = gear::load_gear_design(file);
-  if (argc > 2) d.mesh_quality = argv[2];
+  if (argc > 2) d.mesh_quality = gear::parse_mesh_preset(argv[2]);
   model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   if (argc > 4 && std::atof(argv[4]) > 0) cell.mesh.corner_factor = std::atof(argv[4]);
   study::StudyOptions so;
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   so.newton = gear::gear_newton_options();  // as the gear analysis
   if (argc > 3) so.newton.linear_solver = solver::parse_solver_choice(argv[3]);
   if (argc > 5) so.newton.krylov = std::string(argv[5]) == "krylov";
-  std::printf("%s, mesh %s (corner factor %.2f), linear solver %s, Newton steps %s;", file.c_str(), d.mesh_quality.c_str(),
+  std::printf("%s, mesh %s (corner factor %.2f), linear solver %s, Newton steps %s;", file.c_str(), gear::to_string(d.mesh_quality).c_str(),
               cell.mesh.corner_factor, argc > 3 ? argv[3] : "auto", so.newton.krylov ? "krylov" : "factor");
   for (const char* v : {"OMP_THREAD_LIMIT", "OMP_WAIT_POLICY", "OPENBLAS_NUM_THREADS"}) {
     const char* e = std::getenv(v);

@@ -38,7 +38,7 @@ Figures measure(const gear::GearDesign& d, const std::string& config) {
     kv.push_back({item.substr(0, eq), item.substr(eq + 1)});
   }
   for (const auto& [k, v] : kv)
-    if (k == "preset") dd.mesh_quality = v;
+    if (k == "preset") dd.mesh_quality = gear::parse_mesh_preset(v);
   model::RegionsModel cell = gear::expand_gear(dd, gear::Scope::Cell);
   for (const auto& [k, v] : kv) {
     const double x = k == "preset" ? 0 : std::stod(v);

@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
   });
   for (double s : shifts) st.solve_at(s);
   std::printf("%s, mesh %s: the fast stage's direct-solve study, %d unknowns, band lattice %.4f mm\n", file.c_str(),
-              d.mesh_quality.c_str(), st.unknowns(), st.band_lattice() * 1e3);
+              gear::to_string(d.mesh_quality).c_str(), st.unknowns(), st.band_lattice() * 1e3);
 
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(jacobians[0].rows());
   double t0 = now();

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   const int budget = argc > 1 ? std::atoi(argv[1]) : 60;
   const std::string base = std::string(ZGEAR_SOURCE_DIR_BENCH) + "/designs/gear-n4-compact.yaml";
   zg::gear::GearDesign d = zg::gear::load_gear_design(base);
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   d.temperature_C = d.T_hi_C;
   d.tooth_length = 0.45 * d.tooth_pitch();
   const double F_min = zg::opt::stall_force_only(d, 8);

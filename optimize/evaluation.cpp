@@ -131,8 +131,7 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
     for (auto [stack, f] : {std::pair{&e.design.stator, br.stator}, std::pair{&e.design.fast, br.fast}})
       if (f != 1) stack->magnet.Br *= f, stack->magnet.name += fmt::format(" ({} Br x {:.6f})", stack == &e.design.stator ? "stator" : "fast", f);
     gear::GearDesign d = e.design;
-    d.mesh_quality = mode == EvalMode::Search ? s.search.mesh
-                     : s.search.confirm_mesh.empty() ? e.design.mesh_quality : s.search.confirm_mesh;
+    d.mesh_quality = mode == EvalMode::Search ? s.search.mesh : s.search.confirm_mesh.value_or(e.design.mesh_quality);
     if (fast) {
       gear::AnalysisOptions o;
       o.input_amplitude = s.search.input_amplitude;
@@ -149,7 +148,7 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
       if (mode == EvalMode::Search)
         only_constrained_figures(), o.input_steps = s.search.input_steps, o.fast_step = s.search.fast_step,
         o.max_doublings = 0, o.describing_points = 32, o.threads = s.search.analysis_threads;
-      else o.device = s.search.confirm_scope == "device";
+      else o.device = s.search.confirm_scope == gear::Scope::Device;
       if (mode == EvalMode::Calibrate) only_constrained_figures(), o.device_fast_stiffness = s.f_n_device;
       // The stall at the hottest temperature comes from analyze_gear's own temperature sweep
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.

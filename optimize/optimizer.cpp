@@ -116,11 +116,13 @@ void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
     ++run.starts_run;
   }
   Call call{&ctx, &lane};
-  const std::string& name = spec.search.algorithm;
-  const nlopt::algorithm alg = name == "cobyla"  ? nlopt::LN_COBYLA
-                               : name == "isres" ? nlopt::GN_ISRES
-                               : name == "direct" ? nlopt::GN_ORIG_DIRECT_L
-                                                  : nlopt::AUGLAG;
+  nlopt::algorithm alg = nlopt::AUGLAG;
+  switch (spec.search.algorithm) {
+    case SearchAlgorithm::Cobyla: alg = nlopt::LN_COBYLA; break;
+    case SearchAlgorithm::Isres: alg = nlopt::GN_ISRES; break;
+    case SearchAlgorithm::Direct: alg = nlopt::GN_ORIG_DIRECT_L; break;
+    case SearchAlgorithm::AuglagBobyqa: alg = nlopt::AUGLAG; break;
+  }
   nlopt::opt o(alg, dim);
   if (alg == nlopt::GN_ISRES) nlopt::srand(spec.search.seed);  // NLopt's generator is global: one lane (run_sizing)
   if (alg == nlopt::AUGLAG) {
@@ -272,8 +274,7 @@ void quantile_factor(Context& ctx) {
 bool demag_margin_meshes_differ(const SizingSpec& spec) {
   if (!spec.demag_min_margin) return false;
   // The confirmation's mesh as evaluate_document picks it: the spec's, else the base design's.
-  const std::string& confirm_mesh = spec.search.confirm_mesh.empty() ? spec.base_design.mesh_quality : spec.search.confirm_mesh;
-  return confirm_mesh != spec.search.mesh;
+  return spec.search.confirm_mesh.value_or(spec.base_design.mesh_quality) != spec.search.mesh;
 }
 
 // The base design analysed both ways (its search evaluation, then the full analysis): the
@@ -307,7 +308,8 @@ void calibrate_at_base(Context& ctx) {
   const Calibration cal = measured_calibration(
       spec, w, cf, q,
       fmt::format("the base design: {} ({} mesh) vs the search's cell ({} mesh)", cf.figures.scope,
-                  spec.search.confirm_mesh.empty() ? "its own" : spec.search.confirm_mesh, spec.search.mesh));
+                  spec.search.confirm_mesh ? gear::to_string(*spec.search.confirm_mesh) : "its own",
+                  gear::to_string(spec.search.mesh)));
   run.calibrations.push_back(cal);
   run.base_analysis = std::move(cf);
   recalibrate(ctx, cal);
@@ -329,7 +331,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
   }
   // A global algorithm (ISRES, DIRECT) covers the box itself: one run per combination (given
   // the base point, which DIRECT ignores).
-  const bool global = spec.search.algorithm == "isres" || spec.search.algorithm == "direct";
+  const bool global = is_global(spec.search.algorithm);
   std::vector<std::vector<double>> starts{{}};  // [0]: the base point, per combination
   if (!global)
     for (auto& p : latin_hypercube(std::max(0, spec.search.starts - 1), dim, spec.search.seed)) starts.push_back(p);
@@ -353,7 +355,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     run.calibrations.push_back(*from.calibration);
     recalibrate(ctx, *from.calibration);
   } else if (spec.search.confirm && spec.search.calibrate_at_base && !worker &&
-             (spec.search.confirm_scope == "device" || spec.f_n_device || demag_margin_meshes_differ(spec))) {
+             (spec.search.confirm_scope == gear::Scope::Device || spec.f_n_device || demag_margin_meshes_differ(spec))) {
     calibrate_at_base(ctx);
   }
   if (slice) {
@@ -377,12 +379,12 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     std::vector<size_t> mine;
     for (size_t j = 0; j < records.size(); ++j)
       if (static_cast<int>(j % static_cast<size_t>(slice->ranks)) == slice->rank) mine.push_back(records[j]);
-    run_starts(ctx, mine, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
+    run_starts(ctx, mine, share, spec.search.algorithm == SearchAlgorithm::Isres ? 1 : spec.search.parallel_starts);
     run.stop_reason = fmt::format("rank {} of {}: its {} start(s) of the first round", slice->rank, slice->ranks, mine.size());
     run.time_s = ctx.elapsed();
     return run;
   }
-  run_starts(ctx, records, share, spec.search.algorithm == "isres" ? 1 : spec.search.parallel_starts);
+  run_starts(ctx, records, share, spec.search.algorithm == SearchAlgorithm::Isres ? 1 : spec.search.parallel_starts);
   // Confirmation rounds: a winner that fails its confirmation calibrates the search's figures
   // (stall force, f_n and the demagnetisation margin, which the confirmation computes
   // differently) and the search goes
@@ -403,7 +405,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
         measured_calibration(spec, w, cf, ctx.calibration,
                              fmt::format("confirmation {} ({}, {} mesh) vs the search's figures at the same design",
                                          run.confirmations.size(), cf.figures.scope,
-                                         spec.search.confirm_mesh.empty() ? "base" : spec.search.confirm_mesh)));
+                                         spec.search.confirm_mesh ? gear::to_string(*spec.search.confirm_mesh) : "base")));
     run.calibrations.push_back(cal);
     const std::vector<double> x0 = w.x;
     const int combo = w.combo;
@@ -427,7 +429,7 @@ SizingRun run_sizing(const SizingSpec& spec, const Progress& progress, const std
     const auto& b = run.history[run.least_violating];
     if ((a.ok && !b.ok) || (a.ok == b.ok && a.max_violation < b.max_violation)) run.least_violating = i;
   }
-  if (run.confirmed && run.confirmed->ok && spec.search.confirm_scope == "device" && !run.confirmed->figures.device_done)
+  if (run.confirmed && run.confirmed->ok && spec.search.confirm_scope == gear::Scope::Device && !run.confirmed->figures.device_done)
     run.notes.push_back("confirmation asked for the device scope but analyze_gear gave the cell's figures only");
   if (run.confirmed && run.confirmed->ok && run.confirmed->figures.device_done)
     run.notes.push_back(std::string("confirmation: the stall force is the full device's (the paper's static test, the "

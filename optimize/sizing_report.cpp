@@ -219,7 +219,7 @@ std::string sizing_report_markdown(const SizingSpec& s, const SizingRun& r) {
                       : "## Result: infeasible — the search's winner failed its confirmation (no best.yaml)\n\n";
     m += fmt::format("First feasible (search) after {:.1f} s; best found after {:.1f} s.\n\n", r.time_to_feasible_s,
                      r.time_to_best_s);
-    m += parameter_list(s, b) + "\n### Search evaluation (" + s.search.mesh + " mesh, periodic cell" +
+    m += parameter_list(s, b) + "\n### Search evaluation (" + gear::to_string(s.search.mesh) + " mesh, periodic cell" +
          (b.calibration.none() ? std::string("")
                                : fmt::format("; stall force x {:.4f}, f_n x {:.4f}{} by calibration", b.calibration.stall,
                                              b.calibration.f_n,

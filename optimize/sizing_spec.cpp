@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <filesystem>
 
@@ -275,15 +276,18 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
     if (v < lo || v > hi) y.fail(std::string("search.") + k, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   };
+  // A closed choice by name: false if the key is absent, else true with v one of ok.
   auto preset = [&](const char* k, std::string& v, const std::vector<std::string>& ok) {
-    if (!n[k]) return;
+    if (!n[k]) return false;
     v = y.text(n[k], std::string("search.") + k);
     std::string list;
     for (const auto& o : ok) list += (list.empty() ? "" : ", ") + o;
     if (std::find(ok.begin(), ok.end(), v) == ok.end())
       y.fail(std::string("search.") + k, "unexpected value '" + v + "' (expected one of " + list + ")");
+    return true;
   };
-  preset("algorithm", s.algorithm, {"cobyla", "auglag_bobyqa", "isres", "direct"});
+  std::string name;
+  if (preset("algorithm", name, search_algorithms())) s.algorithm = parse_search_algorithm(name);
   s.starts = static_cast<int>(num("starts", 1, 100, s.starts));
   s.seed = static_cast<unsigned>(num("seed", 0, 4e9, s.seed));
   s.max_evaluations = static_cast<int>(num("max_evaluations", 1, 100000, s.max_evaluations));
@@ -291,20 +295,32 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   s.xtol_rel = num("xtol_rel", 0, 1, s.xtol_rel);
   s.ftol_rel = num("ftol_rel", 0, 1, s.ftol_rel);
   s.initial_step = num("initial_step", 1e-3, 1, s.initial_step);
-  preset("mesh", s.mesh, gear::mesh_presets());
+  if (preset("mesh", name, gear::mesh_presets())) s.mesh = gear::parse_mesh_preset(name);
   s.input_steps = static_cast<int>(num("input_steps", 0, 2000, s.input_steps));  // 0: analyze_gear chooses
   s.fast_step = 1e-3 * num("fast_step_mm", 0, 50, s.fast_step * 1e3);
   if (s.input_steps > 0 && s.input_steps < 8) y.fail("search.input_steps", "at least 8 (or 0: analyze_gear's choice)");
   s.input_amplitude = 1e-3 * num("input_amplitude_mm", 1e-3, 100, s.input_amplitude * 1e3);
   if (n["confirm"]) s.confirm = y.boolean(n["confirm"], "search.confirm");
   if (n["calibrate_at_base"]) s.calibrate_at_base = y.boolean(n["calibrate_at_base"], "search.calibrate_at_base");
-  preset("confirm_mesh", s.confirm_mesh, gear::mesh_presets());
-  preset("confirm_scope", s.confirm_scope, {"cell", "device"});
+  if (preset("confirm_mesh", name, gear::mesh_presets())) s.confirm_mesh = gear::parse_mesh_preset(name);
+  if (preset("confirm_scope", name, {"cell", "device"})) s.confirm_scope = gear::parse_scope(name);
   s.confirm_rounds = static_cast<int>(num("confirm_rounds", 1, 10, s.confirm_rounds));
   s.parallel_starts = static_cast<int>(num("parallel_starts", 1, 64, s.parallel_starts));
 }
 
 }  // namespace
+
+const std::vector<std::string>& search_algorithms() {
+  static const std::vector<std::string> names{"cobyla", "auglag_bobyqa", "isres", "direct"};  // SearchAlgorithm's order
+  return names;
+}
+SearchAlgorithm parse_search_algorithm(const std::string& s) {
+  const auto& names = search_algorithms();
+  const auto it = std::find(names.begin(), names.end(), s);
+  if (it == names.end()) throw std::invalid_argument("unknown search algorithm '" + s + "' (cobyla, auglag_bobyqa, isres or direct)");
+  return static_cast<SearchAlgorithm>(it - names.begin());
+}
+std::string to_string(SearchAlgorithm a) { return search_algorithms().at(static_cast<size_t>(a)); }
 
 std::string CountCombination::choices_text() const {
   std::string t;
@@ -374,7 +390,7 @@ SizingSpec load_sizing_spec(const std::string& path) {
   if (s.stall_quantile > 0 && s.tolerances.empty())
     y.fail("targets.stall_force_N.quantile", "needs tolerances: (the spread it is a quantile of)");
   read_search(y, root["search"], s.search);
-  if (s.f_n_device && (!s.search.confirm || s.search.confirm_scope != "device"))
+  if (s.f_n_device && (!s.search.confirm || s.search.confirm_scope != gear::Scope::Device))
     y.fail("targets.natural_frequency_Hz.scope", "device needs search.confirm: true and search.confirm_scope: device");
   return s;
 }

@@ -47,23 +47,29 @@ struct CountCombination {
 enum class Objective { MinTotalMass, MaxStallForce, MinMagnetVolume };
 const char* objective_name(Objective o);
 
+// cobyla | auglag_bobyqa (local, multi-start) | isres | direct (NLopt's global GN_ISRES and
+// GN_ORIG_DIRECT_L: one run per combination over the whole box; `starts` is not used).
+enum class SearchAlgorithm { Cobyla, AuglagBobyqa, Isres, Direct };
+const std::vector<std::string>& search_algorithms();  // their names, in the enum's order
+SearchAlgorithm parse_search_algorithm(const std::string& s);  // std::invalid_argument naming them otherwise
+std::string to_string(SearchAlgorithm a);
+inline bool is_global(SearchAlgorithm a) { return a == SearchAlgorithm::Isres || a == SearchAlgorithm::Direct; }
+
 struct SearchSettings {
-  // cobyla | auglag_bobyqa (local, multi-start) | isres | direct (NLopt's global GN_ISRES and
-  // GN_ORIG_DIRECT_L: one run per combination over the whole box; `starts` is not used).
-  std::string algorithm = "cobyla";
+  SearchAlgorithm algorithm = SearchAlgorithm::Cobyla;
   int starts = 3;                    // multi-start points per count combination
   unsigned seed = 1;
   int max_evaluations = 60;          // over the whole run (all combinations)
   double max_time_s = 600;
   double xtol_rel = 1e-3, ftol_rel = 1e-4;  // NLopt tolerances on the normalised parameters
   double initial_step = 0.25;        // fraction of each parameter's range
-  std::string mesh = "draft";        // evaluation mesh preset
+  gear::MeshPreset mesh = gear::MeshPreset::Draft;  // evaluation mesh preset
   int input_steps = 16;              // 0: analyze_gear's choice from the counts
   double fast_step = 1.0e-3;         // m; 0: analyze_gear's choice
   double input_amplitude = 1e-3;     // m (working amplitude = n times this at the fast stage)
   bool confirm = true;               // a full analysis of the winner
-  std::string confirm_mesh;          // empty: the base design's own preset
-  std::string confirm_scope = "device";
+  std::optional<gear::MeshPreset> confirm_mesh;  // unset: the base design's own preset
+  gear::Scope confirm_scope = gear::Scope::Device;
   // Confirmations at most: after a failed one, the search's figures are calibrated to it and
   // the search resumes from its winner with what is left of the budget (0, internal: none;
   // the base calibration still runs).

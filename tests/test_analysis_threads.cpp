@@ -12,7 +12,7 @@ using namespace zg;
 
 TEST(AnalysisThreads, TwoThreadsGiveTheFiguresOfOne) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   gear::AnalysisOptions o;
   o.input_steps = 16;
   o.fast_step = 5e-3;

@@ -17,7 +17,7 @@ using namespace zg;
 
 TEST(DemagByTemperature, OnePerTemperatureFallingAndTheLeastIsTheMargin) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   gear::AnalysisOptions o;
   o.input_steps = 16;
   o.fast_step = 5e-3;
@@ -48,7 +48,7 @@ TEST(DemagByTemperature, OnePerTemperatureFallingAndTheLeastIsTheMargin) {
 // stack's alone.
 TEST(DemagByTemperature, AMagnetWithoutHcjIsUncheckedNotPassed) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   d.fast.magnet.Hcj = 0, d.fast.magnet.name = "N48H without Hcj";  // a material of its own
   gear::AnalysisOptions o;
   o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping = false, o.temperature_sweep = false;
@@ -67,7 +67,7 @@ TEST(DemagByTemperature, AMagnetWithoutHcjIsUncheckedNotPassed) {
 // volume past the knee than with the lower knee.
 TEST(DemagByTemperature, TheKneeFractionMovesEveryMarginByItsShareOfHcj) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   ASSERT_EQ(d.stator.magnet.name, d.fast.magnet.name);
   gear::AnalysisOptions o;
   o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping = false, o.temperature_points = 3;
@@ -93,7 +93,7 @@ TEST(DemagByTemperature, TheKneeFractionMovesEveryMarginByItsShareOfHcj) {
 // analysis's margin (it is the cell's, here without the device's fast stage), and a note says so.
 TEST(DemagByTemperature, APairedDeviceOnAnotherMeshDoesNotSetTheMargin) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   gear::AnalysisOptions o;
   o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0;
   o.damping = false, o.temperature_sweep = false, o.displacement_ratio = false;

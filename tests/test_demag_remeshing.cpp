@@ -33,7 +33,7 @@ struct Margins {
 
 Margins margins_of(const std::vector<std::string>& set, const std::string& mesh = "coarse") {
   gear::GearDesign d = gear::load_gear_design_with(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml", set);
-  d.mesh_quality = mesh;
+  d.mesh_quality = gear::parse_mesh_preset(mesh);
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   std::map<int, double> knee;
   for (size_t l = 0; l < cell.regions.size(); ++l) {

@@ -26,7 +26,7 @@ using namespace zg;
 namespace {
 gear::GearDesign n4() {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   return d;
 }
 study::StudyOptions options() {
@@ -166,7 +166,7 @@ TEST(DeviceStaticTest, FastStageDampingOnTheDeviceConvergesUnderRefinement) {
   const char* meshes[2] = {"coarse", "draft"};
   for (int k = 0; k < 2; ++k) {
     gear::GearDesign d = n4();
-    d.mesh_quality = meshes[k];
+    d.mesh_quality = gear::parse_mesh_preset(meshes[k]);
     const auto damping = [](const model::RegionsModel& m) {
       study::SlidingStudy st(m, options(), "fast");
       st.setup();

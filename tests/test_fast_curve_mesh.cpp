@@ -19,17 +19,17 @@ using namespace zg;
 
 TEST(FastCurveMesh, DirectSolvedFiguresDoNotDependOnTheCurvesMesh) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   gear::AnalysisOptions o;
   o.input_steps = 16;
   o.max_doublings = 0;
   o.temperature_points = 2;
   o.damping = false;
   const gear::GearFigures apart = gear::analyze_gear(d, o);  // the default: the curve on coarse
-  o.fast_curve_mesh = "draft";
+  o.fast_curve_mesh = gear::MeshPreset::Draft;
   const gear::GearFigures same = gear::analyze_gear(d, o);
-  EXPECT_EQ(apart.fast_curve_mesh, "coarse");
-  EXPECT_EQ(same.fast_curve_mesh, "draft");
+  EXPECT_EQ(apart.fast_curve_mesh, gear::MeshPreset::Coarse);
+  EXPECT_EQ(same.fast_curve_mesh, gear::MeshPreset::Draft);
   const auto rel = [](double a, double b) { return std::abs(a / b - 1); };
   std::printf("k_a %.6f / %.6f N/mm, k_a eff %.6f / %.6f N/mm, fast stall %.4f / %.4f N, k_a gearing %.5f / %.5f "
               "N/mm, fast equilibrium %.6f / %.6f mm, positions %d / %d\n",

@@ -17,7 +17,7 @@ using namespace zg;
 
 TEST(GearCellVsDevice, MiddleOfALongDeviceMatchesThePeriodicCell) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   d.periods = 12;
   const double shift = 0.25 * d.tooth_pitch();           // near the stall: the largest force
   study::StudyOptions o;

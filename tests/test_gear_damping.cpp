@@ -16,7 +16,7 @@ using namespace zg;
 namespace {
 gear::GearFigures analyse(bool laminated_teeth) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   if (laminated_teeth) d.tooth.laminated = true, d.tooth.name = "AISI1010_laminated";  // a material of its own
   gear::AnalysisOptions o;
   o.temperature_sweep = false;
@@ -75,7 +75,7 @@ TEST(GearDamping, MatrixAndLaminatedTeeth) {
 // positive semidefinite.
 TEST(GearDamping, AlongTheInputCurveThePitchAndTheMirrorRepeatIt) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   gear::AnalysisOptions o;
   o.temperature_sweep = false, o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0;
   o.damping_along_input = 4;

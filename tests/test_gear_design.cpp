@@ -331,7 +331,7 @@ INSTANTIATE_TEST_SUITE_P(Designs, ShippedDesign,
 // hence a different mesh), must not change the forces.
 TEST(GearDesign, PrototypeCellForcesBalanceAndRespectPeriodicity) {
   auto g = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
-  g.mesh_quality = "draft";
+  g.mesh_quality = zg::gear::MeshPreset::Draft;
   const double x = 10e-3;
   const Forces a = solve(g, gear::Scope::Cell, 0, x);
   std::printf("prototype cell (draft, fast +10 mm): stator %.3f N, input %.3f N, fast %.3f N; %d unknowns, %.2f s\n",
@@ -355,7 +355,7 @@ TEST(GearDesign, PrototypeCellForcesBalanceAndRespectPeriodicity) {
 // symmetry used): four half cells in one doubled cell.
 TEST(GearDesign, AntiPeriodicHalfCellMatchesPeriodicCell) {
   auto g = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
-  g.mesh_quality = "draft";
+  g.mesh_quality = zg::gear::MeshPreset::Draft;
   ASSERT_TRUE(g.antiperiodic_half_cell());
   gear::GearDesign g2 = g;
   g2.L *= 2, g2.teeth *= 2, g2.stator.poles *= 2, g2.fast.poles *= 2;
@@ -366,4 +366,30 @@ TEST(GearDesign, AntiPeriodicHalfCellMatchesPeriodicCell) {
               4 * h.fast, f.stator, f.input, f.fast);
   f.stator /= 4, f.input /= 4, f.fast /= 4;
   expect_same(h, f, 0.01, "anti-periodic half cell vs periodic cell");
+}
+
+// The closed choices are enums, by name only at the edges: every name parses to the choice
+// that prints as it (in the documented order, coarsest preset first), and any other name is
+// refused with the choices named.
+TEST(GearDesign, MeshPresetsAndScopesParseByNameAndRefuseOthers) {
+  const std::vector<std::string> names{"coarse", "draft", "normal", "fine"};
+  ASSERT_EQ(gear::mesh_presets(), names);
+  for (size_t k = 0; k < names.size(); ++k) {
+    EXPECT_EQ(static_cast<size_t>(gear::parse_mesh_preset(names[k])), k);
+    EXPECT_EQ(gear::to_string(gear::parse_mesh_preset(names[k])), names[k]);
+  }
+  for (const char* bad : {"Draft", "", "medium"}) {
+    try {
+      gear::parse_mesh_preset(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("coarse, draft, normal or fine"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(gear::parse_scope("cell"), gear::Scope::Cell);
+  EXPECT_EQ(gear::to_string(gear::parse_scope("device")), "device");
+  EXPECT_THROW(gear::parse_scope("Device"), std::invalid_argument);
+  // A design names its preset in YAML; the struct holds the enum.
+  EXPECT_EQ(gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml").mesh_quality,
+            gear::MeshPreset::Draft);
 }

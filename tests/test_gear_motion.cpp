@@ -64,9 +64,9 @@ struct PresetComparison {
 PresetComparison compare_with_normal(const std::string& preset) {
   gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
   const double s_stall = 0.25 * d.tooth_pitch();  // F ~ sin(2 pi s / lambda_s): the peak, to within cogging
-  d.mesh_quality = preset;
+  d.mesh_quality = gear::parse_mesh_preset(preset);
   const auto test = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
-  d.mesh_quality = "normal";
+  d.mesh_quality = zg::gear::MeshPreset::Normal;
   const auto fine = input_forces_near(d, s_stall - 0.05 * mm, 0.01 * mm);
   PresetComparison c;
   for (double f : fine) c.stall = std::max(c.stall, std::abs(f));
@@ -105,7 +105,7 @@ TEST(GearMotion, CoarseMeshIsSmoothAndCloseToNormal) {
 // (quadratic in B) scales with s^2 exactly — to round-off and the solver's tolerance.
 TEST(GearMotion, ForcesScaleWithRemanenceSquaredWhenLinear) {
   gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell, 1.3 * mm, 0.7 * mm);
   for (auto& m : cell.materials)
     if (m.type == model::Material::Type::BHTable) m.type = model::Material::Type::Linear, m.mu_r = 800, m.curve.reset();

@@ -71,7 +71,7 @@ TEST(GearPlots, StagePlotsMarkEquilibriumStallAndStroke) {
 // 1.7e-4 here, 3.3e-5 on the prototype), and what amplitude.png and amplitude.csv are made of.
 TEST(GearPlots, AmplitudeCurveAgreesWithTheQuadratureAtTheWorkingAmplitude) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   gear::AnalysisOptions o;
   o.temperature_sweep = false;
   o.amplitude_curve = true;

@@ -25,7 +25,7 @@ const std::string kDesigns = std::string(ZGEAR_SOURCE_DIR) + "/designs/";
 TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
   for (const char* name : {"gear-n5-low-cogging.yaml", "gear-n9-low-cogging.yaml"}) {
     gear::GearDesign d = gear::load_gear_design(kDesigns + name);
-    d.mesh_quality = "draft";
+    d.mesh_quality = zg::gear::MeshPreset::Draft;
     const double n = gear::kinematic_ratio(d);
     const gear::FastEquilibria e = gear::displacement_ratio(d, d.stroke);
     std::printf("%s: kinematic %.3f, displacement %.4f (x* %.4f / %.4f mm, %d solves)\n", name, n, e.ratio,
@@ -46,7 +46,7 @@ TEST(GearRatios, DisplacementRatioIsKinematicOnLowCoggingGears) {
 // bench_analyze), far inside their tolerances, at a fifth of the draft's time.
 TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
   gear::GearDesign d = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   gear::AnalysisOptions o;
   o.temperature_sweep = false;
   const gear::GearFigures g = gear::analyze_gear(d, o);

@@ -23,7 +23,7 @@ using namespace zg;
 
 TEST(GearReciprocity, MixedForceSlopesAgreeAcrossTheTwoStudies) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   const double ls = d.tooth_pitch(), lf = 2 * d.L / d.fast.poles;
   double a[2], b[2];
   for (int k = 0; k < 2; ++k) {

@@ -33,7 +33,7 @@ YAML::Node with_sleeve(const std::string& stage, const std::string& material, do
 }
 
 gear::GearFigures analyse(gear::GearDesign d) {
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   gear::AnalysisOptions o;
   o.temperature_sweep = false, o.displacement_ratio = false, o.fast_local_stiffness = false;
   o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0;
@@ -102,7 +102,7 @@ TEST(GearSleeve, ACopperBoreSleeveAddsItsOwnShareAndLeavesTheFieldAlone) {
 // equilibrium (the weights sum to one; c is smooth there).
 TEST(GearSleeve, DampingOverTheStrokeAveragesAndTendsToTheLocalValue) {
   gear::GearDesign d = gear::load_gear_design(with_sleeve("stator", "copper", 0.3), "bore-sleeve.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   gear::AnalysisOptions o;
   o.temperature_sweep = false, o.displacement_ratio = false, o.fast_local_stiffness = false;
   o.input_steps = 16, o.fast_step = 5e-3, o.max_doublings = 0, o.damping_over_stroke = true;

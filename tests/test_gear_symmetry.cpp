@@ -23,7 +23,7 @@ using namespace zg;
 
 TEST(GearSymmetry, ForcesVanishAtAMirrorSymmetricPosition) {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
   ASSERT_EQ(cell.boundary.type, model::Boundary::Type::Periodic);
   const auto zm = gear::find_mirror_plane(cell);

@@ -49,12 +49,12 @@ TEST(OperatingCase, TheStatedAmplitudeIsTheWorkingAmplitudeAndTheReportSaysSo) {
   o.temperature_sweep = false;
   o.threads = 2;
   gear::GearDesign d = gear::load_gear_design(with_case("{fast_amplitude_mm: 2.5, source: a shaker test at 2.5 mm}"), kFile);
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   const gear::GearFigures g = gear::analyze_gear(d, o);
   EXPECT_NEAR(g.working_amplitude, 2.5e-3, 1e-15);
   EXPECT_TRUE(has_note(g, "operating case (a shaker test at 2.5 mm)"));
   gear::GearDesign plain = gear::load_gear_design(kFile);
-  plain.mesh_quality = "coarse";
+  plain.mesh_quality = zg::gear::MeshPreset::Coarse;
   const gear::GearFigures p = gear::analyze_gear(plain, o);
   EXPECT_NEAR(p.working_amplitude, 4e-3, 1e-15);  // n = 4 x the 1 mm default
   EXPECT_TRUE(has_note(p, "working amplitude 4.00 mm = n x 1 mm of input: a default, the design states no operating_case"));

@@ -56,7 +56,7 @@ TEST(OptimizeKnownOptimum, StallForceOverToothFraction) {
 
   // The scan: fractions 0.50 .. 0.80 in steps of 0.05, same mesh preset and temperature (T_hot).
   gear::GearDesign d = gear::load_gear_design(base);
-  d.mesh_quality = "draft";
+  d.mesh_quality = zg::gear::MeshPreset::Draft;
   d.temperature_C = d.T_hi_C;
   std::vector<double> fr, F;
   for (double f = 0.5; f < 0.801; f += 0.05) {
@@ -98,7 +98,7 @@ TEST(OptimizeKnownOptimum, MinimumMassOnTheStallConstraintInThreeParameters) {
   const int steps = 8;
   const double f_star = 0.45;
   gear::GearDesign d = gear::load_gear_design(base);
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   d.temperature_C = d.T_hi_C;
   d.tooth_length = f_star * d.tooth_pitch();
   const double F_min = opt::stall_force_only(d, steps);

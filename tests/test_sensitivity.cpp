@@ -22,7 +22,7 @@ const std::string kDesign = std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-co
 TEST(Sensitivity, HousingRadiusMovesTheMassByItsClosedForm) {
   gear::AnalysisOptions o;
   o.threads = 2;
-  const auto rows = gear::sensitivities(kDesign, {}, {"stator.housing.r_outer_mm"}, 0.02, "coarse", o);
+  const auto rows = gear::sensitivities(kDesign, {}, {"stator.housing.r_outer_mm"}, 0.02, gear::MeshPreset::Coarse, o);
   ASSERT_EQ(rows.size(), 1u);
   ASSERT_TRUE(rows[0].ok) << rows[0].error;
   const auto names = gear::SensitivityFigures::names();

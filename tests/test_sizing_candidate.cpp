@@ -54,3 +54,31 @@ TEST(SizingCandidate, DerivedLengthsFollowTheStacks) {
   EXPECT_NEAR(same.shaft_length, b.shaft_length, 1e-9);
   fs::remove_all(dir);
 }
+
+// The spec's closed choices (search.algorithm, mesh, confirm_mesh, confirm_scope) as enums: the
+// shipped spec's names come back as the choices they name; the defaults where a spec is silent.
+TEST(SizingSpec, SearchChoicesAreEnumsParsedByName) {
+  const std::vector<std::string> names{"cobyla", "auglag_bobyqa", "isres", "direct"};
+  ASSERT_EQ(opt::search_algorithms(), names);
+  for (const auto& n : names) EXPECT_EQ(opt::to_string(opt::parse_search_algorithm(n)), n);
+  EXPECT_THROW(opt::parse_search_algorithm("COBYLA"), std::invalid_argument);
+  EXPECT_TRUE(opt::is_global(opt::SearchAlgorithm::Isres) && opt::is_global(opt::SearchAlgorithm::Direct));
+  EXPECT_FALSE(opt::is_global(opt::SearchAlgorithm::Cobyla) || opt::is_global(opt::SearchAlgorithm::AuglagBobyqa));
+  const fs::path dir = fs::temp_directory_path() / ("zgear_spec_choices_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const opt::SizingSpec silent = spec_with(dir, "derived");
+  EXPECT_EQ(silent.search.algorithm, opt::SearchAlgorithm::Cobyla);
+  EXPECT_EQ(silent.search.mesh, gear::MeshPreset::Draft);
+  EXPECT_FALSE(silent.search.confirm_mesh.has_value());
+  EXPECT_EQ(silent.search.confirm_scope, gear::Scope::Device);
+  const fs::path p = dir / "spec_choices.yaml";
+  std::ofstream(p) << "model: gear_spec\nbase: " << ZGEAR_SOURCE_DIR << "/designs/ztva-prototype.yaml\n"
+                   << "parameters:\n  common_length_mm: [90, 110]\n"
+                   << "search: {algorithm: direct, mesh: coarse, confirm_mesh: normal, confirm_scope: cell}\n";
+  const opt::SizingSpec s = opt::load_sizing_spec(p.string());
+  EXPECT_EQ(s.search.algorithm, opt::SearchAlgorithm::Direct);
+  EXPECT_EQ(s.search.mesh, gear::MeshPreset::Coarse);
+  EXPECT_EQ(s.search.confirm_mesh, gear::MeshPreset::Normal);
+  EXPECT_EQ(s.search.confirm_scope, gear::Scope::Cell);
+  fs::remove_all(dir);
+}

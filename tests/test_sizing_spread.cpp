@@ -34,7 +34,7 @@ fs::path scratch(const std::string& name) {
 // The base design as the stall-only search engine sees it: coarse mesh, at its hottest temperature.
 gear::GearDesign coarse_hot_base() {
   gear::GearDesign d = gear::load_gear_design(kBase);
-  d.mesh_quality = "coarse";
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
   d.temperature_C = d.T_hi_C;
   return d;
 }

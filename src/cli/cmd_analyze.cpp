@@ -155,7 +155,7 @@ void add_analyze_command(CLI::App& app) {
       const auto rows = gear::sensitivities(a->design, a->analysis.overrides, a->sensitivity_keys, step, d.mesh_quality,
                                             analysis_options(a->analysis, d), [&](const std::string& s) { progress(s); });
       const gear::SensitivityFigures base = gear::sensitivity_figures(g);
-      const std::string smd = report::sensitivity_markdown(rows, base, step, d.mesh_quality);
+      const std::string smd = report::sensitivity_markdown(rows, base, step, gear::to_string(d.mesh_quality));
       report::write_atomically(a->out + "/sensitivity.json",
                                [&](std::ostream& os) { os << report::sensitivity_json(rows, base, step).dump(2) << "\n"; });
       report::write_atomically(a->out + "/sensitivity.csv", [&](std::ostream& os) { os << report::sensitivity_csv(rows, base); });

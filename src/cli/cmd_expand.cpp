@@ -22,7 +22,7 @@
 namespace zg::cli {
 namespace {
 
-std::string header(const gear::GearDesign& d, const std::string& scope, double in_mm, double fast_mm,
+std::string header(const gear::GearDesign& d, gear::Scope scope, double in_mm, double fast_mm,
                    const model::RegionsModel& m) {
   const auto ms = gear::gear_masses(d);
   std::string h = fmt::format(
@@ -31,7 +31,7 @@ std::string header(const gear::GearDesign& d, const std::string& scope, double i
       "common length {} mm, {} stator poles, {} teeth, {} fast poles per common length: kinematic ratio n = {:.6g}\n"
       "masses (kg, full device): fast {:.4f}, input {:.4f}, stator {:.4f}, housing {:.4f}, structural {:.4f}, total {:.4f}\n"
       "Bodies stator, input, fast; titanium and other mu_r = 1 parts are left out (air to the field).\n",
-      d.file, scope, in_mm, fast_mm, d.temperature_C, d.L * 1e3, d.stator.poles, d.teeth, d.fast.poles,
+      d.file, gear::to_string(scope), in_mm, fast_mm, d.temperature_C, d.L * 1e3, d.stator.poles, d.teeth, d.fast.poles,
       gear::kinematic_ratio(d), ms.fast, ms.input, ms.stator, ms.housing, ms.structural, ms.total);
   if (m.boundary.type == model::Boundary::Type::AntiPeriodic)
     h += "Anti-periodic half cell: the teeth count is even and the stator pole pairs odd, so A(z + L/2) = -A(z).\n";
@@ -66,9 +66,9 @@ void add_expand_command(CLI::App& app) {
     if (!args->out.empty()) check_output_file(args->out, /*parent_may_be_created=*/false);
     const gear::GearDesign d = gear::load_gear_design_with(args->gear, args->overrides);
     for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
-    const std::string scope = args->scope.empty() ? d.scope : args->scope;
+    const gear::Scope scope = args->scope.empty() ? d.scope : gear::parse_scope(args->scope);
     const model::RegionsModel m =
-        gear::expand_gear(d, gear::parse_scope(scope), args->input_shift_mm * 1e-3, args->fast_shift_mm * 1e-3);
+        gear::expand_gear(d, scope, args->input_shift_mm * 1e-3, args->fast_shift_mm * 1e-3);
     std::ostringstream yaml;
     gear::write_expanded_gear(yaml, d, m, header(d, scope, args->input_shift_mm, args->fast_shift_mm, m));
 
@@ -93,7 +93,7 @@ void add_expand_command(CLI::App& app) {
       std::cout << yaml.str() << std::flush;
     } else {
       report::write_atomically(args->out, [&](std::ostream& o) { o << yaml.str(); });
-      std::cout << fmt::format("wrote {} ({} regions, {} scope)\n", args->out, m.regions.size(), scope);
+      std::cout << fmt::format("wrote {} ({} regions, {} scope)\n", args->out, m.regions.size(), gear::to_string(scope));
     }
   });
 }

@@ -80,10 +80,10 @@ gear::AnalysisOptions analysis_options(const GearAnalysisArgs& a, const gear::Ge
   o.input_amplitude = a.amplitude_mm * 1e-3;
   o.temperature_sweep = !a.no_temperature;
   o.amplitude_curve = a.amplitude_curve;
-  o.device = (a.scope.empty() ? d.scope : a.scope) == "device";
+  o.device = (a.scope.empty() ? d.scope : gear::parse_scope(a.scope)) == gear::Scope::Device;
   o.threads = a.threads;
-  o.device_mesh = a.device_mesh;
-  o.fast_curve_mesh = a.fast_curve_mesh;
+  if (!a.device_mesh.empty()) o.device_mesh = gear::parse_mesh_preset(a.device_mesh);
+  if (!a.fast_curve_mesh.empty()) o.fast_curve_mesh = gear::parse_mesh_preset(a.fast_curve_mesh);
   o.damping_over_stroke = a.damping_over_stroke;
   o.damping_along_input = a.damping_along_input;
   if (a.refined) o = gear::refined_options(o);
@@ -108,7 +108,7 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
                                     const std::string& command, gear::GearDesign& d) {
   d = gear::load_gear_design_with(design_path, a.overrides);
   for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
-  if (!a.mesh.empty()) d.mesh_quality = a.mesh;
+  if (!a.mesh.empty()) d.mesh_quality = gear::parse_mesh_preset(a.mesh);
   d.structure_in_field = a.damping_structure;
   const gear::AnalysisOptions o = analysis_options(a, d);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);

@@ -13,7 +13,7 @@ model::RegionsModel load_regions_or_gear(const std::string& path, const std::str
   if (root.IsMap() && root["model"] && root["model"].IsScalar() && root["model"].Scalar() == "tubular_gear") {
     const GearDesign d = load_gear_design_with(path, overrides);
     if (warnings) warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
-    return expand_gear(d, parse_scope(scope.empty() ? d.scope : scope));
+    return expand_gear(d, scope.empty() ? d.scope : parse_scope(scope));
   }
   if (!overrides.empty())
     throw InputError(path, "--set", "what-ifs apply to gear designs (model: tubular_gear); edit a regions model's file instead");

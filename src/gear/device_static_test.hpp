@@ -37,7 +37,7 @@ struct DeviceStaticTest {
   double box_length = 0, box_radius = 0;       // m: the periodic box the device is solved in
   int unknowns = 0, positions = 0, newton_iterations = 0, analyses = 0;
   bool mirror_symmetric = false;  // only the positive shifts were solved (F(-x) = -F(x))
-  std::string mesh;               // the device's mesh preset
+  MeshPreset mesh = MeshPreset::Coarse;  // the device's mesh preset
   bool paired = false;            // end effects from that preset's cell (else the analysis's cell curve)
   study::SlidingStudy::MagnetMargin worst_margin;  // of the device's magnets (end magnets included)
   bool done = false;
@@ -83,7 +83,7 @@ class DeviceStaticTestSweep {
   CellInputCurves cell_;
   double half_range_ = 0;
   std::vector<double> x_, f_in_, f_fast_;  // by shift
-  std::string mesh_;
+  MeshPreset mesh_ = MeshPreset::Coarse;
   PairedCell pair_;                         // the cell on the device's mesh preset (paired)
   std::vector<double> p_in_, p_fast_;       // its forces at x_ (device scale)
   int split_ = 0;                           // x_[split_] is the equilibrium

@@ -140,7 +140,7 @@ GearFigures GearAnalysis::run() {
     note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
                      "local and effective, fast stall) on the cell's; the curve's positions do not enter the "
                      "demagnetisation margins",
-                     g_.fast_curve_mesh, d_.mesh_quality));
+                     to_string(g_.fast_curve_mesh), to_string(d_.mesh_quality)));
   if (fast_stable_) {
     // The quadrature, its first round read from the two studies' forces (further rounds, if
     // its check asks for them, on study B).

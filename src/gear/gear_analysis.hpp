@@ -8,6 +8,7 @@
 #include <array>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,7 +76,7 @@ struct GearFigures {
   // serves the gearing harmonic, the peak's neighbourhood, cogging and the plots.
   double input_curve_error = 0, fast_curve_error = 0;
   // The mesh preset the fast curve was solved on (AnalysisOptions::fast_curve_mesh).
-  std::string fast_curve_mesh;
+  MeshPreset fast_curve_mesh = MeshPreset::Coarse;
   double input_slope_change = 0;
   // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
   // stencil minus its central difference (N/m), the describing function's
@@ -207,17 +208,19 @@ struct AnalysisOptions {
   // On a mirror-symmetric cell (found by gear/mirror_symmetry.hpp, never assumed) solve only
   // positive shifts: the negative ones are their mirror images (F(-x) = -F(x)).
   bool use_symmetry = true;
-  // The full device's mesh preset (scope device): "" the cell's; another preset solves the
-  // device on it beside that preset's cell at the same shifts, and the device's figures are
-  // this analysis's cell plus the pair's difference (the end effects; device_static_test.hpp).
-  std::string device_mesh;
-  // The fast curve's mesh preset: "" coarse when the cell's preset is finer (the curve's
+  // The full device's mesh preset (scope device), for both its parts: unset, the static test on
+  // coarse and the fast-stage stiffness on the cell's (GearAnalysis::device_mesh says why). A
+  // preset other than the cell's solves the device on it beside that preset's cell at the same
+  // shifts, and the device's figures are this analysis's cell plus the pair's difference (the
+  // end effects; device_static_test.hpp).
+  std::optional<MeshPreset> device_mesh;
+  // The fast curve's mesh preset: unset, coarse when the cell's preset is finer (the curve's
   // sampling error, ~4e-2 of its peak on the prototype at 3 mm steps, is a hundred times the
   // coarse mesh's force error, 6e-4), else the cell's. The figures that need the cell's mesh
   // (k_a local and effective, the fast stall, the stable point) are direct solves on it,
   // started where the curve puts them; the curve's positions then do not enter the
   // demagnetisation margins (they are another mesh's).
-  std::string fast_curve_mesh;
+  std::optional<MeshPreset> fast_curve_mesh;
 };
 
 // The Newton tolerances every gear-analysis solve uses: forces are what the figures need,

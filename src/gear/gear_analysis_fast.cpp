@@ -228,9 +228,9 @@ void GearAnalysis::count_fast_stiffness_positions(int n) {
   g_.fast_stiffness_positions += n;
 }
 
-std::string GearAnalysis::fast_curve_preset() const {
-  if (!opt_.fast_curve_mesh.empty()) return opt_.fast_curve_mesh;
-  return d_.mesh_quality != "coarse" ? "coarse" : d_.mesh_quality;
+MeshPreset GearAnalysis::fast_curve_preset() const {
+  if (opt_.fast_curve_mesh) return *opt_.fast_curve_mesh;
+  return MeshPreset::Coarse;  // the coarsest: the cell's own when it is coarse
 }
 
 // The fast stage's working amplitude and, once, a note saying where it comes from.

@@ -157,7 +157,7 @@ class GearAnalysis {
   std::vector<double> describing_points_by_distance() const;
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
-  std::string fast_curve_preset() const;
+  MeshPreset fast_curve_preset() const;
   double working_amplitude();
   void amplitude_figures();
   void fast_over_temperature(study::SlidingStudy& st, double x);
@@ -174,7 +174,7 @@ class GearAnalysis {
   void plan_device();
   // The device's design and whether it is paired (solved on another preset beside that
   // preset's cell): for its static test (static_test = true) or its fast-stage stiffness.
-  std::string device_mesh(bool static_test) const;
+  MeshPreset device_mesh(bool static_test) const;
   GearDesign device_design(bool static_test) const;
   bool device_paired(bool static_test) const;
   void device_part(int part);

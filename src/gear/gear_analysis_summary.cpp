@@ -161,8 +161,8 @@ void GearAnalysis::plan_device() {
   if (device_paired(true))
     note(fmt::format("device: its static test solved on the {} mesh beside the {} cell at the same shifts; its figures are "
                      "this ({}) cell's plus that pair's difference (the end effects){}",
-                     device_mesh(true), device_mesh(true), d_.mesh_quality,
-                     opt_.device_mesh.empty() ? " (the default; --device-mesh sets it)" : ""));
+                     to_string(device_mesh(true)), to_string(device_mesh(true)), to_string(d_.mesh_quality),
+                     opt_.device_mesh ? "" : " (the default; --device-mesh sets it)"));
 }
 
 // The device's mesh preset: the one asked for (--device-mesh) for both parts; else the static
@@ -172,10 +172,9 @@ void GearAnalysis::plan_device() {
 // k_a,test within 9e-4 on the prototype and the n = 4 gear (the draft device itself: 1.8e-3)
 // at a third of the cost, but moves the n = 4 device's k_a effective by 2.6e-3: past the
 // 0.2 % the defaults hold, so the fast-stage stiffness is not paired unless asked.
-std::string GearAnalysis::device_mesh(bool static_test) const {
-  if (!opt_.device_mesh.empty()) return opt_.device_mesh;
-  if (static_test && d_.mesh_quality != "coarse") return "coarse";
-  return d_.mesh_quality;
+MeshPreset GearAnalysis::device_mesh(bool static_test) const {
+  if (opt_.device_mesh) return *opt_.device_mesh;
+  return static_test ? MeshPreset::Coarse : d_.mesh_quality;
 }
 GearDesign GearAnalysis::device_design(bool static_test) const {
   GearDesign d = d_;
@@ -300,7 +299,7 @@ void GearAnalysis::summarise_demagnetisation() {
   else if (g_.device.done && std::isfinite(g_.device.worst_margin.margin))
     note(fmt::format("demagnetisation: the device's static test ran on the {} mesh (paired): its margins ({:.1f} kA/m at "
                      "least, that mesh's) are not counted; the device's magnets are checked where its fast stage is solved{}",
-                     device_mesh(true), g_.device.worst_margin.margin * 1e-3,
+                     to_string(device_mesh(true)), g_.device.worst_margin.margin * 1e-3,
                      g_.device_fast.done ? "" : " (not solved in this analysis: the device's end magnets are unchecked)"));
   if (g_.device_fast.done) demag.take(g_.device_fast.worst_margin, "fast (device)", d_.temperature_C, 0);
   if (std::isfinite(demag.margin)) {

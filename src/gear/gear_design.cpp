@@ -3,6 +3,7 @@
 #include "gear/gear_design.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -190,14 +191,16 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
     if (d.T_lo_C < -273.15) y_.fail("temperature_range_C", "below absolute zero");
   }
   if (root["scope"]) {
-    d.scope = y_.text(root["scope"], "scope");
-    if (d.scope != "cell" && d.scope != "device") y_.fail("scope", "expected cell or device (got '" + d.scope + "')");
+    const std::string scope = y_.text(root["scope"], "scope");
+    if (scope != "cell" && scope != "device") y_.fail("scope", "expected cell or device (got '" + scope + "')");
+    d.scope = parse_scope(scope);
   }
   if (root["mesh_quality"]) {
-    d.mesh_quality = y_.text(root["mesh_quality"], "mesh_quality");
+    const std::string preset = y_.text(root["mesh_quality"], "mesh_quality");
     const auto& presets = mesh_presets();
-    if (std::find(presets.begin(), presets.end(), d.mesh_quality) == presets.end())
-      y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + d.mesh_quality + "')");
+    if (std::find(presets.begin(), presets.end(), preset) == presets.end())
+      y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
+    d.mesh_quality = parse_mesh_preset(preset);
   }
   if (const YAML::Node oc = root["operating_case"]) {
     // The motion the working-amplitude figures (k_a effective, f_n effective) are for: the
@@ -399,10 +402,17 @@ double GearDesign::teeth_stack_length() const { return periods * L - tooth_pitch
 bool GearDesign::antiperiodic_half_cell() const { return teeth % 2 == 0 && (stator.poles / 2) % 2 == 1; }
 
 const std::vector<std::string>& mesh_presets() {
-  static const std::vector<std::string> presets{"coarse", "draft", "normal", "fine"};
+  static const std::vector<std::string> presets{"coarse", "draft", "normal", "fine"};  // MeshPreset's order
   return presets;
 }
 std::string mesh_presets_text() { return "coarse, draft, normal or fine"; }
+MeshPreset parse_mesh_preset(const std::string& s) {
+  const auto& p = mesh_presets();
+  const auto it = std::find(p.begin(), p.end(), s);
+  if (it == p.end()) throw std::invalid_argument("unknown mesh preset '" + s + "' (" + mesh_presets_text() + ")");
+  return static_cast<MeshPreset>(it - p.begin());
+}
+std::string to_string(MeshPreset p) { return mesh_presets().at(static_cast<size_t>(p)); }
 
 GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
 GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors) {

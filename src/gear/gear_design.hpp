@@ -66,12 +66,26 @@ struct Sleeve {
   bool present() const { return thickness > 0; }
 };
 
+// Mesh quality presets, coarsest first: coarse (sizing searches: forces within ~5e-4 of a
+// fine mesh, local slopes ~2 %), draft, normal, fine (see expand_gear and bench_mesh_accuracy).
+// By name only at the edges (YAML, command line, reports).
+enum class MeshPreset { Coarse, Draft, Normal, Fine };
+MeshPreset parse_mesh_preset(const std::string& s);  // std::invalid_argument naming the presets otherwise
+std::string to_string(MeshPreset p);
+const std::vector<std::string>& mesh_presets();  // their names, coarsest first
+std::string mesh_presets_text();                 // "coarse, draft, normal or fine"
+
+// Cell: one common length, periodic; device: the finite stacks (expand_gear).
+enum class Scope { Cell, Device };
+Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_argument otherwise
+std::string to_string(Scope s);
+
 struct GearDesign {
   std::string file, description;
   double temperature_C = 20;
   double T_lo_C = 20, T_hi_C = 95;       // temperature_range_C
-  std::string scope = "cell";            // default scope: cell | device
-  std::string mesh_quality = "normal";   // one of mesh_presets()
+  Scope scope = Scope::Cell;                   // default scope
+  MeshPreset mesh_quality = MeshPreset::Normal;
   double L = 0;                          // m, common length of all three stages
   int periods = 1;                       // common lengths in the device
   double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
@@ -128,10 +142,6 @@ struct GearDesign {
 };
 
 // Reads and validates a gear design; every problem is an InputError naming file and key.
-// Mesh quality presets, coarsest first: coarse (sizing searches: forces within ~5e-4 of a
-// fine mesh, local slopes ~2 %), draft, normal, fine (see expand_gear and bench_mesh_accuracy).
-const std::vector<std::string>& mesh_presets();
-std::string mesh_presets_text();  // "coarse, draft, normal or fine"
 
 GearDesign load_gear_design(const std::string& path);
 // The same for a document already in memory (e.g. an optimiser's candidate): `name_for_errors`
@@ -157,9 +167,6 @@ struct GearMasses {
   double fast_magnet_volume = 0, fast_magnet_mass = 0;
 };
 GearMasses gear_masses(const GearDesign& d);
-
-enum class Scope { Cell, Device };
-Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_argument otherwise
 
 // The equivalent generic model. Bodies "stator", "input", "fast"; the stage shifts (m) move
 // every region of that stage along +z. Cell: one common length L (or L/2 anti-periodic)

@@ -33,6 +33,7 @@ Scope parse_scope(const std::string& s) {
   if (s == "device") return Scope::Device;
   throw std::invalid_argument("unknown scope '" + s + "' (cell or device)");
 }
+std::string to_string(Scope s) { return s == Scope::Cell ? "cell" : "device"; }
 
 namespace {
 // The element size at a magnet's corners. Its working point (the demagnetisation margin) is
@@ -278,16 +279,18 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   // mesh_accuracy against normal) forces within 5e-4, k_in 1.3e-3, the fast stage's slope
   // at its stable point (short cogging) 1.6e-2, at 25-29 k unknowns instead of 49-60 k, and
   // ~4x cheaper positions. For searches, confirmed on a finer mesh.
-  double size, layers, grading;
-  if (d_.mesh_quality == "coarse") size = std::min(3.0e-3, pitch / 3), layers = 2, grading = 1.0;
-  else if (d_.mesh_quality == "draft") size = std::min(3.0e-3, pitch / 3), layers = 3, grading = 0.6;
-  else if (d_.mesh_quality == "normal") size = std::min(1.5e-3, pitch / 6), layers = 4, grading = 0.3;
-  else size = std::min(0.75e-3, pitch / 12), layers = 6, grading = 0.2;
+  double size = 0, layers = 0, grading = 0;
+  switch (d_.mesh_quality) {
+    case MeshPreset::Coarse: size = std::min(3.0e-3, pitch / 3), layers = 2, grading = 1.0; break;
+    case MeshPreset::Draft: size = std::min(3.0e-3, pitch / 3), layers = 3, grading = 0.6; break;
+    case MeshPreset::Normal: size = std::min(1.5e-3, pitch / 6), layers = 4, grading = 0.3; break;
+    case MeshPreset::Fine: size = std::min(0.75e-3, pitch / 12), layers = 6, grading = 0.2; break;
+  }
   model::RegionsModel m;
   m.file = d_.file + " (expanded)";
   m.mesh.size = size;
   m.mesh.grading = grading;
-  if (d_.mesh_quality == "coarse") m.mesh.corner_factor = 1, m.mesh.gap_layers = 2;
+  if (d_.mesh_quality == MeshPreset::Coarse) m.mesh.corner_factor = 1, m.mesh.gap_layers = 2;
   // The floor stays below 0.05 mm so that the loader (which refuses features under
   // min_size / 10) accepts every feature the gear loader allows (>= 0.01 mm).
   m.mesh.min_size = std::min({size / 20, feature / 4, 0.05e-3});

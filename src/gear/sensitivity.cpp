@@ -27,7 +27,7 @@ SensitivityFigures sensitivity_figures(const GearFigures& g) {
 
 std::vector<SensitivityRow> sensitivities(const std::string& path, const std::vector<std::string>& overrides,
                                           const std::vector<std::string>& keys, double relative_step,
-                                          const std::string& mesh, AnalysisOptions options,
+                                          std::optional<MeshPreset> mesh, AnalysisOptions options,
                                           const std::function<void(const std::string&)>& progress) {
   options.temperature_sweep = false;
   options.device = false;
@@ -50,7 +50,7 @@ std::vector<SensitivityRow> sensitivities(const std::string& path, const std::ve
         std::vector<std::string> o = overrides;
         o.push_back(fmt::format("{}={:.12g}", row.key, v));
         GearDesign d = load_gear_design_with(path, o);
-        if (!mesh.empty()) d.mesh_quality = mesh;
+        if (mesh) d.mesh_quality = *mesh;
         at[side] = sensitivity_figures(analyze_gear(d, options));
       }
       row.minus = at[0], row.plus = at[1];

@@ -4,6 +4,7 @@
 // without the temperature sweep or the device (the figures' derivatives, not their values).
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,11 @@ struct SensitivityRow {
 };
 
 // `options` as for the main analysis (temperature sweep and device are switched off here);
-// `mesh` the preset to use (empty: the design's). A key whose moved design fails its checks
+// `mesh` the preset to use (unset: the design's). A key whose moved design fails its checks
 // gives a row with ok = false and the reason; a key the design lacks throws InputError.
 std::vector<SensitivityRow> sensitivities(const std::string& path, const std::vector<std::string>& overrides,
                                           const std::vector<std::string>& keys, double relative_step,
-                                          const std::string& mesh, AnalysisOptions options,
+                                          std::optional<MeshPreset> mesh, AnalysisOptions options,
                                           const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace zg::gear

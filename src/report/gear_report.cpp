@@ -108,8 +108,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                    {"k_input_N_per_mm", g.device_k_input * 1e-3},
                    {"input_equilibrium_mm", t.equilibrium * 1e3},
                    {"cell_minus_device_percent", 100 * (g.stall_force - g.device_stall_force) / g.device_stall_force},
-                   {"mesh", t.mesh},
-                   {"end_effects_from", t.paired ? "the device minus the " + t.mesh + " cell at the same shifts (static test; --device-mesh sets the preset)"
+                   {"mesh", gear::to_string(t.mesh)},
+                   {"end_effects_from", t.paired ? "the device minus the " + gear::to_string(t.mesh) + " cell at the same shifts (static test; --device-mesh sets the preset)"
                                                  : std::string("the device minus this analysis's cell curve")},
                    {"static_test",
                     {{"half_range_mm", t.half_range * 1e3},
@@ -180,7 +180,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                               {"c_a_valid_parts_N_s_per_m", g.device_c_a_valid},
                               {"zeta_a", g.device_zeta_a > 0 ? nlohmann::json(g.device_zeta_a) : nlohmann::json(nullptr)},
                               {"end_effects_N_s_per_m", g.device_c_a - g.c_a},
-                              {"mesh", g.device.mesh},  // the static test's preset (coarse by default)
+                              {"mesh", gear::to_string(g.device.mesh)},  // the static test's preset (coarse by default)
                               {"definition",
                                "the fast stage's c_a on the full device at its equilibrium, input held (the stacks' "
                                "ends included); zeta_a with the device's k_a effective"}}
@@ -225,7 +225,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"fast_positions", g.fast_curve.shift.size()},
                          {"input_interpolation_error", g.input_curve_error},
                          {"fast_interpolation_error", g.fast_curve_error},
-                         {"fast_curve_mesh", g.fast_curve_mesh},
+                         {"fast_curve_mesh", gear::to_string(g.fast_curve_mesh)},
                          {"input_slope_change", g.input_slope_change},
                          {"fast_stiffness_positions", g.fast_stiffness_positions},
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
