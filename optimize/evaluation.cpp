@@ -154,7 +154,7 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
       // over [temperature_C, T_hot]: its last point is T_hot; k_a, f_n stay at temperature_C.
       o.temperature_sweep = s.T_hot_C > d.temperature_C + hot_tol;
       o.temperature_points = mode == EvalMode::Search ? 2 : 3;
-      d.T_lo_C = d.temperature_C, d.T_hi_C = std::max(s.T_hot_C, d.temperature_C + 1);
+      o.temperature_range_C = std::pair{d.temperature_C, std::max(s.T_hot_C, d.temperature_C + 1)};
       e.figures = gear::analyze_gear(d, o, progress);
       const gear::GearFigures& g = e.figures;
       e.stall_ref = g.stall_force;

@@ -169,6 +169,9 @@ struct AnalysisOptions {
   // With `device`: also the fast stage's k_a effective on the device (8 device solves).
   bool device_fast_stiffness = true;
   int temperature_points = 3;
+  // The stall sweep's temperatures, lowest and highest (C); unset: the design's
+  // temperature_range_C. (A sizing spec's hot-end check asks for its own range this way.)
+  std::optional<std::pair<double, double>> temperature_range_C;
   // Sampling: the counts' sample numbers are doubled (new samples between the old) until
   // the measured interpolation error (see GearFigures) is within this fraction of the peak,
   // at most max_doublings times.
@@ -232,5 +235,6 @@ solver::NewtonOptions gear_newton_options();
 
 GearFigures analyze_gear(const GearDesign& d, const AnalysisOptions& opt,
                          const std::function<void(const std::string&)>& progress = {});
+
 
 }  // namespace zg::gear

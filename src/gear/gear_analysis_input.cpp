@@ -108,8 +108,8 @@ void GearAnalysis::displacement_ratio() {
 std::vector<double> GearAnalysis::temperatures() const {
   std::vector<double> T;
   if (!opt_.temperature_sweep || opt_.temperature_points < 2) return T;
-  for (int k = 0; k < opt_.temperature_points; ++k)
-    T.push_back(d_.T_lo_C + (d_.T_hi_C - d_.T_lo_C) * k / (opt_.temperature_points - 1));
+  const auto [lo, hi] = opt_.temperature_range_C.value_or(std::pair{d_.T_lo_C, d_.T_hi_C});
+  for (int k = 0; k < opt_.temperature_points; ++k) T.push_back(lo + (hi - lo) * k / (opt_.temperature_points - 1));
   return T;
 }
 
