@@ -192,15 +192,19 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
   }
   if (root["scope"]) {
     const std::string scope = y_.text(root["scope"], "scope");
-    if (scope != "cell" && scope != "device") y_.fail("scope", "expected cell or device (got '" + scope + "')");
-    d.scope = parse_scope(scope);
+    try {
+      d.scope = parse_scope(scope);
+    } catch (const std::invalid_argument&) {
+      y_.fail("scope", "expected cell or device (got '" + scope + "')");
+    }
   }
   if (root["mesh_quality"]) {
     const std::string preset = y_.text(root["mesh_quality"], "mesh_quality");
-    const auto& presets = mesh_presets();
-    if (std::find(presets.begin(), presets.end(), preset) == presets.end())
+    try {
+      d.mesh_quality = parse_mesh_preset(preset);
+    } catch (const std::invalid_argument&) {
       y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
-    d.mesh_quality = parse_mesh_preset(preset);
+    }
   }
   if (const YAML::Node oc = root["operating_case"]) {
     // The motion the working-amplitude figures (k_a effective, f_n effective) are for: the
