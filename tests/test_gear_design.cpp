@@ -393,3 +393,28 @@ TEST(GearDesign, MeshPresetsAndScopesParseByNameAndRefuseOthers) {
   EXPECT_EQ(gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml").mesh_quality,
             gear::MeshPreset::Draft);
 }
+
+// The analysis's local-k_a study meshes the inner gap finer than the preset (gear_analysis.cpp):
+// inner_gap_layers sets that gap's element size to its width over the layers and leaves the
+// outer gap at the preset's gap_layers.
+TEST(GearDesign, InnerGapLayersRefineTheInnerGapOnly) {
+  gear::GearDesign d = gear::load_gear_design(kDesigns + "ztva-prototype.yaml");
+  auto gap = [](const model::RegionsModel& m, const std::string& name) {
+    const auto it = std::find_if(m.regions.begin(), m.regions.end(), [&](const auto& g) { return g.name == name; });
+    EXPECT_NE(it, m.regions.end()) << name;
+    return *it;
+  };
+  const auto base = gear::expand_gear(d, gear::Scope::Cell);
+  d.inner_gap_layers = 6;
+  const auto fine = gear::expand_gear(d, gear::Scope::Cell);
+  const int preset = gear::gap_layers(d.mesh_quality);
+  for (const auto* m : {&base, &fine}) {
+    const auto outer = gap(*m, "gap_outer");
+    EXPECT_NEAR(outer.mesh_size, (outer.r1 - outer.r0) / preset, 1e-12);
+  }
+  const auto inner0 = gap(base, "gap_inner"), inner1 = gap(fine, "gap_inner");
+  EXPECT_NEAR(inner0.mesh_size, (inner0.r1 - inner0.r0) / preset, 1e-12);
+  EXPECT_NEAR(inner1.mesh_size, (inner1.r1 - inner1.r0) / 6, 1e-12);
+  EXPECT_EQ(inner1.r0, inner0.r0);
+  EXPECT_EQ(inner1.r1, inner0.r1);
+}

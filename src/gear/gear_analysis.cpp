@@ -41,10 +41,24 @@ GearFigures GearAnalysis::run() {
     dc.mesh_quality = g_.fast_curve_mesh;
     curve_st_ = std::make_unique<study::SlidingStudy>(expand_gear(dc, Scope::Cell), so_, "fast");
   }
+  // Study S: the local k_a's stencil at the stable point, on the cell with the inner gap
+  // meshed finer than the preset's: the local slope is the figure the inner gap's resolution
+  // decides, and it converges only at first order in the layers across it (the prototype at
+  // draft, the rest of the mesh as it is: 3 layers 58.45 N/mm, 6 58.02, 9 57.92, 12 57.83, 18
+  // 57.78; c / L fits them, limit ~57.64; what decides is the gap's part between the band and
+  // the teeth), while forces, k_in and k_a effective hold within 0.1 % at the preset's layers.
+  // 6 layers: 95 k unknowns instead of 65 k, three solves.
+  if (opt_.fast_local_stiffness) {
+    GearDesign ds = d_;
+    ds.inner_gap_layers = std::max(gap_layers(d_.mesh_quality), kLocalStiffnessGapLayers);
+    fs_.st = std::make_unique<study::SlidingStudy>(expand_gear(ds, Scope::Cell), so_, "fast");
+    fs_.st->set_uniform_band_lines(true);  // the stencil on the band lattice (gear_analysis_fast.cpp)
+  }
   in_parallel(
       [&] {
         in_->setup();
         if (curve_st_) curve_st_->setup();
+        if (fs_.st) fs_.st->setup();
       },
       [&] {
         fa_.st->setup();
@@ -56,15 +70,19 @@ GearFigures GearAnalysis::run() {
   // Two workers take the first ready step in the order below. Studies: in_ (the input stage,
   // the fast locked; later both moving), curve_st_ (the fast curve on a mesh of its own), fa_
   // and fb_ (the fast stage on the cell's mesh; on the cell's mesh they share the curve, fb_
-  // the last sixth), and the device's, each of its own.
+  // the last sixth), fs_ (the local k_a's stencil, a finer inner gap), and the device's, each
+  // of its own.
   // The order below is the workers' preference among ready steps. Measured with bench_analyze
-  // - 2 (the prototype cell: draft, the curve on coarse): one worker takes the input's curve,
-  // stall and temperatures (7.1 s), the other the fast curve (5.0 s) and the stencil (0.9 s),
-  // then k_a effective's nearer half (3.3 s); the first the fast stall and temperatures and
-  // the farther half (1.8 + 2.3 s), the second the displacement ratio and damping (2.3 s):
-  // the cell 11.8 s, where two fixed phases gave 12.5 s; the n = 5 gear, whose input curve is
-  // two thirds of its work, 20.4 -> 17.5 s; the prototype with its device 27.0 -> 27.5 s
-  // (the device's four long parts, ~30 s, dominate; its order tried: this one is best of three).
+  // - 2 (the prototype cell: draft, the curve on coarse; twentieth session): one worker takes
+  // the input's curve, stall and temperatures (7.1 s), the other the fast curve (5.0 s) and
+  // the stencil (0.9 s), then k_a effective's nearer half (3.3 s); the first the fast stall and
+  // temperatures and the farther half (1.8 + 2.3 s), the second the displacement ratio and
+  // damping (2.3 s): the cell 11.8 s, where two fixed phases gave 12.5 s; the n = 5 gear,
+  // whose input curve is two thirds of its work, 20.4 -> 17.5 s; the prototype with its device
+  // 27.0 -> 27.5 s (the device's four long parts, ~30 s, dominate; its order tried: this one
+  // is best of three). Twenty-first session: the stencil on study S (2.1 s, its first solve
+  // cold on 95 k unknowns) and the damping as a step of its own (ready once the input's steps
+  // and the stable point are): the cell 12.9-13.3 s.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
@@ -86,14 +104,20 @@ GearFigures GearAnalysis::run() {
     fast_curve_positions_ = curve_apart_ ? curve_st_->positions() : fa_.st->positions() + fb_.st->positions();
     fast_curve_figures(fast.finish());
   });
-  // Study A: the stable point, the working amplitude, the stencil.
-  const auto near = steps.add("fast stable point and stencil", {curve_known}, [&] {
+  // Study A: the stable point and the working amplitude.
+  const auto near = steps.add("fast stable point", {curve_known}, [&] {
     if (!fast_stable_) return;
     const int a0 = fa_.st->positions();
     timed("fast equilibrium", [&] { fast_equilibrium(); });
     g_.working_amplitude = working_amplitude();
-    if (opt_.fast_local_stiffness) timed("fast stiffness", [&] { fast_local_stiffness(); });
     count_fast_stiffness_positions(fa_.st->positions() - a0);
+  });
+  // Study S: the stencil there.
+  const auto stencil = steps.add("fast local stiffness", {near}, [&] {
+    if (!fast_stable_ || !fs_.st) return;
+    const int s0 = fs_.st->positions();
+    timed("fast stiffness", [&] { fast_local_stiffness(); });
+    count_fast_stiffness_positions(fs_.st->positions() - s0);
   });
   // k_a effective's first quadrature round: the nearer half on study A, the rest on study B.
   steps.add("k_a effective, nearer half", {near}, [&] {
@@ -125,15 +149,18 @@ GearFigures GearAnalysis::run() {
     count_fast_stiffness_positions(fb_.st->positions() - b0);
   });
   if (opt_.device) add_device_steps(steps, input, near);
-  // The input study again, both stages moving: the displacement ratio and the damping.
-  // After the fast stall too: the displacement ratio's force tolerance is a share of it.
-  steps.add("displacement ratio and damping", {input, near, far}, [&] {
-    if (!fast_stable_) return;
-    if (opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
-    if (opt_.damping) timed("eddy damping", [&] { damping_at_equilibrium(); });
-    if (opt_.damping && opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
-    if (opt_.damping && opt_.damping_along_input > 0)
-      timed("eddy damping along the input curve", [&] { damping_along_input(); });
+  // The input study again, both stages moving: the eddy damping at the equilibrium (as soon
+  // as the input's curve and the fast stage's stable point are known), then the displacement
+  // ratio, after the fast stall (its force tolerance is a share of it) and the stencil (its
+  // equilibrium search starts from the local slope).
+  const auto damping = steps.add("eddy damping", {input, near}, [&] {
+    if (!fast_stable_ || !opt_.damping) return;
+    timed("eddy damping", [&] { damping_at_equilibrium(); });
+    if (opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
+    if (opt_.damping_along_input > 0) timed("eddy damping along the input curve", [&] { damping_along_input(); });
+  });
+  steps.add("displacement ratio", {damping, stencil, far}, [&] {
+    if (fast_stable_ && opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
   });
   steps.run(g_.threads);
   if (curve_apart_)

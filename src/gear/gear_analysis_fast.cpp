@@ -138,17 +138,16 @@ void GearAnalysis::fast_equilibrium() {
 // solved but taken from the odd part and the inner points' even part: F_h(x0 - 3S/2) =
 // -F_h(x0 + 3S/2) + 2 e(3S/2) with e(3S/2) ~ e(S/2) = (F_h(x0 - S/2) + F_h(x0 + S/2)) / 2; the
 // even part's change over S enters the slope with weight 1/24 (~1e-5 of k_a on the prototype).
+// Study S has a mesh of its own (a finer inner gap): it starts cold, then sweeps the stencil.
 void GearAnalysis::fast_local_stiffness() {
-  const double h = h_fast_, x0 = g_.fast_equilibrium, S = fa_.st->band_lattice();
+  const double h = h_fast_, x0 = g_.fast_equilibrium, S = fs_.st->band_lattice();
   const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
-  const auto F = [&](double x) { return fast_force_solved(fa_, x); };
+  const auto F = [&](double x) { return fast_force_solved(fs_, x); };
   LocalStiffness loc;
   if (S > 0 && S <= h / 4) {
-    warm_start_from_curve(fa_, on_mirror ? x0 - 0.5 * S : x0 - 1.5 * S);
     loc = local_stiffness_staggered(F, x0, S, on_mirror);
     g_.k_a_stencil_step = S, g_.k_a_on_band_lattice = true;
   } else {
-    warm_start_from_curve(fa_, x0 - h / 8);
     loc = local_stiffness(F, x0, h / 16);
     g_.k_a_stencil_step = h / 16, g_.k_a_on_band_lattice = false;
   }

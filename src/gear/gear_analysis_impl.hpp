@@ -29,6 +29,7 @@ namespace zg::gear::detail {
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kSlopeWarning = 0.02;  // slope change above which a local stiffness is flagged
 inline constexpr double kCellFarFromDevice = 0.05;  // cell-to-device stall difference that earns a warning
+inline constexpr int kLocalStiffnessGapLayers = 6;  // at least this many across the inner gap in study S (run)
 inline constexpr int kFewPeriods = 4;              // at most this many periods: the cell-scope note suggests the device
 using Clock = std::chrono::steady_clock;
 
@@ -147,7 +148,7 @@ class GearAnalysis {
   CurveSampling fast_sampling();
   void fast_curve_figures(SampledCurve sc);
   void fast_equilibrium();
-  void fast_local_stiffness();     // on study A
+  void fast_local_stiffness();     // on study S (fs_)
   void fast_stall(FastSide& side);
   void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
@@ -208,6 +209,7 @@ class GearAnalysis {
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
+  FastSide fs_;       // the local k_a's stencil: the cell with a finer inner gap (see run)
   std::unique_ptr<study::SlidingStudy> curve_st_;  // the fast curve's, when on a mesh of its own
   bool curve_apart_ = false;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;

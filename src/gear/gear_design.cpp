@@ -410,6 +410,16 @@ const std::vector<std::string>& mesh_presets() {
   return presets;
 }
 std::string mesh_presets_text() { return "coarse, draft, normal or fine"; }
+
+int gap_layers(MeshPreset p) {
+  switch (p) {
+    case MeshPreset::Coarse: return 2;
+    case MeshPreset::Draft: return 3;
+    case MeshPreset::Normal: return 4;
+    case MeshPreset::Fine: return 6;
+  }
+  return 3;
+}
 MeshPreset parse_mesh_preset(const std::string& s) {
   const auto& p = mesh_presets();
   const auto it = std::find(p.begin(), p.end(), s);

@@ -73,6 +73,7 @@ enum class MeshPreset { Coarse, Draft, Normal, Fine };
 MeshPreset parse_mesh_preset(const std::string& s);  // std::invalid_argument naming the presets otherwise
 std::string to_string(MeshPreset p);
 const std::vector<std::string>& mesh_presets();  // their names, coarsest first
+int gap_layers(MeshPreset p);                    // elements across each air gap
 std::string mesh_presets_text();                 // "coarse, draft, normal or fine"
 
 // Cell: one common length, periodic; device: the finite stacks (expand_gear).
@@ -114,6 +115,9 @@ struct GearDesign {
   // magnetically air (titanium): their eddy currents then count in the damping, at the cost
   // of the thin regions' mesh (analyze --damping-structure; not a design key).
   bool structure_in_field = false;
+  // Elements across the inner air gap (fast stage to input) instead of the preset's
+  // gap_layers: the analysis's local-k_a study meshes that gap finer (not a design key).
+  int inner_gap_layers = 0;
   bool in_field(const GearMaterial& m) const {
     return !m.magnetically_air() || (structure_in_field && m.conductivity > 0 && !m.laminated);
   }

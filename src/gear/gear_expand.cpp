@@ -279,12 +279,13 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   // mesh_accuracy against normal) forces within 5e-4, k_in 1.3e-3, the fast stage's slope
   // at its stable point (short cogging) 1.6e-2, at 25-29 k unknowns instead of 49-60 k, and
   // ~4x cheaper positions. For searches, confirmed on a finer mesh.
-  double size = 0, layers = 0, grading = 0;
+  double size = 0, grading = 0;
+  const double layers = gap_layers(d_.mesh_quality);
   switch (d_.mesh_quality) {
-    case MeshPreset::Coarse: size = std::min(3.0e-3, pitch / 3), layers = 2, grading = 1.0; break;
-    case MeshPreset::Draft: size = std::min(3.0e-3, pitch / 3), layers = 3, grading = 0.6; break;
-    case MeshPreset::Normal: size = std::min(1.5e-3, pitch / 6), layers = 4, grading = 0.3; break;
-    case MeshPreset::Fine: size = std::min(0.75e-3, pitch / 12), layers = 6, grading = 0.2; break;
+    case MeshPreset::Coarse: size = std::min(3.0e-3, pitch / 3), grading = 1.0; break;
+    case MeshPreset::Draft: size = std::min(3.0e-3, pitch / 3), grading = 0.6; break;
+    case MeshPreset::Normal: size = std::min(1.5e-3, pitch / 6), grading = 0.3; break;
+    case MeshPreset::Fine: size = std::min(0.75e-3, pitch / 12), grading = 0.2; break;
   }
   model::RegionsModel m;
   m.file = d_.file + " (expanded)";
@@ -323,7 +324,8 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
                                      std::tuple{"gap_outer", extent("input", true), extent("stator", false)}}) {
     model::Region g;
     g.name = name, g.material = air.name, g.r0 = r0, g.r1 = r1, g.z0 = zlo, g.z1 = zhi;
-    g.mesh_size = std::max((r1 - r0) / layers, m.mesh.min_size);
+    const double across = std::string(name) == "gap_inner" && d_.inner_gap_layers > 0 ? d_.inner_gap_layers : layers;
+    g.mesh_size = std::max((r1 - r0) / across, m.mesh.min_size);
     m.regions.push_back(g);
   }
 
