@@ -33,7 +33,9 @@ GearFigures GearAnalysis::run() {
   const auto t0 = Clock::now();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
   fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
-  fa_.st->set_uniform_band_lines(true);  // the local k_a's stencil on the band lattice (gear_analysis_fast.cpp)
+  // Uniform band lines, as when study A held the stencil (its k_a effective and the amplitude
+  // curve were measured so; study S holds the stencil now).
+  fa_.st->set_uniform_band_lines(true);
   g_.fast_curve_mesh = fast_curve_preset();
   curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
   if (curve_apart_) {
