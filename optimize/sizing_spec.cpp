@@ -4,9 +4,9 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "candidate.hpp"
 #include "model/yaml_access.hpp"
@@ -303,7 +303,7 @@ void read_search(const model::YamlAccess& y, const YAML::Node& n, SearchSettings
   if (n["confirm"]) s.confirm = y.boolean(n["confirm"], "search.confirm");
   if (n["calibrate_at_base"]) s.calibrate_at_base = y.boolean(n["calibrate_at_base"], "search.calibrate_at_base");
   if (preset("confirm_mesh", name, gear::mesh_presets())) s.confirm_mesh = gear::parse_mesh_preset(name);
-  if (preset("confirm_scope", name, {"cell", "device"})) s.confirm_scope = gear::parse_scope(name);
+  if (preset("confirm_scope", name, gear::scopes())) s.confirm_scope = gear::parse_scope(name);
   s.confirm_rounds = static_cast<int>(num("confirm_rounds", 1, 10, s.confirm_rounds));
   s.parallel_starts = static_cast<int>(num("parallel_starts", 1, 64, s.parallel_starts));
 }

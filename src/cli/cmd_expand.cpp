@@ -57,7 +57,7 @@ void add_expand_command(CLI::App& app) {
       "Prints the YAML, or writes it (atomically) to --out.");
   c->add_option("gear", args->gear, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--scope", args->scope, "cell | device (default: the design's scope, else cell)")
-      ->check(CLI::IsMember({"cell", "device"}));
+      ->check(CLI::IsMember(gear::scopes()));
   c->add_option("--input-shift", args->input_shift_mm, "axial shift of the input stage (mm)")->check(CLI::Range(-1e5, 1e5));
   c->add_option("--fast-shift", args->fast_shift_mm, "axial shift of the fast stage (mm)")->check(CLI::Range(-1e5, 1e5));
   c->add_option("--out", args->out, "write the regions model to this file instead of printing it");

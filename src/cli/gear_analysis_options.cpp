@@ -39,7 +39,7 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                  "cell: the periodic cell only; device: also the paper's static test on the full finite device "
                  "(fast stage locked, input over +-4.5 mm): its stall force, k_in, k_in,test, k_a,test and force "
                  "ratio, and how far the cell is from it (default: the design's scope)")
-      ->check(CLI::IsMember({"cell", "device"}));
+      ->check(CLI::IsMember(gear::scopes()));
   c->add_option("--device-mesh", a.device_mesh,
                 "with the device: solve both its parts (static test, fast-stage stiffness) on this preset beside that "
                 "preset's cell at the same shifts, the end effects (their difference) added to the analysis's cell; the "

@@ -3,10 +3,10 @@
 #include "gear/gear_design.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 #include "gear/gear_materials.hpp"
 #include "model/yaml_access.hpp"
@@ -427,6 +427,18 @@ MeshPreset parse_mesh_preset(const std::string& s) {
   return static_cast<MeshPreset>(it - p.begin());
 }
 std::string to_string(MeshPreset p) { return mesh_presets().at(static_cast<size_t>(p)); }
+
+const std::vector<std::string>& scopes() {
+  static const std::vector<std::string> names{"cell", "device"};  // Scope's order
+  return names;
+}
+Scope parse_scope(const std::string& s) {
+  const auto& n = scopes();
+  const auto it = std::find(n.begin(), n.end(), s);
+  if (it == n.end()) throw std::invalid_argument("unknown scope '" + s + "' (cell or device)");
+  return static_cast<Scope>(it - n.begin());
+}
+std::string to_string(Scope s) { return scopes().at(static_cast<size_t>(s)); }
 
 GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
 GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors) {

@@ -80,6 +80,7 @@ std::string mesh_presets_text();                 // "coarse, draft, normal or fi
 enum class Scope { Cell, Device };
 Scope parse_scope(const std::string& s);  // "cell" | "device"; std::invalid_argument otherwise
 std::string to_string(Scope s);
+const std::vector<std::string>& scopes();  // their names, Scope's order
 
 struct GearDesign {
   std::string file, description;
@@ -146,7 +147,6 @@ struct GearDesign {
 };
 
 // Reads and validates a gear design; every problem is an InputError naming file and key.
-
 GearDesign load_gear_design(const std::string& path);
 // The same for a document already in memory (e.g. an optimiser's candidate): `name_for_errors`
 // names it in messages, and relative file paths inside resolve against its directory.

@@ -28,13 +28,6 @@ double kinematic_ratio(int teeth, int stator_poles) {
 }
 double kinematic_ratio(const GearDesign& d) { return kinematic_ratio(d.teeth, d.stator.poles); }
 
-Scope parse_scope(const std::string& s) {
-  if (s == "cell") return Scope::Cell;
-  if (s == "device") return Scope::Device;
-  throw std::invalid_argument("unknown scope '" + s + "' (cell or device)");
-}
-std::string to_string(Scope s) { return s == Scope::Cell ? "cell" : "device"; }
-
 namespace {
 // The element size at a magnet's corners. Its working point (the demagnetisation margin) is
 // read where all but the lowest share f = kDemagVolumeFraction of its volume lies, and that
@@ -320,11 +313,12 @@ model::RegionsModel Expander::run(double input_shift, double fast_shift) {
   for (const auto& x : m.materials)
     if (x.name == air.name) throw std::invalid_argument("expand_gear: a material may not be called 'gap_air'");
   m.materials.push_back(air);
-  for (const auto& [name, r0, r1] : {std::tuple{"gap_inner", extent("fast", true), extent("input", false)},
-                                     std::tuple{"gap_outer", extent("input", true), extent("stator", false)}}) {
+  const double inner_layers = d_.inner_gap_layers > 0 ? d_.inner_gap_layers : layers;
+  for (const auto& [name, r0, r1, across] :
+       {std::tuple{"gap_inner", extent("fast", true), extent("input", false), inner_layers},
+        std::tuple{"gap_outer", extent("input", true), extent("stator", false), layers}}) {
     model::Region g;
     g.name = name, g.material = air.name, g.r0 = r0, g.r1 = r1, g.z0 = zlo, g.z1 = zhi;
-    const double across = std::string(name) == "gap_inner" && d_.inner_gap_layers > 0 ? d_.inner_gap_layers : layers;
     g.mesh_size = std::max((r1 - r0) / across, m.mesh.min_size);
     m.regions.push_back(g);
   }
