@@ -13,7 +13,8 @@ add_library(zgear_model STATIC model/material_library.cpp model/regions_model.cp
 target_link_libraries(zgear_model PUBLIC zgear_common zgear_solver yaml-cpp fmt::fmt)
 
 # Studies on a regions model: one solve, the sliding-band sweep, eddy damping.
-add_library(zgear_study STATIC study/eddy_damping.cpp study/magnetostatic_study.cpp study/sliding_study.cpp)
+add_library(zgear_study STATIC study/eddy_damping.cpp study/magnetostatic_study.cpp study/sliding_study.cpp
+  study/solution_transfer.cpp)
 target_link_libraries(zgear_study PUBLIC zgear_model zgear_solver zgear_mesh)
 
 # The tubular gear: design YAML, its expansion into a regions model, and the analysis.

@@ -49,6 +49,34 @@ std::string number_band_nodes_by_place(solver::FeSpace& space, int common, doubl
 
 }  // namespace
 
+solver::FeSpace SlidingStudy::fe_space_of(const mesh::SlidingMesh& sm) const {
+  const int nv = static_cast<int>(sm.vertices.size());
+  const double R = model_.boundary.r_max, tol = 1e-9 * R;
+  solver::ExplicitConstraints ec;
+  ec.fixed.assign(nv, 0);
+  ec.outer.assign(nv, 0);
+  ec.master = sm.master;
+  ec.antiperiodic = model_.boundary.type == model::Boundary::Type::AntiPeriodic;
+  for (int i = 0; i < nv; ++i) {
+    const double r = sm.vertices[i].r;
+    ec.outer[i] = std::abs(r - R) < tol;
+    ec.fixed[i] = r < tol || ec.outer[i];
+  }
+  const int order = opt_.order > 0 ? opt_.order : model_.mesh.order;
+  return solver::build_fe_space(sm.vertices, sm.triangles, sm.corners, sm.wraps, ec, order);
+}
+
+// Unknowns that exist at every position: vertices and the strips' own mid nodes, numbered
+// before the bands' (the same numbers at every position).
+int SlidingStudy::common_unknowns(const solver::FeSpace& space, int strip_triangles) {
+  int first_band_node = space.num_vertices;
+  for (int e = 0; e < strip_triangles; ++e)
+    for (int k = 3; k < 6; ++k) first_band_node = std::max(first_band_node, space.elements[e][k] + 1);
+  int common = 0;
+  for (int i = 0; i < first_band_node; ++i) common = std::max(common, space.dof[i] + 1);
+  return common;
+}
+
 SlidingStudy::SlidingStudy(model::RegionsModel model, StudyOptions options, const std::string& moving)
     : model_(std::move(model)), opt_(options), moving_(moving) {
   if (model_.body_index(moving_) < 0) throw std::invalid_argument("no body named '" + moving_ + "'");
@@ -161,26 +189,8 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   const double shift = body_shifts.count(moving_) ? body_shifts.at(moving_) : 0.0;
   auto t_stage = std::chrono::steady_clock::now();
   const mesh::SlidingMesh sm = mesh::join_strips(strips_, shifts, -1);
-  const int nv = static_cast<int>(sm.vertices.size());
-  const double R = model_.boundary.r_max, tol = 1e-9 * R;
-  solver::ExplicitConstraints ec;
-  ec.fixed.assign(nv, 0);
-  ec.outer.assign(nv, 0);
-  ec.master = sm.master;
-  ec.antiperiodic = model_.boundary.type == model::Boundary::Type::AntiPeriodic;
-  for (int i = 0; i < nv; ++i) {
-    const double r = sm.vertices[i].r;
-    ec.outer[i] = std::abs(r - R) < tol;
-    ec.fixed[i] = r < tol || ec.outer[i];
-  }
-  const int order = opt_.order > 0 ? opt_.order : model_.mesh.order;
-  solver::FeSpace space = solver::build_fe_space(sm.vertices, sm.triangles, sm.corners, sm.wraps, ec, order);
-  // Unknowns that exist at every position: vertices and the strips' own mid nodes.
-  int first_band_node = space.num_vertices;
-  for (int e = 0; e < sm.strip_triangles; ++e)
-    for (int k = 3; k < 6; ++k) first_band_node = std::max(first_band_node, space.elements[e][k] + 1);
-  int common = 0;
-  for (int i = 0; i < first_band_node; ++i) common = std::max(common, space.dof[i] + 1);
+  solver::FeSpace space = fe_space_of(sm);
+  const int common = common_unknowns(space, sm.strip_triangles);
   // The pattern depends on the connectivity and on this numbering: both make the key.
   const std::string topology =
       sm.topology + "#" + number_band_nodes_by_place(space, common, model_.boundary.z0, model_.boundary.z1 - model_.boundary.z0);
@@ -192,12 +202,15 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   times_.masks += seconds_since(t_stage);
   // Warm start: the previous position's values where the unknown still exists.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.num_dofs());
-  const int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
+  int keep = std::min<int>({common, common_dofs_ > 0 ? common_dofs_ : common, static_cast<int>(x_.size())});
   if (keep > 0) x.head(keep) = x_.head(keep);
   // Along a sweep (the same strips moving on, a step at most twice the last one) the common
   // unknowns are extrapolated linearly from the two previous positions: the start is then
   // second-order close instead of first-order.
   const bool given_start = warm_start_.size() > 0 && warm_start_.size() >= keep;
+  // One for every shared unknown (another study's field carried here: solution_transfer.cpp)
+  // is taken whole, at a study's first position too.
+  if (given_start && warm_start_.size() >= common) keep = common;
   // A jump (the last position farther away than one solved before, e.g. back to the stall
   // after a curve): start from the nearest solved position instead.
   const Solved* nearest = given_start || keep == 0 ? nullptr : nearest_solved(shifts, keep);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,21 @@ class SlidingStudy {
   // position between them.
   Eigen::VectorXd common_solution() const { return x_.head(std::min<Eigen::Index>(common_dofs_, x_.size())); }
   void set_warm_start(Eigen::VectorXd common) { warm_start_ = std::move(common); }
+  // A start from another study of the same strips meshed otherwise (another preset, a finer
+  // gap; study/solution_transfer.cpp): where each shared unknown lies, as a strip and a point
+  // in the strip's own frame (the frame it moves in), and the field of a shared-unknown vector
+  // (e.g. another study's common_solution()) at such places, from its strips' elements (times
+  // each place's sign: the unknowns' values there). Own
+  // frames make it the field at the same material points whatever shifts either study is at:
+  // a start for a position near the one the values were solved at, through set_warm_start.
+  struct Place {
+    int strip = 0;
+    mesh::Point at;
+    double sign = 1;  // the unknown's value is sign x the field at `at` (-1: an anti-periodic image)
+  };
+  const std::vector<Place>& common_places() const;
+  Eigen::VectorXd field_at(const Eigen::VectorXd& common, const std::vector<Place>& places) const;
+
   // Called after each solved position with its system, its solution and how many of its
   // first elements are the strips' (the same elements, moved, at every position): for
   // integrals over the bodies, e.g. study/eddy_damping.hpp. Empty: none.
@@ -123,6 +139,14 @@ class SlidingStudy {
 
  private:
   void record_magnet_margins(const solver::MagnetostaticSystem& sys, const Eigen::VectorXd& x, double shift);
+  solver::FeSpace fe_space_of(const mesh::SlidingMesh& sm) const;
+  static int common_unknowns(const solver::FeSpace& space, int strip_triangles);
+  // The strips at zero shifts as a function space, and where its shared unknowns lie: built
+  // once, when a transfer first asks (solution_transfer.cpp).
+  struct TransferIndex;
+  const TransferIndex& transfer_index() const;
+  mutable std::mutex transfer_mutex_;
+  mutable std::shared_ptr<const TransferIndex> transfer_;
   static constexpr size_t kKeptAnalyses = 6;
 
   model::RegionsModel model_;
