@@ -31,6 +31,7 @@ ConvergenceCheck compare_figures(const GearFigures& a, const GearFigures& b, dou
   add("fast-stage stiffness k_a, local", "N/mm", 1e-3, a.k_a, b.k_a);
   add("fast-stage stiffness k_a, effective", "N/mm", 1e-3, a.k_a_effective, b.k_a_effective);
   add("fast-stage stiffness k_a, gearing harmonic", "N/mm", 1e-3, a.k_a_gearing, b.k_a_gearing);
+  add("fast-stage stall force (cell)", "N", 1, a.fast_stall_force, b.fast_stall_force);
   add("natural frequency, local", "Hz", 1, a.natural_frequency, b.natural_frequency);
   add("natural frequency, effective", "Hz", 1, a.natural_frequency_effective, b.natural_frequency_effective);
   add("displacement ratio", "", 1, a.ratio_displacement, b.ratio_displacement);

@@ -41,7 +41,7 @@ GearFigures GearAnalysis::run() {
   if (curve_apart_) {
     GearDesign dc = d_;
     dc.mesh_quality = g_.fast_curve_mesh;
-    curve_st_ = std::make_unique<study::SlidingStudy>(expand_gear(dc, Scope::Cell), so_, "fast");
+    fc_.st = std::make_unique<study::SlidingStudy>(expand_gear(dc, Scope::Cell), so_, "fast");
   }
   // Study S: the local k_a's stencil at the stable point, on the cell with the inner gap
   // meshed finer than the preset's: the local slope is the figure the inner gap's resolution
@@ -59,7 +59,7 @@ GearFigures GearAnalysis::run() {
   in_parallel(
       [&] {
         in_->setup();
-        if (curve_st_) curve_st_->setup();
+        if (fc_.st) fc_.st->setup();
         if (fs_.st) fs_.st->setup();
       },
       [&] {
@@ -70,7 +70,7 @@ GearFigures GearAnalysis::run() {
   // studies, and steps on the same study wait for each other, so every study solves the same
   // positions in the same order whatever the threads, and the figures are those of one thread.
   // Two workers take the first ready step in the order below. Studies: in_ (the input stage,
-  // the fast locked; later both moving), curve_st_ (the fast curve on a mesh of its own), fa_
+  // the fast locked; later both moving), fc_ (the fast curve on a mesh of its own), fa_
   // and fb_ (the fast stage on the cell's mesh; on the cell's mesh they share the curve, fb_
   // the last sixth), fs_ (the local k_a's stencil, a finer inner gap), and the device's, each
   // of its own.
@@ -84,7 +84,13 @@ GearFigures GearAnalysis::run() {
   // 27.0 -> 27.5 s (the device's four long parts, ~30 s, dominate; its order tried: this one
   // is best of three). Twenty-first session: the stencil on study S (2.1 s, its first solve
   // cold on 95 k unknowns) and the damping as a step of its own (ready once the input's steps
-  // and the stable point are): the cell 12.9-13.3 s.
+  // and the stable point are): the cell 12.9-13.3 s. Twenty-second session: the fast stall a
+  // step of its own, first after the curve (the displacement ratio waits for it, not for the
+  // fast stage's temperatures), k_a effective's nearer half preferred to the stencil, every
+  // study's first direct solve started from the curve's field (warm_start_from_curve): one
+  // worker the fast curve, the fast stall, the nearer half, the damping and the displacement
+  // ratio (4.8 + 1.4 + 3.2 + 1.0 + 1.1 s), the other the input's steps, the stencil, the fast
+  // stage's temperatures and the farther half (6.3 + 1.6 + 0.4 + 2.1 s): the cell 11.7-11.9 s.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
@@ -95,7 +101,7 @@ GearFigures GearAnalysis::run() {
     timed("input over temperature", [&] { input_over_temperature(); });
   });
   const auto curve = steps.add("fast curve", {}, [&] {
-    timed("fast curve", [&] { fast.solve(curve_apart_ ? *curve_st_ : *fa_.st, 0, cut); });
+    timed("fast curve", [&] { fast.solve(curve_apart_ ? *fc_.st : *fa_.st, 0, cut); });
   });
   std::vector<TaskGraph::Id> curve_parts{curve};
   if (cut < n_fast)
@@ -103,8 +109,17 @@ GearFigures GearAnalysis::run() {
       timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
     }));
   const auto curve_known = steps.add("fast curve figures", curve_parts, [&] {
-    fast_curve_positions_ = curve_apart_ ? curve_st_->positions() : fa_.st->positions() + fb_.st->positions();
+    fast_curve_positions_ = curve_apart_ ? fc_.st->positions() : fa_.st->positions() + fb_.st->positions();
     fast_curve_figures(fast.finish());
+  });
+  // Study B: the fast stall about the curve's peak (three solves on the cell's mesh: on the
+  // coarse curve's own study it moved by up to 0.8 % under refinement, n11), then the fast
+  // stage over temperature there (the stall's neighbours start it warm and precondition it).
+  const auto stall = steps.add("fast stall", {curve_known}, [&] {
+    if (!fast_stable_ || !opt_.fast_local_stiffness) return;
+    const int b0 = fb_.st->positions();
+    timed("fast stall", [&] { fast_stall(fb_); });
+    count_fast_stiffness_positions(fb_.st->positions() - b0);
   });
   // Study A: the stable point and the working amplitude.
   const auto near = steps.add("fast stable point", {curve_known}, [&] {
@@ -113,13 +128,6 @@ GearFigures GearAnalysis::run() {
     timed("fast equilibrium", [&] { fast_equilibrium(); });
     g_.working_amplitude = working_amplitude();
     count_fast_stiffness_positions(fa_.st->positions() - a0);
-  });
-  // Study S: the stencil there.
-  const auto stencil = steps.add("fast local stiffness", {near}, [&] {
-    if (!fast_stable_ || !fs_.st) return;
-    const int s0 = fs_.st->positions();
-    timed("fast stiffness", [&] { fast_local_stiffness(); });
-    count_fast_stiffness_positions(fs_.st->positions() - s0);
   });
   // k_a effective's first quadrature round: the nearer half on study A, the rest on study B.
   steps.add("k_a effective, nearer half", {near}, [&] {
@@ -131,14 +139,14 @@ GearFigures GearAnalysis::run() {
     });
     count_fast_stiffness_positions(fa_.st->positions() - a0);
   });
-  // Study B: the fast stall about the curve's peak, the fast stage over temperature there
-  // (the stall's neighbours start it warm and precondition it).
-  const auto far = steps.add("fast stall and temperatures", {curve_known}, [&] {
-    if (fast_stable_ && opt_.fast_local_stiffness) {
-      const int b0 = fb_.st->positions();
-      timed("fast stall", [&] { fast_stall(fb_); });
-      count_fast_stiffness_positions(fb_.st->positions() - b0);
-    }
+  // Study S: the stencil there.
+  const auto stencil = steps.add("fast local stiffness", {near}, [&] {
+    if (!fast_stable_ || !fs_.st) return;
+    const int s0 = fs_.st->positions();
+    timed("fast stiffness", [&] { fast_local_stiffness(); });
+    count_fast_stiffness_positions(fs_.st->positions() - s0);
+  });
+  const auto far = steps.add("fast over temperature", {stall}, [&] {
     timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
   });
   steps.add("k_a effective, farther half", {near, far}, [&] {
@@ -161,7 +169,7 @@ GearFigures GearAnalysis::run() {
     if (opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
     if (opt_.damping_along_input > 0) timed("eddy damping along the input curve", [&] { damping_along_input(); });
   });
-  steps.add("displacement ratio", {damping, stencil, far}, [&] {
+  steps.add("displacement ratio", {damping, stencil, stall}, [&] {
     if (fast_stable_ && opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
   });
   steps.run(g_.threads);

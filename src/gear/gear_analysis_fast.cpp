@@ -25,6 +25,9 @@ double GearAnalysis::fast_force_jump(FastSide& side, double x) {
   return fast_force(side, x);
 }
 
+// On another mesh than the curve's (study C's when the curve has its own, study S's always)
+// the samples start the solve through their field at the study's unknowns
+// (SlidingStudy::field_at: the field at the same material points).
 void GearAnalysis::warm_start_from_curve(FastSide& side, double x) {
   const int n = static_cast<int>(fast_solutions_.size());
   if (n > 1 && !side.memo.count(x)) {
@@ -33,10 +36,16 @@ void GearAnalysis::warm_start_from_curve(FastSide& side, double x) {
     const double w = u - k;
     const Eigen::VectorXd& a = fast_solutions_[k];
     const Eigen::VectorXd* b = k + 1 < n && fast_solutions_[k + 1].size() > 0 ? &fast_solutions_[k + 1] : nullptr;
+    // The curve's samples are on study C's mesh, else on studies A and B's (twins).
+    const study::SlidingStudy& curve_study = curve_apart_ ? *fc_.st : *fa_.st;
+    const bool other_mesh = curve_apart_ ? &side != &fc_ : &side == &fs_;
+    const auto on_side = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      return other_mesh ? curve_study.field_at(v, side.st->common_places()) : v;
+    };
     if (a.size() > 0 && b && b->size() == a.size())
-      side.st->set_warm_start((1 - w) * a + w * *b);
+      side.st->set_warm_start(on_side((1 - w) * a + w * *b));
     else if (a.size() > 0 || b)
-      side.st->set_warm_start(a.size() > 0 && (w < 0.5 || !b) ? a : *b);
+      side.st->set_warm_start(on_side(a.size() > 0 && (w < 0.5 || !b) ? a : *b));
   }
 }
 
@@ -51,8 +60,8 @@ CurveSampling GearAnalysis::fast_sampling() {
   nf_ = nf;
   h_fast_ = lf_ / nf;  // the curve's sample spacing
   CurveSampling cs = sampling("fast", i_fast_, lf_, nf, 0);
-  // Warm starts for the direct solves, when they share the curve's mesh.
-  cs.keep_solutions = !curve_apart_;
+  // Warm starts for the direct solves (on another mesh through their field: warm_start_from_curve).
+  cs.keep_solutions = true;
   return cs;
 }
 
@@ -138,11 +147,13 @@ void GearAnalysis::fast_equilibrium() {
 // solved but taken from the odd part and the inner points' even part: F_h(x0 - 3S/2) =
 // -F_h(x0 + 3S/2) + 2 e(3S/2) with e(3S/2) ~ e(S/2) = (F_h(x0 - S/2) + F_h(x0 + S/2)) / 2; the
 // even part's change over S enters the slope with weight 1/24 (~1e-5 of k_a on the prototype).
-// Study S has a mesh of its own (a finer inner gap): it starts cold, then sweeps the stencil.
+// Study S has a mesh of its own (a finer inner gap): it starts from the curve's field at x0
+// (warm_start_from_curve), then sweeps the stencil.
 void GearAnalysis::fast_local_stiffness() {
   const double h = h_fast_, x0 = g_.fast_equilibrium, S = fs_.st->band_lattice();
   const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
   const auto F = [&](double x) { return fast_force_solved(fs_, x); };
+  warm_start_from_curve(fs_, x0);  // the first point's start: the curve's field there
   LocalStiffness loc;
   if (S > 0 && S <= h / 4) {
     loc = local_stiffness_staggered(F, x0, S, on_mirror);

@@ -210,7 +210,7 @@ class GearAnalysis {
   std::unique_ptr<study::SlidingStudy> in_;
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
   FastSide fs_;       // the local k_a's stencil: the cell with a finer inner gap (see run)
-  std::unique_ptr<study::SlidingStudy> curve_st_;  // the fast curve's, when on a mesh of its own
+  FastSide fc_;       // the fast curve's study, when on a mesh of its own (and the fast stall's)
   bool curve_apart_ = false;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)

@@ -127,11 +127,17 @@ void GearAnalysis::input_over_temperature() {
     return;
   }
   for (double T_C : T) {
+    g_.temperatures_C.push_back(T_C);
+    if (std::abs(T_C - d_.temperature_C) < 1e-9) {
+      // The design's own temperature: the stall found above (a direct solve at its parabola's
+      // vertex; its positions' margins taken there).
+      g_.stall_vs_T.push_back(g_.stall_force);
+      continue;
+    }
     say(fmt::format("stall force at {:.0f} C", T_C));
     in_->set_materials(materials_at(T_C));
     in_->reset_magnet_margin();
     double s_at = 0;
-    g_.temperatures_C.push_back(T_C);
     g_.stall_vs_T.push_back(stall_near(g_.stall_shift, s_at));
     demag_in_.take(*in_, "input", T_C, ls_);
   }

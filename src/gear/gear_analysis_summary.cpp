@@ -335,7 +335,7 @@ void GearAnalysis::summarise_demagnetisation() {
 
 void GearAnalysis::collect_statistics() {
   std::vector<const study::SlidingStudy*> all{in_.get(), fa_.st.get(), fb_.st.get()};
-  if (curve_st_) all.push_back(curve_st_.get());
+  if (fc_.st) all.push_back(fc_.st.get());
   if (fs_.st) all.push_back(fs_.st.get());
   g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0, g_.factorizations = 0;
   for (const auto* st : all) {
