@@ -1,6 +1,9 @@
 // The gear analysis's fast-stage steps: the fast curve and its figures, the stable point,
 // k_a local (stencil) and effective (describing function), the fast stall, k_a against
 // amplitude and the fast stage over temperature.
+#include <algorithm>
+#include <array>
+
 #include "gear/gear_analysis_impl.hpp"
 
 namespace zg::gear::detail {
@@ -171,13 +174,54 @@ void GearAnalysis::fast_local_stiffness() {
                      loc.k * 1e-3));
 }
 
-// The fast stall: a parabola through three solves around the curve's peak, on either study.
+// The fast stall: the largest |F| near the curve's peak. The curve's peak only says where to
+// look: a ripple of about half its spacing rides on the peak (gear-n5: lobes 1.1 mm apart
+// within 0.3 %; one parabola through x -+ h/4 about the curve's peak moved by 0.17-0.79 % on
+// n4, n5 and n11 when the samples doubled). So a scan at h/8 over +-h/2 (of the default
+// spacing: twice the samples scan the same reach twice as densely) picks the lobe, successive
+// parabolic interpolation climbs it (the bracket moved until its middle is the largest, each
+// vertex solved and put in the bracket, until it moves less than h/64), both on the curve's own
+// study, and one solve on the cell's mesh at the summit gives the stall (where the force is
+// stationary, the coarse mesh's error in placing it costs nothing to first order).
 void GearAnalysis::fast_stall(FastSide& side) {
   say("fast-stage stall force");
-  const double d = h_fast_ / 4, x = x_fast_peak_curve_;
-  const double fm = std::abs(fast_force_jump(side, x - d)), f0 = std::abs(fast_force(side, x)),
-               fp = std::abs(fast_force(side, x + d));
-  g_.fast_stall_force = parabola_peak(fm, f0, fp, x, d, x_fast_peak_);
+  FastSide& search = curve_apart_ ? fc_ : side;
+  const double d = h_fast_ / 8;
+  const int reach = 4 * std::max(1, opt_.sample_factor);
+  const auto F = [&](double x) { return std::abs(fast_force(search, x)); };
+  double x0 = x_fast_peak_curve_, f_best = -1;
+  for (int k = -reach; k <= reach; ++k) {
+    const double x = x_fast_peak_curve_ + k * d;
+    const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
+    if (f > f_best) f_best = f, x0 = x;
+  }
+  std::array<double, 3> X{x0 - d, x0, x0 + d}, Fx{F(x0 - d), f_best, F(x0 + d)};
+  for (int k = 0; k < 8 && !(Fx[1] >= Fx[0] && Fx[1] >= Fx[2]); ++k) {
+    if (Fx[0] > Fx[2]) {
+      const double x = X[0] - d;
+      X = {x, X[0], X[1]}, Fx = {F(x), Fx[0], Fx[1]};
+    } else {
+      const double x = X[2] + d;
+      X = {X[1], X[2], x}, Fx = {Fx[1], Fx[2], F(x)};
+    }
+  }
+  for (int k = 0; k < 6; ++k) {
+    const double a = X[1] - X[0], b = X[1] - X[2], den = a * (Fx[1] - Fx[2]) - b * (Fx[1] - Fx[0]);
+    if (!(std::abs(den) > 0)) break;
+    const double v = std::clamp(X[1] - 0.5 * (a * a * (Fx[1] - Fx[2]) - b * b * (Fx[1] - Fx[0])) / den, X[0], X[2]);
+    const bool settled = std::abs(v - X[1]) < d / 8;
+    const double fv = F(v);
+    if (v < X[1]) {
+      if (fv >= Fx[1]) X = {X[0], v, X[1]}, Fx = {Fx[0], fv, Fx[1]};
+      else X[0] = v, Fx[0] = fv;
+    } else {
+      if (fv >= Fx[1]) X = {X[1], v, X[2]}, Fx = {Fx[1], fv, Fx[2]};
+      else X[2] = v, Fx[2] = fv;
+    }
+    if (settled) break;
+  }
+  x_fast_peak_ = X[1];
+  g_.fast_stall_force = &search == &side ? Fx[1] : std::abs(fast_force_jump(side, X[1]));
 }
 
 // Study B: k_a effective, the describing function's quadrature over the working stroke.
