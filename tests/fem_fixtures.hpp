@@ -101,6 +101,23 @@ inline model::RegionsModel magnets_under_copper_sleeve(double h, const std::stri
   return finish(m, 0, h, h / 8);
 }
 
+// One 20 mm period of magnets +z / -z at r 10..20 mm (body "stator") and two steel teeth at
+// r 21..25 mm (body "teeth", linear mu_r 1000) across a 1 mm air gap, A = 0 at 40 mm: the
+// sliding cell of tests/test_sliding.cpp and tests/test_solution_transfer.cpp; mesh size h.
+inline model::RegionsModel sliding_teeth_cell(double h) {
+  const double mm = 1e-3;
+  model::RegionsModel m;
+  m.materials.push_back(magnet_material("pm", 1.3, 1.05));
+  m.materials.push_back(linear_material("iron", 1000));
+  m.regions.push_back(magnet("pm0", "stator", "pm", 10 * mm, 20 * mm, 1 * mm, 9 * mm, 90));
+  m.regions.push_back(magnet("pm1", "stator", "pm", 10 * mm, 20 * mm, 11 * mm, 19 * mm, -90));
+  m.regions.push_back(rect("t0", "teeth", "iron", 21 * mm, 25 * mm, 3.5 * mm, 8.5 * mm));
+  m.regions.push_back(rect("t1", "teeth", "iron", 21 * mm, 25 * mm, 13.5 * mm, 18.5 * mm));
+  m.boundary.type = model::Boundary::Type::Periodic;
+  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
+  return finish(m, 0, h, h / 8);
+}
+
 // sigma * integral of B_r^2 2 pi r dr dz over the elements labelled `label` among the first
 // `elements` (all: -1), from the solution x: the low-frequency damping of a conductor moving
 // axially through a field that does not move with it (the eddy-damping closed form).

@@ -15,19 +15,8 @@ namespace {
 constexpr double mm = 1e-3;
 
 // One 20 mm period: magnets +z / -z at r 10..20 mm (body "stator"); two steel teeth at
-// r 21..25 mm (body "teeth"), 1 mm air gap.
-model::RegionsModel cell(double h) {
-  model::RegionsModel m;
-  m.materials.push_back(zg::testing::magnet_material("pm", 1.3, 1.05));
-  m.materials.push_back(zg::testing::linear_material("iron", 1000));
-  m.regions.push_back(zg::testing::magnet("pm0", "stator", "pm", 10 * mm, 20 * mm, 1 * mm, 9 * mm, 90));
-  m.regions.push_back(zg::testing::magnet("pm1", "stator", "pm", 10 * mm, 20 * mm, 11 * mm, 19 * mm, -90));
-  m.regions.push_back(zg::testing::rect("t0", "teeth", "iron", 21 * mm, 25 * mm, 3.5 * mm, 8.5 * mm));
-  m.regions.push_back(zg::testing::rect("t1", "teeth", "iron", 21 * mm, 25 * mm, 13.5 * mm, 18.5 * mm));
-  m.boundary.type = model::Boundary::Type::Periodic;
-  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
-  return zg::testing::finish(m, 0, h, h / 8);
-}
+// r 21..25 mm (body "teeth"), 1 mm air gap (fem_fixtures.hpp).
+model::RegionsModel cell(double h) { return zg::testing::sliding_teeth_cell(h); }
 
 study::StudyOptions fast() {
   study::StudyOptions o;

@@ -14,19 +14,12 @@ using namespace zg;
 namespace {
 constexpr double mm = 1e-3;
 
-// The test_sliding.cpp cell: one 20 mm period of magnets at r 10..20 mm, two steel teeth at
-// r 21..25 mm sliding through a band in the 1 mm gap; mesh size h.
+// The test_sliding.cpp cell (fem_fixtures.hpp): one 20 mm period of magnets at r 10..20 mm,
+// two steel teeth at r 21..25 mm sliding through a band in the 1 mm gap; mesh size h.
 model::RegionsModel cell(double h, bool nonlinear) {
-  model::RegionsModel m;
-  m.materials.push_back(zg::testing::magnet_material("pm", 1.3, 1.05));
-  m.materials.push_back(nonlinear ? zg::testing::steel_1010("iron") : zg::testing::linear_material("iron", 1000));
-  m.regions.push_back(zg::testing::magnet("pm0", "stator", "pm", 10 * mm, 20 * mm, 1 * mm, 9 * mm, 90));
-  m.regions.push_back(zg::testing::magnet("pm1", "stator", "pm", 10 * mm, 20 * mm, 11 * mm, 19 * mm, -90));
-  m.regions.push_back(zg::testing::rect("t0", "teeth", "iron", 21 * mm, 25 * mm, 3.5 * mm, 8.5 * mm));
-  m.regions.push_back(zg::testing::rect("t1", "teeth", "iron", 21 * mm, 25 * mm, 13.5 * mm, 18.5 * mm));
-  m.boundary.type = model::Boundary::Type::Periodic;
-  m.boundary.z0 = 0, m.boundary.z1 = 20 * mm, m.boundary.r_max = 40 * mm;
-  return zg::testing::finish(m, 0, h, h / 8);
+  model::RegionsModel m = zg::testing::sliding_teeth_cell(h);
+  if (nonlinear) m.materials[1] = zg::testing::steel_1010("iron");
+  return m;
 }
 
 study::StudyOptions newton() {
