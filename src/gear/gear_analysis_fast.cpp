@@ -3,6 +3,8 @@
 // amplitude and the fast stage over temperature.
 #include <algorithm>
 #include <array>
+#include <functional>
+#include <utility>
 
 #include "gear/gear_analysis_impl.hpp"
 
@@ -174,28 +176,13 @@ void GearAnalysis::fast_local_stiffness() {
                      loc.k * 1e-3));
 }
 
-// The fast stall: the largest |F| near the curve's peak. The curve's peak only says where to
-// look: a ripple of about half its spacing rides on the peak (gear-n5: lobes 1.1 mm apart
-// within 0.3 %; one parabola through x -+ h/4 about the curve's peak moved by 0.17-0.79 % on
-// n4, n5 and n11 when the samples doubled). So a scan at h/8 over +-h/2 (of the default
-// spacing: twice the samples scan the same reach twice as densely) picks the lobe, successive
-// parabolic interpolation climbs it (the bracket moved until its middle is the largest, each
-// vertex solved and put in the bracket, until it moves less than h/64), both on the curve's own
-// study, and one solve on the cell's mesh at the summit gives the stall (where the force is
-// stationary, the coarse mesh's error in placing it costs nothing to first order).
-void GearAnalysis::fast_stall(FastSide& side) {
-  say("fast-stage stall force");
-  FastSide& search = curve_apart_ ? fc_ : side;
-  const double d = h_fast_ / 8;
-  const int reach = 4 * std::max(1, opt_.sample_factor);
-  const auto F = [&](double x) { return std::abs(fast_force(search, x)); };
-  double x0 = x_fast_peak_curve_, f_best = -1;
-  for (int k = -reach; k <= reach; ++k) {
-    const double x = x_fast_peak_curve_ + k * d;
-    const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
-    if (f > f_best) f_best = f, x0 = x;
-  }
-  std::array<double, 3> X{x0 - d, x0, x0 + d}, Fx{F(x0 - d), f_best, F(x0 + d)};
+namespace {
+
+// The largest F near x0 (F(x0) = f0 given): the bracket x0 -+ d moved by d until its middle is
+// the largest, then successive parabolic interpolation (each vertex solved and put in the
+// bracket) until the vertex moves less than d / 8. The largest F solved and where.
+std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, double x0, double f0, double d) {
+  std::array<double, 3> X{x0 - d, x0, x0 + d}, Fx{F(x0 - d), f0, F(x0 + d)};
   for (int k = 0; k < 8 && !(Fx[1] >= Fx[0] && Fx[1] >= Fx[2]); ++k) {
     if (Fx[0] > Fx[2]) {
       const double x = X[0] - d;
@@ -220,8 +207,33 @@ void GearAnalysis::fast_stall(FastSide& side) {
     }
     if (settled) break;
   }
-  x_fast_peak_ = X[1];
-  g_.fast_stall_force = &search == &side ? Fx[1] : std::abs(fast_force_jump(side, X[1]));
+  return {X[1], Fx[1]};
+}
+
+}  // namespace
+
+// The fast stall: the largest |F| near the curve's peak. The curve's peak only says where to
+// look: a ripple of about half its spacing rides on the peak (gear-n5: lobes 1.1 mm apart
+// within 0.3 %; one parabola through x -+ h/4 about the curve's peak moved by 0.17-0.79 % on
+// n4, n5 and n11 when the samples doubled). So a scan at h/8 over +-h/2 (of the default
+// spacing: twice the samples scan the same reach twice as densely) picks the lobe, successive
+// parabolic interpolation climbs it to h/64 (climb_to_peak), both on the curve's own study, and one solve on the cell's mesh at the summit gives the stall (where the force is
+// stationary, the coarse mesh's error in placing it costs nothing to first order).
+void GearAnalysis::fast_stall(FastSide& side) {
+  say("fast-stage stall force");
+  FastSide& search = curve_apart_ ? fc_ : side;
+  const double d = h_fast_ / 8;
+  const int reach = 4 * std::max(1, opt_.sample_factor);
+  const auto F = [&](double x) { return std::abs(fast_force(search, x)); };
+  double x0 = x_fast_peak_curve_, f_best = -1;
+  for (int k = -reach; k <= reach; ++k) {
+    const double x = x_fast_peak_curve_ + k * d;
+    const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
+    if (f > f_best) f_best = f, x0 = x;
+  }
+  const auto [x_top, f_top] = climb_to_peak(F, x0, f_best, d);
+  x_fast_peak_ = x_top;
+  g_.fast_stall_force = &search == &side ? f_top : std::abs(fast_force_jump(side, x_top));
 }
 
 // Study B: k_a effective, the describing function's quadrature over the working stroke.
