@@ -90,7 +90,9 @@ GearFigures GearAnalysis::run() {
   // study's first direct solve started from the curve's field (warm_start_from_curve): one
   // worker the fast curve, the fast stall, the nearer half, the damping and the displacement
   // ratio (4.8 + 1.4 + 3.2 + 1.0 + 1.1 s), the other the input's steps, the stencil, the fast
-  // stage's temperatures and the farther half (6.3 + 1.6 + 0.4 + 2.1 s): the cell 11.7-11.9 s.
+  // stage's temperatures and the farther half (6.3 + 1.6 + 0.4 + 2.1 s): the cell 11.9-12.1 s;
+  // with the fast stall's scan across its peak's ripple (1.5 s, the temperatures after it 0.6 s)
+  // 12.0-12.3 s.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
