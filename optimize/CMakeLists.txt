@@ -2,7 +2,8 @@
 # model's layers stay free of the optimiser. Two libraries with their sources listed: the
 # sizing itself (driving zgear_gear; its reports through zgear_report) and its commands.
 add_library(zgear_sizing STATIC
-  candidate.cpp evaluation.cpp optimizer.cpp pareto.cpp search_context.cpp sizing_cache.cpp
+  candidate.cpp evaluation.cpp feasibility_restoration.cpp optimizer.cpp pareto.cpp search_context.cpp
+  sizing_cache.cpp
   sizing_report.cpp sizing_spec.cpp tolerance.cpp)
 target_include_directories(zgear_sizing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zgear_sizing PUBLIC zgear_report zgear_gear NLopt::nlopt_cxx nlohmann_json::nlohmann_json

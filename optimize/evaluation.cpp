@@ -73,32 +73,17 @@ bool needs_fast_stage(const SizingSpec& s) {
   return s.f_n || s.cogging_tol || s.demag_min_margin || s.demag_max_share || s.zeta;
 }
 
-double stall_force_only(const gear::GearDesign& d, int steps) {
-  const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
-  const double per_device = d.periods * d.L / (cell.boundary.z1 - cell.boundary.z0);
-  const int i_in = cell.body_index("input");
-  study::StudyOptions so;
-  so.force_check = false;
-  study::SlidingStudy in(cell, so, "input");
-  in.setup();
-  const double ls = d.tooth_pitch(), h = ls / steps;
-  auto absf = [&](double s) { return per_device * std::abs(in.solve_at(s)[i_in]); };
-  double best = -1, at = 0;
-  for (int k = 0; k < steps; ++k) {
-    const double f = absf(k * h);
-    if (f > best) best = f, at = k * h;
-  }
-  // Golden section on [at - h, at + h] (unimodal there on a smooth sinusoid-like curve).
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  double a = at - h, b = at + h, c = b - g * (b - a), e = a + g * (b - a), fc = absf(c), fe = absf(e);
-  for (int k = 0; k < 8; ++k) {
-    if (fc > fe)
-      b = e, e = c, fe = fc, c = b - g * (b - a), fc = absf(c);
-    else
-      a = c, c = e, fc = fe, e = a + g * (b - a), fe = absf(e);
-  }
-  return std::max({best, fc, fe});
+gear::AnalysisOptions stall_only_options(int steps) {
+  gear::AnalysisOptions o;
+  o.fast_stage = false;
+  o.input_steps = steps;
+  o.max_doublings = 0;
+  o.temperature_sweep = false;
+  o.static_test_half_range = 0;
+  return o;
 }
+
+double stall_force_only(const gear::GearDesign& d, int steps) { return gear::analyze_gear(d, stall_only_options(steps)).stall_force; }
 
 Evaluation evaluate_candidate(const SizingSpec& s, int combo, const std::vector<double>& x, EvalMode mode,
                               const std::function<void(const std::string&)>& progress) {
@@ -183,12 +168,12 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
         e.k_a = g.device_fast.k_effective, e.f_n = g.device_natural_frequency_effective;
       }
     } else {
-      // Only the stall force matters: evaluate it at T_hot directly (Br(T) in the magnets).
+      // Only the stall force matters: the analysis's input-stage steps at T_hot (Br(T) in the
+      // magnets), the design otherwise as it is.
       gear::GearDesign dh = d;
       dh.temperature_C = s.T_hot_C;
-      if (progress) progress("stall force");
-      e.stall_hot = stall_force_only(dh, s.search.input_steps > 0 ? s.search.input_steps : 16);
-      e.figures.masses = gear::gear_masses(d);
+      e.figures = gear::analyze_gear(dh, stall_only_options(s.search.input_steps), progress);
+      e.stall_hot = e.figures.stall_force;
     }
     e.ok = true;
   } catch (const std::exception& ex) {

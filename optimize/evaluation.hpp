@@ -126,9 +126,14 @@ int constraint_count(const SizingSpec& s);
 // Magnet volume of the device's stator and fast stacks (m^3).
 double magnet_volume(const gear::GearDesign& d);
 
-// Stall force from the input curve alone (fast stage locked at its nominal position): the
-// largest |F| over `steps` positions of one tooth pitch, refined by golden section on solves.
-// This is the first step of analyze_gear, run alone when no fast-stage figure is needed.
+// The analysis's options for the stall force alone at the design's temperature: the input
+// stage's steps of analyze_gear (its curve over `steps` positions of one tooth pitch, 0: the
+// analysis's own count; its stall parabola and the solve at its vertex), no doubling, no
+// temperature sweep — what a sizing evaluation runs when no fast-stage figure is constrained.
+gear::AnalysisOptions stall_only_options(int steps);
+
+// analyze_gear's stall force with stall_only_options (the same code path as every other
+// evaluation's stall force).
 double stall_force_only(const gear::GearDesign& d, int steps);
 
 }  // namespace zg::opt

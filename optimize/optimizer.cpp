@@ -14,6 +14,7 @@
 #include <nlopt.hpp>
 
 #include "candidate.hpp"
+#include "feasibility_restoration.hpp"
 #include "search_context.hpp"
 #include "tolerance.hpp"
 
@@ -22,6 +23,8 @@ namespace {
 using search::Clock;
 using search::Context;
 using search::Lane;
+using search::kRestorationReserve;
+using search::restore_feasibility;
 using search::StartDone;
 
 // NLopt sees every bound 1e-5 (normalised) tighter than the spec's and may end within 1e-6
@@ -112,7 +115,10 @@ void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
   {
     std::lock_guard<std::mutex> lk(ctx.m);
     x0 = run.starts[record].x0;
-    lane.record = record, lane.combo = run.starts[record].combo, lane.cap = cap, lane.spec = &lane_spec;
+    // NLopt's share keeps a few evaluations back for the restoration after it (when the share
+    // still leaves NLopt the dim + 2 points its first model needs).
+    const int nlopt_cap = cap - kRestorationReserve >= dim + 2 ? cap - kRestorationReserve : cap;
+    lane.record = record, lane.combo = run.starts[record].combo, lane.cap = nlopt_cap, lane.spec = &lane_spec;
     ++run.starts_run;
   }
   Call call{&ctx, &lane};
@@ -152,11 +158,22 @@ void run_start(Context& ctx, size_t record, int cap, SizingSpec& lane_spec) {
     note = fmt::format("start {} of counts {}/{}: NLopt stopped: {}", record + 1, spec.combinations[lane.combo].teeth,
                        spec.combinations[lane.combo].stator_poles, ex.what());
   }
-  std::lock_guard<std::mutex> lk(ctx.m);
-  StartRecord& st = run.starts[record];
-  if (!stop.empty()) st.stop = stop;
-  else if (st.stop.empty()) st.stop = run.stop_reason.empty() ? "stopped" : run.stop_reason;
-  if (!note.empty()) run.notes.push_back(note);
+  {
+    std::lock_guard<std::mutex> lk(ctx.m);
+    StartRecord& st = run.starts[record];
+    if (!stop.empty()) st.stop = stop;
+    else if (st.stop.empty()) st.stop = run.stop_reason.empty() ? "stopped" : run.stop_reason;
+    if (!note.empty()) run.notes.push_back(note);
+  }
+  // The start's end made feasible by construction (feasibility_restoration.hpp), with what is
+  // left of its share.
+  lane.cap = cap;
+  if (const int k = restore_feasibility(ctx, lane, std::min(lane.cap - lane.evals, 2 * kRestorationReserve)); k > 0) {
+    std::lock_guard<std::mutex> lk(ctx.m);
+    run.starts[record].stop += fmt::format("; then {} evaluation{} bracketing the bound between its best feasible and "
+                                           "best nearly feasible points (feasibility restoration)",
+                                           k, k == 1 ? "" : "s");
+  }
 }
 
 // The history in the order a one-lane run would have it: by the start that asked for each

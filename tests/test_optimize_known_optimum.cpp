@@ -120,7 +120,8 @@ TEST(OptimizeKnownOptimum, MinimumMassOnTheStallConstraintInThreeParameters) {
   std::cout << "optimum fraction " << best.values[0] << " (f* " << f_star << "), shaft " << best.values[1] << " mm, housing "
             << best.values[2] << " mm, stall " << best.stall_hot << " N (F_min " << F_min << ") after " << run.history.size()
             << " evaluations, " << run.time_s << " s; " << run.starts[0].stop << "\n";
-  // Measured: 0.450001, 200.000, 260.000 after 27 evaluations. Tolerances: a few times the
+  // Measured: 0.450004, 200.000, 260.000 after 31 evaluations (COBYLA ends by xtol 1e-5 outside
+  // the stall bound; 6 of them the feasibility restoration's). Tolerances: a few times the
   // search's xtol_rel (5e-4 of the normalised point, 7.5e-5 in the fraction).
   EXPECT_NEAR(best.values[0], f_star, 5e-4);
   EXPECT_NEAR(best.values[1], 200.0, 0.1);

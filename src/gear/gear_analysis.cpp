@@ -31,6 +31,7 @@ GearAnalysis::GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, cons
 
 GearFigures GearAnalysis::run() {
   const auto t0 = Clock::now();
+  if (!opt_.fast_stage) return run_input_stage();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
   fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
   // Uniform band lines, as when study A held the stencil (its k_a effective and the amplitude
@@ -197,6 +198,20 @@ GearFigures GearAnalysis::run() {
   summarise_damping();
   summarise_demagnetisation();
   collect_statistics();
+  g_.time_s = seconds_since(t0);
+  return g_;
+}
+
+GearFigures GearAnalysis::run_input_stage() {
+  const auto t0 = Clock::now();
+  in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
+  in_->setup();
+  timed("input curve", [&] { sample_input_curve(); });
+  timed("stall", [&] { find_stall(); });
+  timed("input over temperature", [&] { input_over_temperature(); });
+  summarise_demagnetisation();
+  collect_statistics();
+  note("the input stage alone (the fast stage's figures, the damping and the device not computed)");
   g_.time_s = seconds_since(t0);
   return g_;
 }

@@ -199,6 +199,11 @@ struct AnalysisOptions {
   bool fast_local_stiffness = true;
   // The displacement ratio x*(s) over the static test's span (~6 input-study solves).
   bool displacement_ratio = true;
+  // Off: the input stage's figures alone (its curve, k_in, the stall force and the stall over
+  // temperature, the input's demagnetisation margins), on one study; every fast-stage figure,
+  // the damping, the ratios but the kinematic one and the device stay 0. What a sizing needs
+  // when only the stall force is constrained.
+  bool fast_stage = true;
   double amplitude_grid_fraction = 0.125;
   // Convergence studies (`analyze --check`): mesh sizes halved `refine` times, sample
   // numbers multiplied by `sample_factor`.

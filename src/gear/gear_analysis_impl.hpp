@@ -106,6 +106,9 @@ class GearAnalysis {
   GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress);
 
   GearFigures run();
+  // The input stage alone (AnalysisOptions::fast_stage off): its curve, the stall and the
+  // stall over temperature on the input's study, nothing of the fast stage.
+  GearFigures run_input_stage();
   // The device's parts as steps of the analysis's graph (run): after the input's steps and
   // the fast stage's stable point.
   void add_device_steps(TaskGraph& steps, TaskGraph::Id input, TaskGraph::Id near);
