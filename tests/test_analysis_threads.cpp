@@ -1,6 +1,8 @@
 // The gear analysis on two threads gives the same figures as on one, bit for bit: every
 // sliding study solves the same positions in the same order whichever thread runs it, so
 // warm starts (and so every iterate) are the same. Small n = 4 cell, draft mesh, few samples.
+// And the input stage alone (what a stall-only sizing evaluation runs) gives the whole
+// analysis's input figures bit for bit: the same steps on the same study, before any other.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -38,4 +40,14 @@ TEST(AnalysisThreads, TwoThreadsGiveTheFiguresOfOne) {
   EXPECT_EQ(a.demag_min_margin, b.demag_min_margin);
   EXPECT_EQ(a.positions, b.positions);
   EXPECT_EQ(a.newton_iterations, b.newton_iterations);
+  o.fast_stage = false;
+  const gear::GearFigures c = gear::analyze_gear(d, o);
+  EXPECT_EQ(c.input_curve.force, a.input_curve.force);
+  EXPECT_EQ(c.stall_force, a.stall_force);
+  EXPECT_EQ(c.stall_shift, a.stall_shift);
+  EXPECT_EQ(c.k_input, a.k_input);
+  EXPECT_EQ(c.stall_vs_T, a.stall_vs_T);
+  EXPECT_TRUE(c.fast_curve.force.empty());
+  EXPECT_EQ(c.k_a, 0.0);
+  EXPECT_LT(c.positions, a.positions / 2);
 }
