@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "candidate.hpp"
+#include "common/named_choice.hpp"
 #include "model/yaml_access.hpp"
 
 namespace zg::opt {
@@ -315,12 +316,9 @@ const std::vector<std::string>& search_algorithms() {
   return names;
 }
 SearchAlgorithm parse_search_algorithm(const std::string& s) {
-  const auto& names = search_algorithms();
-  const auto it = std::find(names.begin(), names.end(), s);
-  if (it == names.end()) throw std::invalid_argument("unknown search algorithm '" + s + "' (cobyla, auglag_bobyqa, isres or direct)");
-  return static_cast<SearchAlgorithm>(it - names.begin());
+  return parse_choice<SearchAlgorithm>(search_algorithms(), s, "search algorithm");
 }
-std::string to_string(SearchAlgorithm a) { return search_algorithms().at(static_cast<size_t>(a)); }
+std::string to_string(SearchAlgorithm a) { return choice_name(search_algorithms(), a); }
 
 std::string CountCombination::choices_text() const {
   std::string t;

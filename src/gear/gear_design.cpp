@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/named_choice.hpp"
 #include "gear/gear_materials.hpp"
 #include "model/yaml_access.hpp"
 
@@ -409,7 +410,7 @@ const std::vector<std::string>& mesh_presets() {
   static const std::vector<std::string> presets{"coarse", "draft", "normal", "fine"};  // MeshPreset's order
   return presets;
 }
-std::string mesh_presets_text() { return "coarse, draft, normal or fine"; }
+std::string mesh_presets_text() { return choices_text(mesh_presets()); }
 
 int gap_layers(MeshPreset p) {
   switch (p) {
@@ -420,25 +421,15 @@ int gap_layers(MeshPreset p) {
   }
   return 3;
 }
-MeshPreset parse_mesh_preset(const std::string& s) {
-  const auto& p = mesh_presets();
-  const auto it = std::find(p.begin(), p.end(), s);
-  if (it == p.end()) throw std::invalid_argument("unknown mesh preset '" + s + "' (" + mesh_presets_text() + ")");
-  return static_cast<MeshPreset>(it - p.begin());
-}
-std::string to_string(MeshPreset p) { return mesh_presets().at(static_cast<size_t>(p)); }
+MeshPreset parse_mesh_preset(const std::string& s) { return parse_choice<MeshPreset>(mesh_presets(), s, "mesh preset"); }
+std::string to_string(MeshPreset p) { return choice_name(mesh_presets(), p); }
 
 const std::vector<std::string>& scopes() {
   static const std::vector<std::string> names{"cell", "device"};  // Scope's order
   return names;
 }
-Scope parse_scope(const std::string& s) {
-  const auto& n = scopes();
-  const auto it = std::find(n.begin(), n.end(), s);
-  if (it == n.end()) throw std::invalid_argument("unknown scope '" + s + "' (cell or device)");
-  return static_cast<Scope>(it - n.begin());
-}
-std::string to_string(Scope s) { return scopes().at(static_cast<size_t>(s)); }
+Scope parse_scope(const std::string& s) { return parse_choice<Scope>(scopes(), s, "scope"); }
+std::string to_string(Scope s) { return choice_name(scopes(), s); }
 
 GearDesign load_gear_design(const std::string& path) { return Parser(path).parse(); }
 GearDesign load_gear_design(const YAML::Node& root, const std::string& name_for_errors) {
