@@ -50,7 +50,9 @@ GearFigures GearAnalysis::run() {
   // draft, the rest of the mesh as it is: 3 layers 58.45 N/mm, 6 58.02, 9 57.92, 12 57.83, 18
   // 57.78; c / L fits them, limit ~57.64; what decides is the gap's part between the band and
   // the teeth), while forces, k_in and k_a effective hold within 0.1 % at the preset's layers.
-  // 6 layers: 95 k unknowns instead of 65 k, three solves.
+  // 6 layers: 95 k unknowns instead of 65 k, three solves. Study B's own stencil (the preset's
+  // layers) beside it gives the limit: k_a is their extrapolation in the layers (3 more solves
+  // on B; gear_analysis_fast.cpp, extrapolate_local_stiffness).
   if (opt_.fast_local_stiffness) {
     GearDesign ds = d_;
     ds.inner_gap_layers = std::max(gap_layers(d_.mesh_quality), kLocalStiffnessGapLayers);
@@ -152,7 +154,15 @@ GearFigures GearAnalysis::run() {
   const auto far = steps.add("fast over temperature", {stall}, [&] {
     timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
   });
-  steps.add("k_a effective, farther half", {near, far}, [&] {
+  // Study B: the local k_a's stencil on the preset's mesh too (the layers' extrapolation:
+  // fast_local_stiffness_coarse_gap), then the farther half.
+  const auto stencil_b = steps.add("fast local stiffness, the preset's gap layers", {near, far}, [&] {
+    if (!fast_stable_ || !fs_.st) return;
+    const int b0 = fb_.st->positions();
+    timed("fast stiffness, the preset's gap layers", [&] { fast_local_stiffness_coarse_gap(); });
+    count_fast_stiffness_positions(fb_.st->positions() - b0);
+  });
+  steps.add("k_a effective, farther half", {near, far, stencil_b}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int b0 = fb_.st->positions();
     timed("fast effective stiffness, farther half", [&] {
@@ -181,6 +191,7 @@ GearFigures GearAnalysis::run() {
                      "local and effective, fast stall) on the cell's; the curve's positions do not enter the "
                      "demagnetisation margins",
                      to_string(g_.fast_curve_mesh), to_string(d_.mesh_quality)));
+  if (fast_stable_ && fs_.st) extrapolate_local_stiffness();
   if (fast_stable_) {
     // The quadrature, its first round read from the two studies' forces (further rounds, if
     // its check asks for them, on study B).

@@ -86,6 +86,9 @@ struct GearFigures {
   // lattice (points at x -+ S/2, -+ 3S/2: the band's error cancels) or the fallback
   // (x -+ delta, -+ 2 delta with delta a sixteenth of the fast curve's spacing).
   double k_a_stencil_step = 0;
+  // The local k_a's stencils at two layer counts across the inner gap (study A's, study S's)
+  // and k_a = their extrapolation to infinitely many (first order in the layers).
+  std::pair<double, double> k_a_gap_layers{0, 0}, k_a_at_gap_layers{0, 0};
   bool k_a_on_band_lattice = false;
   int describing_points = 0, fast_stiffness_positions = 0;
   // k_a effective against the fast stage's amplitude (AnalysisOptions::amplitude_curve): from

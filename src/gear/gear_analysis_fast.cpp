@@ -137,12 +137,12 @@ void GearAnalysis::fast_equilibrium() {
   }
 }
 
-// Study A: the local k_a by a stencil at the stable point, no point simply mirrored (on a
+// The local k_a's stencil at the stable point on one study, no point simply mirrored (on a
 // mirror-symmetric cell neither: the discrete cell is not exactly symmetric, F_h(0) is some
 // 0.04 N per cell on the prototype, and a mirrored point would put that even part into the
 // slope as F_h(0) / delta: +2 % on the prototype at draft, not shrinking as the mesh is refined
 // with delta).
-// Where the band lines are uniform (study A meshes them so: gear_analysis.cpp), their lattice
+// Where the band lines are uniform (studies A and S mesh them so: gear_analysis.cpp), their lattice
 // S (mesh::band_lattice), and S is at most a quarter of the curve's spacing, the points are
 // x -+ S/2, -+ 3S/2: the sliding band's sawtooth error (a jump at every re-zip, a drift
 // between: on the prototype at draft ~0.04 N per 0.19 mm, 1 % of the local slope) is the same
@@ -154,26 +154,51 @@ void GearAnalysis::fast_equilibrium() {
 // even part's change over S enters the slope with weight 1/24 (~1e-5 of k_a on the prototype).
 // Study S has a mesh of its own (a finer inner gap): it starts from the curve's field at x0
 // (warm_start_from_curve), then sweeps the stencil.
-void GearAnalysis::fast_local_stiffness() {
-  const double h = h_fast_, x0 = g_.fast_equilibrium, S = fs_.st->band_lattice();
+LocalStiffness GearAnalysis::stencil_at(FastSide& side, double x0, double& step, bool& on_lattice) {
+  const double h = h_fast_, S = side.st->band_lattice();
   const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
-  const auto F = [&](double x) { return fast_force_solved(fs_, x); };
+  const auto F = [&](double x) { return fast_force_solved(side, x); };
+  on_lattice = S > 0 && S <= h / 4;
+  step = on_lattice ? S : h / 16;
+  return on_lattice ? local_stiffness_staggered(F, x0, S, on_mirror) : local_stiffness(F, x0, h / 16);
+}
+
+// The stencil on the preset's layers across the inner gap (study B, study A's twin: off the
+// nearer half's way), for the extrapolation in the layers (extrapolate_local_stiffness).
+void GearAnalysis::fast_local_stiffness_coarse_gap() {
+  double step = 0;
+  bool lattice = false;
+  warm_start_from_curve(fb_, g_.fast_equilibrium);  // study B was last near the fast stall
+  k_a_preset_layers_ = stencil_at(fb_, g_.fast_equilibrium, step, lattice).k;
+}
+
+void GearAnalysis::fast_local_stiffness() {
+  const double x0 = g_.fast_equilibrium;
   warm_start_from_curve(fs_, x0);  // the first point's start: the curve's field there
-  LocalStiffness loc;
-  if (S > 0 && S <= h / 4) {
-    loc = local_stiffness_staggered(F, x0, S, on_mirror);
-    g_.k_a_stencil_step = S, g_.k_a_on_band_lattice = true;
-  } else {
-    loc = local_stiffness(F, x0, h / 16);
-    g_.k_a_stencil_step = h / 16, g_.k_a_on_band_lattice = false;
-  }
-  g_.k_a = loc.k;
+  const LocalStiffness loc = stencil_at(fs_, x0, g_.k_a_stencil_step, g_.k_a_on_band_lattice);
+  g_.k_a = loc.k;  // until extrapolate_local_stiffness, after the graph (the displacement ratio's guess reads it)
   g_.k_a_uncertainty = loc.uncertainty;
   if (!fast_resolves_ripple_ && !(loc.k > 0))
     note(fmt::format("WARNING: the local k_a at the gearing harmonic's stable point is {:.2f} N/mm: the cogging makes "
                      "it unstable, and the fast stage rests elsewhere; a fast curve that resolves the ripple (the "
                      "default step) finds where",
                      loc.k * 1e-3));
+}
+
+// The slope converges at first order in the layers L across the inner gap (the prototype at
+// draft, the rest of the mesh as it is: k(L) = k_inf + c / L fits 3 ... 18 layers within
+// 0.05 N/mm): from L_B (the preset's, study B) and L_S (study S's),
+// k_inf = (L_S k_S - L_B k_B) / (L_S - L_B).
+void GearAnalysis::extrapolate_local_stiffness() {
+  const double LB = gap_layers(d_.mesh_quality), LS = std::max<double>(LB, kLocalStiffnessGapLayers);
+  const double kS = g_.k_a, kB = k_a_preset_layers_;
+  if (!(LS > LB) || kB == 0) return;
+  g_.k_a_gap_layers = {LB, LS};
+  g_.k_a_at_gap_layers = {kB, kS};
+  g_.k_a = (LS * kS - LB * kB) / (LS - LB);
+  note(fmt::format("local k_a: {:.3f} N/mm with {:.0f} layers across the inner gap, {:.3f} with {:.0f}: {:.3f} N/mm "
+                   "extrapolated to infinitely many (first order in the layers)",
+                   kB * 1e-3, LB, kS * 1e-3, LS, g_.k_a * 1e-3));
 }
 
 namespace {

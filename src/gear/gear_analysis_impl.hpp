@@ -152,6 +152,9 @@ class GearAnalysis {
   void fast_curve_figures(SampledCurve sc);
   void fast_equilibrium();
   void fast_local_stiffness();     // on study S (fs_)
+  void fast_local_stiffness_coarse_gap();  // on study B (fb_)
+  void extrapolate_local_stiffness();      // k_a from the two (after the graph)
+  LocalStiffness stencil_at(FastSide& side, double x0, double& step, bool& on_lattice);
   void fast_stall(FastSide& side);
   void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
@@ -219,6 +222,7 @@ class GearAnalysis {
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
   DemagRecord demag_in_, demag_fast_, demag_fast_b_;
+  double k_a_preset_layers_ = 0;  // study B's stencil (fast_local_stiffness_coarse_gap)
   study::EddyDamping damping_;  // at the equilibrium, the cell's
   std::unique_ptr<DeviceStaticTestSweep> device_;
   std::unique_ptr<DeviceFastStiffnessSweep> device_fast_;  // k_a effective on the device

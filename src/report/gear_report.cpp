@@ -231,6 +231,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
                          {"k_a_stencil_step_mm", g.k_a_stencil_step * 1e3},
                          {"k_a_stencil_on_band_lattice", g.k_a_on_band_lattice},
+                         {"k_a_inner_gap_layers", {g.k_a_gap_layers.first, g.k_a_gap_layers.second}},
+                         {"k_a_at_inner_gap_layers_N_per_mm", {g.k_a_at_gap_layers.first * 1e-3, g.k_a_at_gap_layers.second * 1e-3}},
                          {"k_a_effective_quadrature_points", g.describing_points},
                          {"k_a_effective_change", g.k_a_effective_change},
                          {"converged", g.curves_converged},
@@ -242,7 +244,9 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           "largest change of the interpolant's slope between the two, fraction of the largest slope; "
                                       "k_a from a stencil at the stable point, every point solved (on the band lattice: "
                           "x -+ S/2, -+ 3S/2 with S = k_a_stencil_step_mm, where the sliding band's error cancels; else "
-                          "x -+ d, -+ 2d; uncertainty: its difference from the central difference); k_a effective from the describing function's trapezoid quadrature "
+                          "x -+ d, -+ 2d; uncertainty: its difference from the central difference), at two layer counts across the "
+                          "inner gap (k_a_inner_gap_layers; k_a_at_inner_gap_layers_N_per_mm), and k_a their extrapolation to "
+                          "infinitely many layers (the slope converges at first order in them); k_a effective from the describing function's trapezoid quadrature "
                           "(change: from half the points); converged: input curve and k_a effective within "
                           "tolerance"}};
   nlohmann::json steps = nlohmann::json::object();
@@ -382,10 +386,13 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
       fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e})", g.input_curve.shift.size(), g.input_curve_error,
                   g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error));
   row("fast-stage stiffnesses (direct solves)",
-      fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}); k_a "
+      fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}), {:.2f} "
+                  "and {:.2f} N/mm at {:.0f} and {:.0f} layers across the inner gap, extrapolated in the layers; k_a "
                   "effective from {} quadrature points, {:.1e} from half of them",
                   g.fast_stiffness_positions, g.k_a_uncertainty * 1e-3, g.k_a_stencil_step * 1e3,
-                  g.k_a_on_band_lattice ? ", on the band's lattice" : "", g.describing_points, g.k_a_effective_change));
+                  g.k_a_on_band_lattice ? ", on the band's lattice" : "", g.k_a_at_gap_layers.first * 1e-3,
+                  g.k_a_at_gap_layers.second * 1e-3, g.k_a_gap_layers.first, g.k_a_gap_layers.second, g.describing_points,
+                  g.k_a_effective_change));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
   return s;
