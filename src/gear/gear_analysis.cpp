@@ -117,9 +117,9 @@ GearFigures GearAnalysis::run() {
     fast_curve_positions_ = curve_apart_ ? fc_.st->positions() : fa_.st->positions() + fb_.st->positions();
     fast_curve_figures(fast.finish());
   });
-  // Study B: the fast stall about the curve's peak (three solves on the cell's mesh: on the
-  // coarse curve's own study it moved by up to 0.8 % under refinement, n11), then the fast
-  // stage over temperature there (the stall's neighbours start it warm and precondition it).
+  // Study B: the fast stall (the curve's lobes searched on the curve's study, one solve on the
+  // cell's mesh at the summit: gear_analysis_fast.cpp), then the fast stage over temperature
+  // there (the summit's solve starts it warm and preconditions it).
   const auto stall = steps.add("fast stall", {curve_known}, [&] {
     if (!fast_stable_ || !opt_.fast_local_stiffness) return;
     const int b0 = fb_.st->positions();
@@ -152,7 +152,7 @@ GearFigures GearAnalysis::run() {
     count_fast_stiffness_positions(fs_.st->positions() - s0);
   });
   const auto far = steps.add("fast over temperature", {stall}, [&] {
-    timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_curve_); });
+    timed("fast over temperature", [&] { fast_over_temperature(*fb_.st, x_fast_peak_); });
   });
   // Study B: the local k_a's stencil on the preset's mesh too (the layers' extrapolation:
   // fast_local_stiffness_coarse_gap), then the farther half.

@@ -242,23 +242,74 @@ std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, 
 // within 0.3 %; one parabola through x -+ h/4 about the curve's peak moved by 0.17-0.79 % on
 // n4, n5 and n11 when the samples doubled). So a scan at h/8 over +-h/2 (of the default
 // spacing: twice the samples scan the same reach twice as densely) picks the lobe, successive
-// parabolic interpolation climbs it to h/64 (climb_to_peak), both on the curve's own study, and one solve on the cell's mesh at the summit gives the stall (where the force is
-// stationary, the coarse mesh's error in placing it costs nothing to first order).
+// parabolic interpolation climbs it to h/64 (climb_to_peak), both on the curve's own study;
+// the curve's other lobes that could be higher (fast_stall_candidates) are climbed from their
+// best samples; one solve on the cell's mesh at the highest summit gives the stall (where the
+// force is stationary, the coarse mesh's error in placing it costs nothing to first order).
 void GearAnalysis::fast_stall(FastSide& side) {
   say("fast-stage stall force");
   FastSide& search = curve_apart_ ? fc_ : side;
   const double d = h_fast_ / 8;
   const int reach = 4 * std::max(1, opt_.sample_factor);
   const auto F = [&](double x) { return std::abs(fast_force(search, x)); };
-  double x0 = x_fast_peak_curve_, f_best = -1;
-  for (int k = -reach; k <= reach; ++k) {
-    const double x = x_fast_peak_curve_ + k * d;
-    const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
-    if (f > f_best) f_best = f, x0 = x;
+  double x_best = x_fast_peak_curve_, f_best = -1;
+  bool first = true;
+  for (const auto& [xc, could_reach] : fast_stall_candidates()) {
+    if (could_reach < f_best) continue;  // its lobe cannot top the summit found
+    double x0 = xc, f0 = -1;
+    if (first) {  // the interpolant's peak: the scan picks the highest of the ripples there
+      for (int k = -reach; k <= reach; ++k) {
+        const double x = xc + k * d;
+        const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
+        if (f > f0) f0 = f, x0 = x;
+      }
+    } else {  // another lobe: climbed from its best sample
+      f0 = std::abs(fast_force_jump(search, xc));
+    }
+    first = false;
+    const auto [x_top, f_top] = climb_to_peak(F, x0, f0, d);
+    if (f_top > f_best) f_best = f_top, x_best = x_top;
   }
-  const auto [x_top, f_top] = climb_to_peak(F, x0, f_best, d);
-  x_fast_peak_ = x_top;
-  g_.fast_stall_force = &search == &side ? f_top : std::abs(fast_force_jump(side, x_top));
+  x_fast_peak_ = x_best;
+  g_.fast_stall_force = &search == &side ? f_best : std::abs(fast_force_jump(side, x_best));
+}
+
+// Where the fast stall's search starts: the curve interpolant's peak, then the curve's other
+// lobes that may be higher. A lobe's best sample lies within h/2 of its summit, so at most
+// `drop` below it: R (1 - cos(pi h / p)) for a ripple of half-height R (the cogging figure) and
+// period p (its dominant one), plus the gearing harmonic's own fall over h/2. A lobe whose
+// best sample (a local maximum of |F| among the samples) is within `drop` of the largest
+// sample may be the highest (gear-n11: lobes 6 mm apart within 3 %, three samples each, and
+// the interpolant's peak on one 0.66 % below the highest). At most three more than the peak,
+// each with the most its lobe could reach (its sample + drop): fast_stall searches a lobe only
+// if that tops the summit found so far.
+std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() const {
+  std::vector<std::pair<double, double>> xs{{x_fast_peak_curve_, std::numeric_limits<double>::infinity()}};
+  const std::vector<double>& X = g_.fast_curve.shift;
+  const std::vector<double>& Fc = g_.fast_curve.force;
+  const int n = static_cast<int>(Fc.size());
+  if (n < 3) return xs;
+  const double p = g_.cogging_period_fast > 0 ? g_.cogging_period_fast : lf_;
+  const double drop = g_.cogging_fast * (1 - std::cos(std::min(kPi, kPi * h_fast_ / p))) +
+                      g_.gearing_force_fast * (1 - std::cos(kPi * h_fast_ / lf_));
+  double top = 0;
+  for (double f : Fc) top = std::max(top, std::abs(f));
+  std::vector<std::pair<double, double>> lobes;  // (|F|, x) of the samples' local maxima
+  for (int i = 0; i < n; ++i) {
+    const double f = std::abs(Fc[i]), fl = std::abs(Fc[(i + n - 1) % n]), fr = std::abs(Fc[(i + 1) % n]);
+    if (f >= fl && f >= fr && f >= top - drop) lobes.push_back({f, odd_ && X[i] > 0.5 * lf_ ? X[i] - lf_ : X[i]});
+  }
+  std::sort(lobes.begin(), lobes.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [f, x] : lobes) {
+    const double xm = odd_ ? std::abs(x) : x;  // on a mirror-symmetric cell |F(-x)| = |F(x)|
+    bool seen = false;
+    for (const auto& [y, reach] : xs) {
+      const double ym = odd_ ? std::abs(nearest_image(y, lf_)) : y;
+      seen = seen || std::abs(nearest_image(xm - ym, lf_)) <= 0.5 * h_fast_ + 1e-12;
+    }
+    if (!seen && xs.size() < 4) xs.push_back({xm, f + drop});
+  }
+  return xs;
 }
 
 // Study B: k_a effective, the describing function's quadrature over the working stroke.

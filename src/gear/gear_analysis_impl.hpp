@@ -156,6 +156,7 @@ class GearAnalysis {
   void extrapolate_local_stiffness();      // k_a from the two (after the graph)
   LocalStiffness stencil_at(FastSide& side, double x0, double& step, bool& on_lattice);
   void fast_stall(FastSide& side);
+  std::vector<std::pair<double, double>> fast_stall_candidates() const;  // (x, the most its lobe could reach)
   void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
   int describing_points_first_round() const;
