@@ -45,40 +45,53 @@ int restore_feasibility(Context& ctx, Lane& lane, int evaluations) {
     if (!c) return 0;
     xf = h[*f].x, xc = h[*c].x, gf = worst_side(h[*f]), gc = worst_side(h[*c]);
   }
-  double span = 0;
-  for (size_t j = 0; j < xf.size(); ++j) span = std::max(span, std::abs(xc[j] - xf[j]));
-  // The segment x(t) = xf + t (xc - xf): feasible at tl, not at th.
-  double tl = 0, th = 1, gl = gf, gh = gc;
-  double g_feasible = gf;  // the feasible end's own value (gl is halved by Illinois)
-  int kept = 0;  // +1: the feasible end moved last, -1: the infeasible end (Illinois)
   int asked = 0;
   try {
-    while (asked < evaluations && (th - tl) * span > 2 * kResolution && g_feasible < -kAimInside) {
-      // The secant's zero of g + aim, kept off the ends (a tenth of the bracket).
-      double t = tl + (th - tl) * (-kAimInside - gl) / (gh - gl);
-      t = std::clamp(t, tl + 0.1 * (th - tl), th - 0.1 * (th - tl));
-      std::vector<double> x(xf.size());
-      for (size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(xf[j] + t * (xc[j] - xf[j]), 0.0, 1.0);
-      const size_t i = ctx.eval(lane, x);
-      ++asked;
-      double g = 0;
-      {
-        std::lock_guard<std::mutex> lk(ctx.m);
-        g = worst_side(ctx.run.history[i]);
-      }
-      if (g <= 0) {
-        tl = t, gl = g, g_feasible = g;
-        if (kept == 1) gh /= 2;
-        kept = 1;
-      } else {
-        th = t, gh = g;
-        if (kept == -1) gl /= 2;
-        kept = -1;
-      }
-    }
+    bracket_bound(
+        [&](const std::vector<double>& x) {
+          const size_t i = ctx.eval(lane, x);
+          ++asked;
+          std::lock_guard<std::mutex> lk(ctx.m);
+          return worst_side(ctx.run.history[i]);
+        },
+        xf, xc, gf, gc, evaluations);
   } catch (const StartDone&) {
   }
   return asked;
+}
+
+BoundBracket bracket_bound(const std::function<double(const std::vector<double>&)>& g, const std::vector<double>& xf,
+                           const std::vector<double>& xc, double gf, double gc, int evaluations) {
+  double span = 0;
+  for (size_t j = 0; j < xf.size(); ++j) span = std::max(span, std::abs(xc[j] - xf[j]));
+  const auto at = [&](double t) {
+    std::vector<double> x(xf.size());
+    for (size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(xf[j] + t * (xc[j] - xf[j]), 0.0, 1.0);
+    return x;
+  };
+  BoundBracket r;
+  r.t = 0, r.g = gf, r.x = xf;
+  // Feasible at tl, not at th; gl, gh the secant's values (Illinois halves the one kept twice).
+  double tl = 0, th = 1, gl = gf, gh = gc;
+  int kept = 0;  // +1: the feasible end moved last, -1: the infeasible end
+  while (r.evaluations < evaluations && (th - tl) * span > 2 * kResolution && r.g < -2 * kAimInside) {
+    // The secant's zero of g + aim, kept off the ends (a tenth of the bracket).
+    double t = tl + (th - tl) * (-kAimInside - gl) / (gh - gl);
+    t = std::clamp(t, tl + 0.1 * (th - tl), th - 0.1 * (th - tl));
+    const std::vector<double> x = at(t);
+    const double v = g(x);
+    ++r.evaluations;
+    if (v <= 0) {
+      tl = t, gl = v, r.t = t, r.g = v, r.x = x;
+      if (kept == 1) gh /= 2;
+      kept = 1;
+    } else {
+      th = t, gh = v;
+      if (kept == -1) gl /= 2;
+      kept = -1;
+    }
+  }
+  return r;
 }
 
 }  // namespace zg::opt::search
