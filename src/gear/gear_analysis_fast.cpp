@@ -169,7 +169,7 @@ void GearAnalysis::fast_local_stiffness_coarse_gap() {
   double step = 0;
   bool lattice = false;
   warm_start_from_curve(fb_, g_.fast_equilibrium);  // study B was last near the fast stall
-  k_a_preset_layers_ = stencil_at(fb_, g_.fast_equilibrium, step, lattice).k;
+  g_.k_a_at_gap_layers.first = stencil_at(fb_, g_.fast_equilibrium, step, lattice).k;
 }
 
 void GearAnalysis::fast_local_stiffness() {
@@ -191,10 +191,13 @@ void GearAnalysis::fast_local_stiffness() {
 // k_inf = (L_S k_S - L_B k_B) / (L_S - L_B).
 void GearAnalysis::extrapolate_local_stiffness() {
   const double LB = gap_layers(d_.mesh_quality), LS = std::max<double>(LB, kLocalStiffnessGapLayers);
-  const double kS = g_.k_a, kB = k_a_preset_layers_;
-  if (!(LS > LB) || kB == 0) return;
+  const double kS = g_.k_a, kB = g_.k_a_at_gap_layers.first;
+  if (!(LS > LB) || kB == 0) {
+    g_.k_a_at_gap_layers = {0, 0};  // one mesh's stencil: nothing extrapolated
+    return;
+  }
   g_.k_a_gap_layers = {LB, LS};
-  g_.k_a_at_gap_layers = {kB, kS};
+  g_.k_a_at_gap_layers.second = kS;
   g_.k_a = (LS * kS - LB * kB) / (LS - LB);
   note(fmt::format("local k_a: {:.3f} N/mm with {:.0f} layers across the inner gap, {:.3f} with {:.0f}: {:.3f} N/mm "
                    "extrapolated to infinitely many (first order in the layers)",
@@ -253,20 +256,18 @@ void GearAnalysis::fast_stall(FastSide& side) {
   const int reach = 4 * std::max(1, opt_.sample_factor);
   const auto F = [&](double x) { return std::abs(fast_force(search, x)); };
   double x_best = x_fast_peak_curve_, f_best = -1;
-  bool first = true;
-  for (const auto& [xc, could_reach] : fast_stall_candidates()) {
+  const auto candidates = fast_stall_candidates();
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const auto& [xc, could_reach] = candidates[i];
     if (could_reach < f_best) continue;  // its lobe cannot top the summit found
-    double x0 = xc, f0 = -1;
-    if (first) {  // the interpolant's peak: the scan picks the highest of the ripples there
-      for (int k = -reach; k <= reach; ++k) {
-        const double x = xc + k * d;
-        const double f = k == -reach ? std::abs(fast_force_jump(search, x)) : F(x);
-        if (f > f0) f0 = f, x0 = x;
-      }
-    } else {  // another lobe: climbed from its best sample
-      f0 = std::abs(fast_force_jump(search, xc));
+    // The interpolant's peak (i = 0): the scan picks the highest of the ripples there;
+    // another lobe: climbed from its best sample.
+    const double x_first = i == 0 ? xc - reach * d : xc;
+    double x0 = x_first, f0 = std::abs(fast_force_jump(search, x_first));
+    if (i == 0) {
+      for (int k = -reach + 1; k <= reach; ++k)
+        if (const double f = F(xc + k * d); f > f0) f0 = f, x0 = xc + k * d;
     }
-    first = false;
     const auto [x_top, f_top] = climb_to_peak(F, x0, f0, d);
     if (f_top > f_best) f_best = f_top, x_best = x_top;
   }
@@ -297,11 +298,11 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
   std::vector<std::pair<double, double>> lobes;  // (|F|, x) of the samples' local maxima
   for (int i = 0; i < n; ++i) {
     const double f = std::abs(Fc[i]), fl = std::abs(Fc[(i + n - 1) % n]), fr = std::abs(Fc[(i + 1) % n]);
-    if (f >= fl && f >= fr && f >= top - drop) lobes.push_back({f, odd_ && X[i] > 0.5 * lf_ ? X[i] - lf_ : X[i]});
+    // On a mirror-symmetric cell |F(lf - x)| = |F(-x)| = |F(x)|: the image in [0, lf/2].
+    if (f >= fl && f >= fr && f >= top - drop) lobes.push_back({f, odd_ ? std::min(X[i], lf_ - X[i]) : X[i]});
   }
   std::sort(lobes.begin(), lobes.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [f, x] : lobes) {
-    const double xm = odd_ ? std::abs(x) : x;  // on a mirror-symmetric cell |F(-x)| = |F(x)|
+  for (const auto& [f, xm] : lobes) {
     bool seen = false;
     for (const auto& [y, reach] : xs) {
       const double ym = odd_ ? std::abs(nearest_image(y, lf_)) : y;

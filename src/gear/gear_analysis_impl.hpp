@@ -223,7 +223,6 @@ class GearAnalysis {
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces
   DemagRecord demag_in_, demag_fast_, demag_fast_b_;
-  double k_a_preset_layers_ = 0;  // study B's stencil (fast_local_stiffness_coarse_gap)
   study::EddyDamping damping_;  // at the equilibrium, the cell's
   std::unique_ptr<DeviceStaticTestSweep> device_;
   std::unique_ptr<DeviceFastStiffnessSweep> device_fast_;  // k_a effective on the device
