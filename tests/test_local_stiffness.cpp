@@ -82,3 +82,28 @@ TEST(LocalStiffness, StaggeredStencilErrorIsFourthOrder) {
   const double dq = -(-2 + 10 * 0.3 - 21 * 0.09 + 44 * 0.027);
   EXPECT_NEAR(q.k, dq, 1e-12 * std::abs(dq));
 }
+
+// The control variate of k_a effective (gear_analysis_fast.cpp): the quadrature of a force
+// known on a cheap mesh, converged on many points, plus that of the small difference from the
+// expensive one on a quarter of the points. Here the "cheap" force is the closed form's off
+// by 1 % and a spurious 0.3 N harmonic: the difference's 16-point rule, which cannot resolve
+// the ripple (k2 X = 25), errs by 1 % of what the 16-point rule errs on the force itself,
+// and its change is measured against the whole figure (`scale`), not against the small
+// difference.
+TEST(LocalStiffness, ControlVariateErrsByTheDifferencesShareOfTheFewPointRule) {
+  const double X = 7e-3, eps = 0.01;
+  const auto cheap = [&](double x) { return (1 - eps) * force(x) - 0.3 * std::sin(k1 * x); };
+  const auto diff = [&](double x) { return force(x) - cheap(x); };
+  const auto dc = zg::gear::describing_stiffness_by_solves(cheap, 0.0, X, 64, 1e-12, 3);
+  ASSERT_TRUE(dc.converged);
+  const auto dd = zg::gear::describing_stiffness_by_solves(diff, 0.0, X, 16, 1.0, 0, std::abs(dc.k));
+  const auto plain16 = zg::gear::describing_stiffness_by_solves(force, 0.0, X, 16, 1.0, 0);
+  const double exact = keff_exact(X), error16 = std::abs(plain16.k - exact);
+  std::printf("k_eff exact %.6f N/m; 16 points %.6f (error %.2e); control variate %.6f (error %.2e)\n", exact,
+              plain16.k, error16, dc.k + dd.k, std::abs(dc.k + dd.k - exact));
+  ASSERT_GT(error16, 1e-3 * exact);  // the ripple is not resolved by 16 points
+  EXPECT_LE(std::abs(dc.k + dd.k - exact), 1.05 * eps * error16 + 1e-9 * exact);
+  const auto dd8 = zg::gear::describing_stiffness_by_solves(diff, 0.0, X, 8, 1.0, 0);
+  EXPECT_NEAR(dd.change, std::abs(dd.k - dd8.k) / std::abs(dc.k), 1e-12);
+  EXPECT_EQ(dd.solves, 8);
+}

@@ -134,7 +134,26 @@ GearFigures GearAnalysis::run() {
     g_.working_amplitude = working_amplitude();
     count_fast_stiffness_positions(fa_.st->positions() - a0);
   });
-  // k_a effective's first quadrature round: the nearer half on study A, the rest on study B.
+  // The input study again, both stages moving: the eddy damping at the equilibrium (as soon
+  // as the input's curve and the fast stage's stable point are known), then the displacement
+  // ratio, after the fast stall (its force tolerance is a share of it) and the stencil (its
+  // equilibrium search starts from the local slope).
+  const auto damping = steps.add("eddy damping", {input, near}, [&] {
+    if (!fast_stable_ || !opt_.damping) return;
+    timed("eddy damping", [&] { damping_at_equilibrium(); });
+    if (opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
+    if (opt_.damping_along_input > 0) timed("eddy damping along the input curve", [&] { damping_along_input(); });
+  });
+  // k_a effective's first quadrature round on the cell's mesh: the nearer half on study A, the
+  // rest on study B; where the curve has a mesh of its own, those are the difference's points
+  // and study C solves the whole quadrature on its mesh once the fast stall is done with it.
+  if (curve_apart_)
+    steps.add("k_a effective on the curve's mesh", {near, stall}, [&] {
+      if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
+      const int c0 = fc_.st->positions();
+      timed("fast effective stiffness, the curve's mesh", [&] { effective_stiffness_on_curve_mesh(); });
+      count_fast_stiffness_positions(fc_.st->positions() - c0);
+    });
   steps.add("k_a effective, nearer half", {near}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int a0 = fa_.st->positions();
@@ -172,16 +191,6 @@ GearFigures GearAnalysis::run() {
     count_fast_stiffness_positions(fb_.st->positions() - b0);
   });
   if (opt_.device) add_device_steps(steps, input, near);
-  // The input study again, both stages moving: the eddy damping at the equilibrium (as soon
-  // as the input's curve and the fast stage's stable point are known), then the displacement
-  // ratio, after the fast stall (its force tolerance is a share of it) and the stencil (its
-  // equilibrium search starts from the local slope).
-  const auto damping = steps.add("eddy damping", {input, near}, [&] {
-    if (!fast_stable_ || !opt_.damping) return;
-    timed("eddy damping", [&] { damping_at_equilibrium(); });
-    if (opt_.damping_over_stroke) timed("eddy damping over the stroke", [&] { damping_over_stroke(); });
-    if (opt_.damping_along_input > 0) timed("eddy damping along the input curve", [&] { damping_along_input(); });
-  });
   steps.add("displacement ratio", {damping, stencil, stall}, [&] {
     if (fast_stable_ && opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
   });

@@ -91,6 +91,9 @@ struct GearFigures {
   std::pair<double, double> k_a_gap_layers{0, 0}, k_a_at_gap_layers{0, 0};
   bool k_a_on_band_lattice = false;
   int describing_points = 0, fast_stiffness_positions = 0;
+  // k_a effective's points on the cell's mesh, where the fast curve has a mesh of its own
+  // (the quadrature of the difference; describing_points: the curve mesh's); else 0.
+  int describing_correction_points = 0;
   // k_a effective against the fast stage's amplitude (AnalysisOptions::amplitude_curve): from
   // a grid of direct solves between the stable point and the slip amplitude (the fast stall's
   // shift), its spacing, and how far its value at the working amplitude is from the direct

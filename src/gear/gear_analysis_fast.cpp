@@ -313,26 +313,64 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
   return xs;
 }
 
-// Study B: k_a effective, the describing function's quadrature over the working stroke.
+// k_a effective, the describing function's quadrature over the working stroke. Where the
+// fast curve has a mesh of its own, as a control variate: the quadrature of the force on the
+// curve's mesh (study C: cheap, its points doubled there until its half share of the
+// tolerance holds; effective_stiffness_on_curve_mesh) plus that of the difference between the
+// cell's mesh and it, which is small (the prototype 0.04 of 44.3 N/mm, n4 0.06 of 44.8) and
+// needs a quarter of the points for the same error: its first round from the direct solves
+// studies A and B made (their halves), doubled on study B while its change, against the whole
+// figure, exceeds the other half. Measured (bench_analyze, all points on the cell's mesh as
+// the reference, the difference's 16-point rule against the 64-point one's 32-point subset):
+// within 2e-4 of the whole quadrature on every shipped design but n9 (8.6e-4 from 32 points).
 void GearAnalysis::fast_effective_stiffness() {
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
-  const int m0 = describing_points_first_round();
   double last = std::numeric_limits<double>::infinity();
-  const DescribingStiffness ds = describing_stiffness_by_solves(
+  const auto on_cell_mesh = [&](double x) {
+    // A force study A has already solved (its nearer half of the first round, run).
+    const double xs = odd_ && x < 0 ? -x : x;
+    if (const auto it = fa_.memo.find(xs); it != fa_.memo.end()) return x < 0 && odd_ ? -it->second : it->second;
+    // Each round starts a sweep at the stroke's far end: a jump.
+    const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
+    last = x;
+    return f;
+  };
+  const double tol = opt_.curve_tolerance;
+  if (!curve_apart_) {
+    const DescribingStiffness ds = describing_stiffness_by_solves(on_cell_mesh, g_.fast_equilibrium, g_.working_amplitude,
+                                                                  describing_points_first_round(), tol, opt_.max_doublings);
+    g_.k_a_effective = ds.k;
+    g_.k_a_effective_change = ds.change;
+    g_.describing_points = ds.points;
+    return;
+  }
+  const DescribingStiffness& dc = k_eff_curve_mesh_;
+  // The difference's points lie on the curve mesh's quadrature (its M divides dc's first
+  // round), so the curve mesh's forces there are already solved (fc_'s memo).
+  const DescribingStiffness dd = describing_stiffness_by_solves(
+      [&](double x) { return on_cell_mesh(x) - fast_force(fc_, x); }, g_.fast_equilibrium, g_.working_amplitude,
+      describing_points_cell_round(), tol / 2, opt_.max_doublings, std::abs(dc.k));
+  g_.k_a_effective = dc.k + dd.k;
+  // The two measured changes in N/m, summed, as a fraction of the figure.
+  const double change = dc.change * std::abs(dc.k) + dd.change * std::max(std::abs(dd.k), std::abs(dc.k));
+  g_.k_a_effective_change = g_.k_a_effective != 0 ? change / std::abs(g_.k_a_effective) : change;
+  g_.describing_points = dc.points;
+  g_.describing_correction_points = dd.points;
+}
+
+// Study C: the describing function of the force on the fast curve's mesh, doubled until its
+// change is within half the tolerance (the difference's quadrature has the other half).
+void GearAnalysis::effective_stiffness_on_curve_mesh() {
+  double last = std::numeric_limits<double>::infinity();
+  k_eff_curve_mesh_ = describing_stiffness_by_solves(
       [&](double x) {
-        // A force study A has already solved (its nearer half of the first round, run).
-        const double xs = odd_ && x < 0 ? -x : x;
-        if (const auto it = fa_.memo.find(xs); it != fa_.memo.end()) return x < 0 && odd_ ? -it->second : it->second;
-        // Each round starts a sweep at the stroke's far end: a jump.
-        const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
+        const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fc_, x) : fast_force(fc_, x);
         last = x;
         return f;
       },
-      g_.fast_equilibrium, g_.working_amplitude, m0, opt_.curve_tolerance, opt_.max_doublings);
-  g_.k_a_effective = ds.k;
-  g_.k_a_effective_change = ds.change;
-  g_.describing_points = ds.points;
+      g_.fast_equilibrium, g_.working_amplitude, describing_points_first_round(), opt_.curve_tolerance / 2,
+      opt_.max_doublings);
 }
 
 int GearAnalysis::describing_points_first_round() const {
@@ -344,11 +382,17 @@ int GearAnalysis::describing_points_first_round() const {
                                     : std::max(64, 4 * static_cast<int>(std::ceil((2 * phase + 8) / 4)));
 }
 
-// The first round's points on the positive side (all of them, unless the cell is
+int GearAnalysis::describing_points_cell_round() const {
+  const int m = describing_points_first_round();
+  // The control variate's difference: a quarter of the points (at least 8), on the same grid.
+  return curve_apart_ ? std::max(8, m / 4 - (m / 4) % 4) : m;
+}
+
+// The first round's points on the cell's mesh on the positive side (all of them, unless the cell is
 // mirror-symmetric), nearest the stable point first: study A solves the nearer half as an
 // ascending sweep, study B the rest (run); fast_effective_stiffness then reads their forces.
 std::vector<double> GearAnalysis::describing_points_by_distance() const {
-  const int M = describing_points_first_round();
+  const int M = describing_points_cell_round();
   std::vector<double> xs;
   for (int j = -M / 4; j <= M / 4; ++j) {
     if (j == 0) continue;

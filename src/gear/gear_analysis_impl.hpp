@@ -159,7 +159,9 @@ class GearAnalysis {
   std::vector<std::pair<double, double>> fast_stall_candidates() const;  // (x, the most its lobe could reach)
   void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
+  void effective_stiffness_on_curve_mesh();  // on study C (fc_), when the curve has a mesh of its own
   int describing_points_first_round() const;
+  int describing_points_cell_round() const;  // the first round on the cell's mesh
   // The first round's positive-side points (on a mirror-symmetric cell), nearest the stable
   // point first; the nearer half is what study A presolves.
   std::vector<double> describing_points_by_distance() const;
@@ -218,6 +220,7 @@ class GearAnalysis {
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
   FastSide fs_;       // the local k_a's stencil: the cell with a finer inner gap (see run)
   FastSide fc_;       // the fast curve's study, when on a mesh of its own (and the fast stall's)
+  DescribingStiffness k_eff_curve_mesh_;  // k_a effective's quadrature on study C's mesh
   bool curve_apart_ = false;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)

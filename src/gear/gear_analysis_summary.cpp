@@ -268,9 +268,14 @@ void GearAnalysis::derive_ratios() {
                      "sampling ({:.1e}): the stall force and k_in are uncertain",
                      opt_.curve_tolerance, opt_.max_doublings, g.input_curve_error));
   if (!describing_ok)
-    note(fmt::format("WARNING: k_a effective moved by {:.1e} between {} and {} quadrature points (tolerance {:.1g}): "
+    note(fmt::format("WARNING: k_a effective moved by {:.1e} between {} and {} quadrature points{} (tolerance {:.1g}): "
                      "it is uncertain by about that much",
-                     g.k_a_effective_change, g.describing_points / 2, g.describing_points, opt_.curve_tolerance));
+                     g.k_a_effective_change, g.describing_points / 2, g.describing_points,
+                     g.describing_correction_points > 0
+                         ? fmt::format(" on the fast curve's mesh and {} and {} for the difference from the cell's",
+                                       g.describing_correction_points / 2, g.describing_correction_points)
+                         : std::string(),
+                     opt_.curve_tolerance));
   if (g.fast_curve_error > opt_.curve_tolerance)
     note(fmt::format("the fast curve's {} samples leave {:.1e} of its peak unresolved (cogging shorter than two "
                      "sample spacings): its plot, its cogging figure and the raw-peak ratio carry that; k_a, k_a "

@@ -1,5 +1,6 @@
 #include "gear/local_stiffness.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -37,7 +38,7 @@ LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S, b
 }
 
 DescribingStiffness describing_stiffness_by_solves(const ForceAt& F, double x0, double X, int m0, double tol,
-                                                   int max_doublings) {
+                                                   int max_doublings, double scale) {
   if (!(X > 0) || m0 < 8 || m0 % 4 != 0)
     throw std::invalid_argument("describing_stiffness_by_solves: X > 0 and m0 a multiple of 4 (>= 8) required");
   // Forces keyed by j at the current M: t_j = 2 pi j / M, j in [-M/4, M/4] (t and pi - t
@@ -65,7 +66,8 @@ DescribingStiffness describing_stiffness_by_solves(const ForceAt& F, double x0, 
     d.k = estimate(1);
     d.points = M;
     const double coarse = round == 0 ? estimate(2) : previous;
-    d.change = d.k != 0 ? std::abs(d.k - coarse) / std::abs(d.k) : std::abs(d.k - coarse);
+    const double against = std::max(std::abs(d.k), scale);
+    d.change = against != 0 ? std::abs(d.k - coarse) / against : std::abs(d.k - coarse);
     d.converged = d.change <= tol;
     if (d.converged || round == max_doublings) return d;
     previous = d.k;

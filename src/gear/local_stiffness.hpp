@@ -28,7 +28,7 @@ LocalStiffness local_stiffness_staggered(const ForceAt& F, double x, double S, b
 
 struct DescribingStiffness {
   double k = 0;          // N/m: the describing-function stiffness at amplitude X
-  double change = 0;     // |k_M - k_{M/2}| / |k_M|: the quadrature's measured convergence
+  double change = 0;     // |k_M - k_{M/2}| / |k_M| (or / scale): the quadrature's measured convergence
   int points = 0;        // M, trapezoid points in t over the period
   int solves = 0;        // distinct positions solved (M/2)
   bool converged = false;
@@ -40,8 +40,10 @@ struct DescribingStiffness {
 // M starts at m0 (a multiple of 4) and doubles, reusing every solved position, while the
 // estimate moves by more than tol from its M/2 subset, at most max_doublings times. Points
 // with equal sin t share one solve, and t = 0, pi (sin t = 0) need none: M/2 solves. Each
-// round's positions are solved in ascending order (a sweep).
+// round's positions are solved in ascending order (a sweep). `scale` > 0: the change is
+// measured against max(|k|, scale) instead of |k| (a small correction to a larger figure,
+// whose tolerance is the figure's).
 DescribingStiffness describing_stiffness_by_solves(const ForceAt& F, double x0, double X, int m0, double tol,
-                                                   int max_doublings);
+                                                   int max_doublings, double scale = 0);
 
 }  // namespace zg::gear

@@ -234,6 +234,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"k_a_inner_gap_layers", {g.k_a_gap_layers.first, g.k_a_gap_layers.second}},
                          {"k_a_at_inner_gap_layers_N_per_mm", {g.k_a_at_gap_layers.first * 1e-3, g.k_a_at_gap_layers.second * 1e-3}},
                          {"k_a_effective_quadrature_points", g.describing_points},
+                         {"k_a_effective_correction_points", g.describing_correction_points},
                          {"k_a_effective_change", g.k_a_effective_change},
                          {"converged", g.curves_converged},
                          {"definition",
@@ -247,7 +248,9 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           "x -+ d, -+ 2d; uncertainty: its difference from the central difference), at two layer counts across the "
                           "inner gap (k_a_inner_gap_layers; k_a_at_inner_gap_layers_N_per_mm), and k_a their extrapolation to "
                           "infinitely many layers (the slope converges at first order in them); k_a effective from the describing function's trapezoid quadrature "
-                          "(change: from half the points); converged: input curve and k_a effective within "
+                          "(change: from half the points; where the fast curve has a mesh of its own, its quadrature there on "
+                          "k_a_effective_quadrature_points plus that of the difference from the cell's mesh on "
+                          "k_a_effective_correction_points, the two changes summed); converged: input curve and k_a effective within "
                           "tolerance"}};
   nlohmann::json steps = nlohmann::json::object();
   for (const auto& [name, t] : g.step_times) steps[name] = t;
@@ -388,10 +391,14 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("fast-stage stiffnesses (direct solves)",
       fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}), {:.2f} "
                   "and {:.2f} N/mm at {:.0f} and {:.0f} layers across the inner gap, extrapolated in the layers; k_a "
-                  "effective from {} quadrature points, {:.1e} from half of them",
+                  "effective from {} quadrature points{}, {:.1e} from half of them",
                   g.fast_stiffness_positions, g.k_a_uncertainty * 1e-3, g.k_a_stencil_step * 1e3,
                   g.k_a_on_band_lattice ? ", on the band's lattice" : "", g.k_a_at_gap_layers.first * 1e-3,
                   g.k_a_at_gap_layers.second * 1e-3, g.k_a_gap_layers.first, g.k_a_gap_layers.second, g.describing_points,
+                  g.describing_correction_points > 0
+                      ? fmt::format(" on the fast curve's mesh plus the difference from the cell's on {}",
+                                    g.describing_correction_points)
+                      : std::string(),
                   g.k_a_effective_change));
   s += "\nNotes:\n";
   for (const auto& n : g.notes) s += "- " + n + "\n";
