@@ -5,10 +5,10 @@
 // solves' own settling (Newton's force tolerance, 1e-5, on differences of 0.1-1 mm), while
 // the curve's own figures (the gearing harmonic) move by the coarse mesh's force error (6e-4
 // on the prototype against a refined mesh). k_a effective is where the curve's mesh enters
-// on purpose: its quadrature there plus that of the difference from the cell's mesh on a
-// quarter of the points (a control variate), against the whole quadrature on the cell's mesh
+// on purpose: its quadrature there plus that of the difference from the cell's mesh on
+// half the points (a control variate), against the whole quadrature on the cell's mesh
 // when the curve shares it: the difference is 0.14 % of the figure here, and the
-// difference's 16-point rule is within 1e-4 of its converged value.
+// difference's 32-point rule is within 1e-4 of its converged value.
 // gear-n4-compact at draft (its own fast step, resolving the ripple), two temperatures.
 #include <gtest/gtest.h>
 

@@ -158,7 +158,7 @@ GearFigures GearAnalysis::run() {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int a0 = fa_.st->positions();
     timed("fast effective stiffness, nearer half", [&] {
-      const std::vector<double> xs = describing_points_by_distance();
+      const std::vector<double> xs = describing_points_by_distance(describing_points_cell_round());
       presolve_describing_points(fa_, xs, 0, xs.size() / 2);
     });
     count_fast_stiffness_positions(fa_.st->positions() - a0);
@@ -185,7 +185,7 @@ GearFigures GearAnalysis::run() {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int b0 = fb_.st->positions();
     timed("fast effective stiffness, farther half", [&] {
-      const std::vector<double> xs = describing_points_by_distance();
+      const std::vector<double> xs = describing_points_by_distance(describing_points_cell_round());
       presolve_describing_points(fb_, xs, xs.size() / 2, xs.size());
     });
     count_fast_stiffness_positions(fb_.st->positions() - b0);

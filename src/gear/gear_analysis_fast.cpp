@@ -315,14 +315,15 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
 
 // k_a effective, the describing function's quadrature over the working stroke. Where the
 // fast curve has a mesh of its own, as a control variate: the quadrature of the force on the
-// curve's mesh (study C: cheap, its points doubled there until its half share of the
-// tolerance holds; effective_stiffness_on_curve_mesh) plus that of the difference between the
-// cell's mesh and it, which is small (the prototype 0.04 of 44.3 N/mm, n4 0.06 of 44.8) and
-// needs a quarter of the points for the same error: its first round from the direct solves
-// studies A and B made (their halves), doubled on study B while its change, against the whole
-// figure, exceeds the other half. Measured (bench_analyze, all points on the cell's mesh as
-// the reference, the difference's 16-point rule against the 64-point one's 32-point subset):
-// within 2e-4 of the whole quadrature on every shipped design but n9 (8.6e-4 from 32 points).
+// curve's mesh (study C: cheap, its points doubled there until half the tolerance holds;
+// effective_stiffness_on_curve_mesh) plus that of the difference between the cell's mesh and
+// it, which is small (the prototype 0.05 of 44.3 N/mm, n4 -0.06 of 44.8, n9 0.01 of 19.4) and
+// so needs fewer points for the same error: half of them, from the direct solves studies A and
+// B made (their halves), doubled on study B while its change, against the whole figure,
+// exceeds a quarter of the tolerance (its half-point check is the less reliable one: on n5 its
+// 16-point rule changes by 2.6e-5 from 8 points and errs by 1.4e-4). Measured (bench_analyze,
+// the whole 64-point quadrature on the cell's mesh as the reference; nineteenth pass of the
+// README): the difference's 32-point rule within 1.2e-4 of it on every shipped design.
 void GearAnalysis::fast_effective_stiffness() {
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
@@ -348,9 +349,25 @@ void GearAnalysis::fast_effective_stiffness() {
   const DescribingStiffness& dc = k_eff_curve_mesh_;
   // The difference's points lie on the curve mesh's quadrature (its M divides dc's first
   // round), so the curve mesh's forces there are already solved (fc_'s memo).
-  const DescribingStiffness dd = describing_stiffness_by_solves(
-      [&](double x) { return on_cell_mesh(x) - fast_force(fc_, x); }, g_.fast_equilibrium, g_.working_amplitude,
-      describing_points_cell_round(), tol / 2, opt_.max_doublings, std::abs(dc.k));
+  const auto difference = [&](double x) { return on_cell_mesh(x) - fast_force(fc_, x); };
+  // A doubling's new points are solved first on studies A and B at once (nearer and farther
+  // halves, as the first round), so that it is not one thread's sweep; the quadrature then
+  // reads them.
+  int M = describing_points_cell_round();
+  DescribingStiffness dd;
+  for (int round = 0;; ++round) {
+    dd = describing_stiffness_by_solves(difference, g_.fast_equilibrium, g_.working_amplitude, M, tol / 4, 0,
+                                        std::abs(dc.k));
+    if (dd.converged || round == opt_.max_doublings) break;
+    M *= 2;
+    std::vector<double> xs;
+    for (double x : describing_points_by_distance(M))
+      if (!fa_.memo.count(x) && !fb_.memo.count(x)) xs.push_back(x);
+    const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
+    in_parallel([&] { presolve_describing_points(fa_, xs, 0, xs.size() / 2); },
+                [&] { presolve_describing_points(fb_, xs, xs.size() / 2, xs.size()); });
+    count_fast_stiffness_positions(fa_.st->positions() - a0 + fb_.st->positions() - b0);
+  }
   g_.k_a_effective = dc.k + dd.k;
   // The two measured changes in N/m, summed, as a fraction of the figure.
   const double change = dc.change * std::abs(dc.k) + dd.change * std::max(std::abs(dd.k), std::abs(dc.k));
@@ -384,15 +401,14 @@ int GearAnalysis::describing_points_first_round() const {
 
 int GearAnalysis::describing_points_cell_round() const {
   const int m = describing_points_first_round();
-  // The control variate's difference: a quarter of the points (at least 8), on the same grid.
-  return curve_apart_ ? std::max(8, m / 4 - (m / 4) % 4) : m;
+  // The control variate's difference: half the points (at least 8), on the same grid.
+  return curve_apart_ ? std::max(8, m / 2 - (m / 2) % 4) : m;
 }
 
-// The first round's points on the cell's mesh on the positive side (all of them, unless the cell is
+// A round's M points on the cell's mesh on the positive side (all of them, unless the cell is
 // mirror-symmetric), nearest the stable point first: study A solves the nearer half as an
 // ascending sweep, study B the rest (run); fast_effective_stiffness then reads their forces.
-std::vector<double> GearAnalysis::describing_points_by_distance() const {
-  const int M = describing_points_cell_round();
+std::vector<double> GearAnalysis::describing_points_by_distance(int M) const {
   std::vector<double> xs;
   for (int j = -M / 4; j <= M / 4; ++j) {
     if (j == 0) continue;

@@ -164,7 +164,7 @@ class GearAnalysis {
   int describing_points_cell_round() const;  // the first round on the cell's mesh
   // The first round's positive-side points (on a mirror-symmetric cell), nearest the stable
   // point first; the nearer half is what study A presolves.
-  std::vector<double> describing_points_by_distance() const;
+  std::vector<double> describing_points_by_distance(int M) const;  // M: the round's points
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
   MeshPreset fast_curve_preset() const;
