@@ -95,7 +95,12 @@ GearFigures GearAnalysis::run() {
   // ratio (4.8 + 1.4 + 3.2 + 1.0 + 1.1 s), the other the input's steps, the stencil, the fast
   // stage's temperatures and the farther half (6.3 + 1.6 + 0.4 + 2.1 s): the cell 11.9-12.1 s;
   // with the fast stall's scan across its peak's ripple (1.5 s, the temperatures after it 0.6 s)
-  // 12.0-12.3 s.
+  // 12.0-12.3 s. Twenty-fourth session: k_a effective's quadrature on study C after the fast
+  // stall (1.7 s), its difference on the cell's mesh half the points it had (3.1 s for eight,
+  // on A and B), the damping preferred before them: one worker the input's steps, the damping,
+  // the nearer half, the fast stage's temperatures, the preset layers' stencil and the farther
+  // half, the other the fast curve, the fast stall, study C's quadrature, the stencil and the
+  // displacement ratio: the cell 12.1-12.8 s.
   SplitCurve fast(fast_sampling());
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
