@@ -320,10 +320,11 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
 // it, which is small (the prototype 0.05 of 44.3 N/mm, n4 -0.06 of 44.8, n9 0.01 of 19.4) and
 // so needs fewer points for the same error: half of them, from the direct solves studies A and
 // B made (their halves), doubled on study B while its change, against the whole figure,
-// exceeds a quarter of the tolerance (its half-point check is the less reliable one: on n5 its
-// 16-point rule changes by 2.6e-5 from 8 points and errs by 1.4e-4). Measured (bench_analyze,
-// the whole 64-point quadrature on the cell's mesh as the reference; nineteenth pass of the
-// README): the difference's 32-point rule within 1.2e-4 of it on every shipped design.
+// exceeds a quarter of the tolerance (at half of it n9's 16-point correction, changing by
+// 9.3e-4 from 8 points, passed with an error of ~1.1e-3). Measured (bench_analyze, the whole
+// 64-point quadrature on the cell's mesh as the reference; nineteenth pass of the README):
+// the difference's 32-point rule within 1.2e-4 of it on every shipped design but n9 (2.7e-4:
+// it doubles).
 void GearAnalysis::fast_effective_stiffness() {
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
@@ -405,15 +406,17 @@ int GearAnalysis::describing_points_cell_round() const {
   return curve_apart_ ? std::max(8, m / 2 - (m / 2) % 4) : m;
 }
 
-// A round's M points on the cell's mesh on the positive side (all of them, unless the cell is
-// mirror-symmetric), nearest the stable point first: study A solves the nearer half as an
-// ascending sweep, study B the rest (run); fast_effective_stiffness then reads their forces.
+// A round's M points on the cell's mesh as they are solved (on a mirror-symmetric cell a
+// negative shift as its mirror image, fast_force: the same position when the stable point is
+// at 0, another one otherwise), nearest the stable point first: study A solves the nearer
+// half, study B the rest (run); fast_effective_stiffness then reads their forces.
 std::vector<double> GearAnalysis::describing_points_by_distance(int M) const {
   std::vector<double> xs;
   for (int j = -M / 4; j <= M / 4; ++j) {
     if (j == 0) continue;
     const double x = g_.fast_equilibrium + g_.working_amplitude * std::sin(2 * kPi * j / M);
-    if (!(odd_ && x < 0)) xs.push_back(x);  // negative ones are mirror images on a symmetric cell
+    const double solved = odd_ && x < 0 ? -x : x;
+    if (std::find(xs.begin(), xs.end(), solved) == xs.end()) xs.push_back(solved);
   }
   std::sort(xs.begin(), xs.end(), [&](double a, double b) {
     return std::abs(a - g_.fast_equilibrium) < std::abs(b - g_.fast_equilibrium);
@@ -423,7 +426,11 @@ std::vector<double> GearAnalysis::describing_points_by_distance(int M) const {
 
 // Points [first, last) of xs as an ascending sweep on one study (its first a jump).
 void GearAnalysis::presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last) {
-  for (size_t i = first; i < last && i < xs.size(); ++i) i == first ? fast_force_jump(side, xs[i]) : fast_force(side, xs[i]);
+  last = std::min(last, xs.size());
+  if (first >= last) return;
+  std::vector<double> sweep(xs.begin() + first, xs.begin() + last);
+  std::sort(sweep.begin(), sweep.end());
+  for (size_t i = 0; i < sweep.size(); ++i) i == 0 ? fast_force_jump(side, sweep[i]) : fast_force(side, sweep[i]);
 }
 
 void GearAnalysis::count_fast_stiffness_positions(int n) {

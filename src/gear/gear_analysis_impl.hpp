@@ -162,8 +162,8 @@ class GearAnalysis {
   void effective_stiffness_on_curve_mesh();  // on study C (fc_), when the curve has a mesh of its own
   int describing_points_first_round() const;
   int describing_points_cell_round() const;  // the first round on the cell's mesh
-  // The first round's positive-side points (on a mirror-symmetric cell), nearest the stable
-  // point first; the nearer half is what study A presolves.
+  // A round's M points as solved (on a mirror-symmetric cell a negative shift as its mirror
+  // image), nearest the stable point first; the nearer half is what study A presolves.
   std::vector<double> describing_points_by_distance(int M) const;  // M: the round's points
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
