@@ -319,8 +319,8 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
 // effective_stiffness_on_curve_mesh) plus that of the difference between the cell's mesh and
 // it, which is small (the prototype 0.05 of 44.3 N/mm, n4 -0.06 of 44.8, n9 0.01 of 19.4) and
 // so needs fewer points for the same error: half of them, from the direct solves studies A and
-// B made (their halves), doubled on study B while its change, against the whole figure,
-// exceeds a quarter of the tolerance (at half of it n9's 16-point correction, changing by
+// B made (their halves), doubled (each round's new points on A and B at once) while its
+// change, against the whole figure, exceeds a quarter of the tolerance (at half of it n9's 16-point correction, changing by
 // 9.3e-4 from 8 points, passed with an error of ~1.1e-3). Measured (bench_analyze, the whole
 // 64-point quadrature on the cell's mesh as the reference; nineteenth pass of the README):
 // the difference's 32-point rule within 1.2e-4 of it on every shipped design but n9 (2.7e-4:
