@@ -328,15 +328,12 @@ std::vector<std::pair<double, double>> GearAnalysis::fast_stall_candidates() con
 void GearAnalysis::fast_effective_stiffness() {
   if (!(g_.working_amplitude > 0)) return;
   say(fmt::format("fast-stage effective stiffness at {:.2f} mm", g_.working_amplitude * 1e3));
-  double last = std::numeric_limits<double>::infinity();
+  const ForceAt on_b = quadrature_sweep(fb_);
   const auto on_cell_mesh = [&](double x) {
     // A force study A has already solved (its nearer half of the first round, run).
     const double xs = odd_ && x < 0 ? -x : x;
     if (const auto it = fa_.memo.find(xs); it != fa_.memo.end()) return x < 0 && odd_ ? -it->second : it->second;
-    // Each round starts a sweep at the stroke's far end: a jump.
-    const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fb_, x) : fast_force(fb_, x);
-    last = x;
-    return f;
+    return on_b(x);
   };
   const double tol = opt_.curve_tolerance;
   if (!curve_apart_) {
@@ -380,15 +377,20 @@ void GearAnalysis::fast_effective_stiffness() {
 // Study C: the describing function of the force on the fast curve's mesh, doubled until its
 // change is within half the tolerance (the difference's quadrature has the other half).
 void GearAnalysis::effective_stiffness_on_curve_mesh() {
-  double last = std::numeric_limits<double>::infinity();
-  k_eff_curve_mesh_ = describing_stiffness_by_solves(
-      [&](double x) {
-        const double f = std::abs(x - last) > g_.working_amplitude / 2 ? fast_force_jump(fc_, x) : fast_force(fc_, x);
-        last = x;
-        return f;
-      },
-      g_.fast_equilibrium, g_.working_amplitude, describing_points_first_round(), opt_.curve_tolerance / 2,
-      opt_.max_doublings);
+  k_eff_curve_mesh_ =
+      describing_stiffness_by_solves(quadrature_sweep(fc_), g_.fast_equilibrium, g_.working_amplitude,
+                                     describing_points_first_round(), opt_.curve_tolerance / 2, opt_.max_doublings);
+}
+
+// One study's forces along the quadrature's rounds: each round starts a sweep at the stroke's
+// far end, a jump (its start from the curve's samples), and then follows it.
+ForceAt GearAnalysis::quadrature_sweep(FastSide& side) {
+  auto last = std::make_shared<double>(std::numeric_limits<double>::infinity());
+  return [this, &side, last](double x) {
+    const double f = std::abs(x - *last) > g_.working_amplitude / 2 ? fast_force_jump(side, x) : fast_force(side, x);
+    *last = x;
+    return f;
+  };
 }
 
 int GearAnalysis::describing_points_first_round() const {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <future>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <tuple>
@@ -160,6 +161,7 @@ class GearAnalysis {
   void count_fast_stiffness_positions(int n);  // from any thread
   void fast_effective_stiffness();
   void effective_stiffness_on_curve_mesh();  // on study C (fc_), when the curve has a mesh of its own
+  ForceAt quadrature_sweep(FastSide& side);  // a study's forces along a quadrature's rounds
   int describing_points_first_round() const;
   int describing_points_cell_round() const;  // the first round on the cell's mesh
   // A round's M points as solved (on a mirror-symmetric cell a negative shift as its mirror
