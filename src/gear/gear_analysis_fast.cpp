@@ -154,28 +154,30 @@ void GearAnalysis::fast_equilibrium() {
 // even part's change over S enters the slope with weight 1/24 (~1e-5 of k_a on the prototype).
 // Study S has a mesh of its own (a finer inner gap): it starts from the curve's field at x0
 // (warm_start_from_curve), then sweeps the stencil.
-LocalStiffness GearAnalysis::stencil_at(FastSide& side, double x0, double& step, bool& on_lattice) {
+GearAnalysis::Stencil GearAnalysis::stencil_at(FastSide& side, double x0) {
   const double h = h_fast_, S = side.st->band_lattice();
   const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
   const auto F = [&](double x) { return fast_force_solved(side, x); };
-  on_lattice = S > 0 && S <= h / 4;
-  step = on_lattice ? S : h / 16;
-  return on_lattice ? local_stiffness_staggered(F, x0, S, on_mirror) : local_stiffness(F, x0, h / 16);
+  Stencil s;
+  s.on_lattice = S > 0 && S <= h / 4;
+  s.step = s.on_lattice ? S : h / 16;
+  s.slope = s.on_lattice ? local_stiffness_staggered(F, x0, S, on_mirror) : local_stiffness(F, x0, h / 16);
+  return s;
 }
 
 // The stencil on the preset's layers across the inner gap (study B, study A's twin: off the
 // nearer half's way), for the extrapolation in the layers (extrapolate_local_stiffness).
 void GearAnalysis::fast_local_stiffness_coarse_gap() {
-  double step = 0;
-  bool lattice = false;
   warm_start_from_curve(fb_, g_.fast_equilibrium);  // study B was last near the fast stall
-  g_.k_a_at_gap_layers.first = stencil_at(fb_, g_.fast_equilibrium, step, lattice).k;
+  g_.k_a_at_gap_layers.first = stencil_at(fb_, g_.fast_equilibrium).slope.k;
 }
 
 void GearAnalysis::fast_local_stiffness() {
   const double x0 = g_.fast_equilibrium;
   warm_start_from_curve(fs_, x0);  // the first point's start: the curve's field there
-  const LocalStiffness loc = stencil_at(fs_, x0, g_.k_a_stencil_step, g_.k_a_on_band_lattice);
+  const Stencil st = stencil_at(fs_, x0);
+  const LocalStiffness& loc = st.slope;
+  g_.k_a_stencil_step = st.step, g_.k_a_on_band_lattice = st.on_lattice;
   g_.k_a = loc.k;  // until extrapolate_local_stiffness, after the graph (the displacement ratio's guess reads it)
   g_.k_a_uncertainty = loc.uncertainty;
   if (!fast_resolves_ripple_ && !(loc.k > 0))

@@ -155,7 +155,12 @@ class GearAnalysis {
   void fast_local_stiffness();     // on study S (fs_)
   void fast_local_stiffness_coarse_gap();  // on study B (fb_)
   void extrapolate_local_stiffness();      // k_a from the two (after the graph)
-  LocalStiffness stencil_at(FastSide& side, double x0, double& step, bool& on_lattice);
+  struct Stencil {
+    LocalStiffness slope;
+    double step = 0;          // the points' spacing (m)
+    bool on_lattice = false;  // the band's lattice (x -+ S/2, -+ 3S/2), else x -+ delta, -+ 2 delta
+  };
+  Stencil stencil_at(FastSide& side, double x0);
   void fast_stall(FastSide& side);
   std::vector<std::pair<double, double>> fast_stall_candidates() const;  // (x, the most its lobe could reach)
   void count_fast_stiffness_positions(int n);  // from any thread
