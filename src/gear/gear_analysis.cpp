@@ -33,6 +33,7 @@ GearFigures GearAnalysis::run() {
   const auto t0 = Clock::now();
   if (!opt_.fast_stage) return run_input_stage();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
+  in_->set_uniform_band_lines(true);  // k_in's stencil on the band lattice (gear_analysis_input.cpp)
   fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
   // Uniform band lines, as when study A held the stencil (its k_a effective and the amplitude
   // curve were measured so; study S holds the stencil now).
@@ -230,6 +231,7 @@ GearFigures GearAnalysis::run() {
 GearFigures GearAnalysis::run_input_stage() {
   const auto t0 = Clock::now();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
+  in_->set_uniform_band_lines(true);
   in_->setup();
   timed("input curve", [&] { sample_input_curve(); });
   timed("stall", [&] { find_stall(); });

@@ -78,6 +78,12 @@ struct GearFigures {
   // The mesh preset the fast curve was solved on (AnalysisOptions::fast_curve_mesh).
   MeshPreset fast_curve_mesh = MeshPreset::Coarse;
   double input_slope_change = 0;
+  // k_in's stencil at the input's stable point (gear_analysis_input.cpp): its points' spacing
+  // (m; the band's lattice S, points at x -+ S/2, -+ 3S/2, or else a quarter of the input
+  // curve's spacing, points at x -+ d, -+ 2d), its difference from the central difference
+  // (N/m), and the input curve interpolant's slope there (N/m), which k_in was before.
+  double k_input_stencil_step = 0, k_input_uncertainty = 0, k_input_curve = 0;
+  bool k_input_on_band_lattice = false;
   // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
   // stencil minus its central difference (N/m), the describing function's
   // quadrature points and its measured change from half of them (fraction).

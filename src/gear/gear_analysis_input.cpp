@@ -26,11 +26,38 @@ void GearAnalysis::sample_input_curve() {
     // (solved at this shift) can — its teeth move against the stack's ends.
     g_.input_equilibrium = nearest_image(e.x, ls_);
     g_.k_input = -e.slope;
+    input_local_stiffness();
     static_test_figures();
   } else {
     note("the input curve has no stable equilibrium");
   }
   demag_in_.take(*in_, "input", d_.temperature_C, ls_);
+}
+
+// k_in from direct solves at the stable point, as the local k_a: the interpolant's slope is the
+// sum of its harmonics' slopes, j times their amplitudes, and the sliding band's error at
+// positions off its lattice enters every sample a little differently: on the prototype cell its
+// harmonics above the cogging's (13 ... 40 of 80 samples) stand 1e-6 ... 7e-6 of the fundamental,
+// each with j times that share of the slope, and moved k_in by -0.08 % (draft) and +0.06 %
+// (refined) when the samples doubled; the staggered stencil on the band lattice (x0 -+ S/2,
+// -+ 3S/2, one band error for all four) moved +0.06 % under the check's refinement where the
+// curve's slope moved +0.22 %. Its truncation, (3/640) (2 pi j S / pitch)^4 of harmonic j's
+// share of the slope, is below 7e-2 of that share up to j = 10 with S <= pitch / 32 (the
+// prototype's S = pitch / 73, its tenth harmonic's share 7e-4). A band not uniform, or coarser:
+// x0 -+ d, -+ 2d with d a quarter of the input curve's spacing.
+void GearAnalysis::input_local_stiffness() {
+  const int before = in_->positions();
+  const double S = in_->band_lattice(), spacing = ls_ / static_cast<double>(g_.input_curve.shift.size());
+  const bool on_mirror = odd_ && std::abs(g_.input_equilibrium) < 1e-9 * ls_;
+  const double x0 = on_mirror ? 0.0 : g_.input_equilibrium;
+  const auto F = [&](double x) { return per_device_ * in_->solve_at(x)[i_in_]; };
+  g_.k_input_curve = g_.k_input;
+  g_.k_input_on_band_lattice = S > 0 && S <= ls_ / 32;
+  g_.k_input_stencil_step = g_.k_input_on_band_lattice ? S : spacing / 4;
+  const LocalStiffness k = g_.k_input_on_band_lattice ? local_stiffness_staggered(F, x0, S, on_mirror)
+                                                      : local_stiffness(F, x0, spacing / 4);
+  g_.k_input = k.k, g_.k_input_uncertainty = k.uncertainty;
+  input_stiffness_positions_ = in_->positions() - before;
 }
 
 // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved

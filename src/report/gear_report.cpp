@@ -228,6 +228,10 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"fast_curve_mesh", gear::to_string(g.fast_curve_mesh)},
                          {"input_slope_change", g.input_slope_change},
                          {"fast_stiffness_positions", g.fast_stiffness_positions},
+                         {"k_in_uncertainty_N_per_mm", g.k_input_uncertainty * 1e-3},
+                         {"k_in_stencil_step_mm", g.k_input_stencil_step * 1e3},
+                         {"k_in_stencil_on_band_lattice", g.k_input_on_band_lattice},
+                         {"k_in_of_the_input_curve_N_per_mm", g.k_input_curve * 1e-3},
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
                          {"k_a_stencil_step_mm", g.k_a_stencil_step * 1e3},
                          {"k_a_stencil_on_band_lattice", g.k_a_on_band_lattice},
@@ -243,6 +247,10 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           "curve is not: it serves the gearing harmonic, cogging and plots, and is solved on fast_curve_mesh); input "
                           "slope change: "
                           "largest change of the interpolant's slope between the two, fraction of the largest slope; "
+                          "k_in from a stencil at the input's stable point, every point solved (on the band lattice: x -+ S/2, "
+                          "-+ 3S/2 with S = k_in_stencil_step_mm, else x -+ d, -+ 2d), not the input curve's slope "
+                          "(k_in_of_the_input_curve_N_per_mm: the band's error off its lattice enters each sample "
+                          "differently and the slope weights harmonic j by j); "
                                       "k_a from a stencil at the stable point, every point solved (on the band lattice: "
                           "x -+ S/2, -+ 3S/2 with S = k_a_stencil_step_mm, where the sliding band's error cancels; else "
                           "x -+ d, -+ 2d; uncertainty: its difference from the central difference), at two layer counts across the "
@@ -388,6 +396,11 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
   row("curve sampling (positions; interpolation error; slope change)",
       fmt::format("input {} ({:.1e}; {:.1e}), fast {} ({:.1e})", g.input_curve.shift.size(), g.input_curve_error,
                   g.input_slope_change, g.fast_curve.shift.size(), g.fast_curve_error));
+  row("input stiffness (direct solves)",
+      fmt::format("k_in ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}); the input curve's slope "
+                  "{:.1f} N/mm",
+                  g.k_input_uncertainty * 1e-3, g.k_input_stencil_step * 1e3,
+                  g.k_input_on_band_lattice ? ", on the band's lattice" : "", g.k_input_curve * 1e-3));
   row("fast-stage stiffnesses (direct solves)",
       fmt::format("{} positions; k_a ± {:.2f} N/mm (stencil vs central difference; points {:.3f} mm apart{}), {:.2f} "
                   "and {:.2f} N/mm at {:.0f} and {:.0f} layers across the inner gap, extrapolated in the layers; k_a "

@@ -1,0 +1,37 @@
+// k_in is the input force's slope at the stable point. From the input curve's interpolant it
+// carries the sliding band's error at every sample position off the band's lattice, weighted
+// by harmonic order; from the staggered stencil on the lattice (x0 -+ S/2, -+ 3S/2, where the
+// four points carry one band error) it does not. The check's refinement (mesh sizes halved,
+// twice the samples) then moves k_in by the mesh's share alone: on the prototype cell at
+// draft, the input stage by itself, the stencil moved +0.06 % where the curve's slope moved
+// +0.22 % (zgear analyze --check); the stencil's change is asserted within 1e-3, the
+// curve's printed beside it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gear/convergence_check.hpp"
+#include "gear/gear_analysis.hpp"
+#include "gear/gear_design.hpp"
+
+using namespace zg;
+
+TEST(InputStiffness, TheBandLatticeStencilConvergesUnderRefinement) {
+  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
+  d.scope = gear::Scope::Cell;
+  gear::AnalysisOptions o;
+  o.fast_stage = false;
+  o.temperature_sweep = false;
+  const gear::GearFigures a = gear::analyze_gear(d, o), b = gear::analyze_gear(d, gear::refined_options(o));
+  ASSERT_TRUE(a.k_input_on_band_lattice);
+  ASSERT_TRUE(b.k_input_on_band_lattice);
+  const double change = (b.k_input - a.k_input) / b.k_input;
+  const double curve_change = (b.k_input_curve - a.k_input_curve) / b.k_input_curve;
+  std::printf("k_in: stencil %.3f -> %.3f N/mm (%+.3f %%; S %.4f -> %.4f mm), the curve's slope %.3f -> %.3f N/mm "
+              "(%+.3f %%); %d + %d positions, %.1f + %.1f s\n",
+              a.k_input * 1e-3, b.k_input * 1e-3, 100 * change, a.k_input_stencil_step * 1e3, b.k_input_stencil_step * 1e3,
+              a.k_input_curve * 1e-3, b.k_input_curve * 1e-3, 100 * curve_change, a.positions, b.positions, a.time_s, b.time_s);
+  EXPECT_LT(std::abs(change), 1e-3);
+}
