@@ -63,6 +63,7 @@ GearFigures GearAnalysis::run() {
   in_parallel(
       [&] {
         in_->setup();
+        in_k_ = in_->twin();
         if (fc_.st) fc_.st->setup();
         if (fs_.st) fs_.st->setup();
       },
@@ -106,8 +107,8 @@ GearFigures GearAnalysis::run() {
   const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
   TaskGraph steps;
-  const auto input = steps.add("input curve, stall, temperatures", {}, [&] {
-    timed("input curve", [&] { sample_input_curve(); });
+  const auto input_curve = steps.add("input curve", {}, [&] { timed("input curve", [&] { sample_input_curve(); }); });
+  const auto input = steps.add("stall, temperatures", {input_curve}, [&] {
     timed("stall", [&] { find_stall(); });
     timed("input over temperature", [&] { input_over_temperature(); });
   });
@@ -200,6 +201,9 @@ GearFigures GearAnalysis::run() {
   steps.add("displacement ratio", {damping, stencil, stall}, [&] {
     if (fast_stable_ && opt_.displacement_ratio) timed("displacement ratio", [&] { displacement_ratio(); });
   });
+  // Last in the order: k_in's stencil on the input study's twin (three solves, the
+  // prototype 0.6 s) fills a worker's wait rather than lengthening the input study's chain.
+  steps.add("input stiffness", {input_curve}, [&] { timed("input stiffness", [&] { input_local_stiffness(); }); });
   steps.run(g_.threads);
   if (curve_apart_)
     note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
@@ -233,7 +237,9 @@ GearFigures GearAnalysis::run_input_stage() {
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
   in_->set_uniform_band_lines(true);
   in_->setup();
+  in_k_ = in_->twin();
   timed("input curve", [&] { sample_input_curve(); });
+  timed("input stiffness", [&] { input_local_stiffness(); });
   timed("stall", [&] { find_stall(); });
   timed("input over temperature", [&] { input_over_temperature(); });
   summarise_demagnetisation();

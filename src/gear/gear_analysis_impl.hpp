@@ -225,6 +225,11 @@ class GearAnalysis {
   bool fast_resolves_ripple_ = true;  // the fast curve has >= 3 samples per shortest cogging period
   study::StudyOptions so_;
   std::unique_ptr<study::SlidingStudy> in_;
+  // k_in's stencil: the input study's twin (same strips), started from the curve's sample
+  // nearest the stable point (its shared unknowns), so that it runs beside the stall.
+  std::unique_ptr<study::SlidingStudy> in_k_;
+  Eigen::VectorXd input_stencil_start_;
+  bool input_stable_ = false;  // the input curve has a stable point (k_in and the static test)
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)
   FastSide fs_;       // the local k_a's stencil: the cell with a finer inner gap (see run)
   FastSide fc_;       // the fast curve's study, when on a mesh of its own (and the fast stall's)

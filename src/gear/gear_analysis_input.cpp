@@ -10,6 +10,7 @@ void GearAnalysis::sample_input_curve() {
                                       : samples_for(std::lcm(d_.teeth, d_.stator.poles) / d_.teeth, 24);
   CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
   cs.other_body = i_fast_;
+  cs.keep_solutions = true;  // k_in's stencil starts from the sample nearest the stable point
   SampledCurve sc = sample_curve(*in_, cs);
   input_curve_positions_ = in_->positions();
   g_.input_curve = std::move(sc.curve);
@@ -26,8 +27,15 @@ void GearAnalysis::sample_input_curve() {
     // (solved at this shift) can — its teeth move against the stack's ends.
     g_.input_equilibrium = nearest_image(e.x, ls_);
     g_.k_input = -e.slope;
-    input_local_stiffness();
-    static_test_figures();
+    input_stable_ = true;
+    const size_t n = sc.solutions.size();
+    size_t best = n;
+    double d_best = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double d = std::abs(nearest_image(g_.input_curve.shift[k] - g_.input_equilibrium, ls_));
+      if (sc.solutions[k].size() > 0 && (best == n || d < d_best)) best = k, d_best = d;
+    }
+    if (best < n) input_stencil_start_ = std::move(sc.solutions[best]);
   } else {
     note("the input curve has no stable equilibrium");
   }
@@ -45,25 +53,34 @@ void GearAnalysis::sample_input_curve() {
 // share of the slope, is below 7e-2 of that share up to j = 10 with S <= pitch / 32 (the
 // prototype's S = pitch / 73, its tenth harmonic's share 7e-4). A band not uniform, or coarser:
 // x0 -+ d, -+ 2d with d a quarter of the input curve's spacing.
+// On the input study's twin (the same strips), started from the curve's sample nearest the
+// stable point, so that it may run beside the stall and the temperatures on the other worker;
+// then the static test's figures, which read k_in.
 void GearAnalysis::input_local_stiffness() {
-  const int before = in_->positions();
-  const double S = in_->band_lattice(), spacing = ls_ / static_cast<double>(g_.input_curve.shift.size());
+  if (!input_stable_) return;
+  study::SlidingStudy& st = *in_k_;
+  const int before = st.positions();
+  const double S = st.band_lattice(), spacing = ls_ / static_cast<double>(g_.input_curve.shift.size());
   const bool on_mirror = odd_ && std::abs(g_.input_equilibrium) < 1e-9 * ls_;
   const double x0 = on_mirror ? 0.0 : g_.input_equilibrium;
-  const auto F = [&](double x) { return per_device_ * in_->solve_at(x)[i_in_]; };
+  if (input_stencil_start_.size() > 0) st.set_warm_start(input_stencil_start_);
+  const auto F = [&](double x) { return per_device_ * st.solve_at(x)[i_in_]; };
   g_.k_input_curve = g_.k_input;
   g_.k_input_on_band_lattice = S > 0 && S <= ls_ / 32;
   g_.k_input_stencil_step = g_.k_input_on_band_lattice ? S : spacing / 4;
   const LocalStiffness k = g_.k_input_on_band_lattice ? local_stiffness_staggered(F, x0, S, on_mirror)
                                                       : local_stiffness(F, x0, spacing / 4);
   g_.k_input = k.k, g_.k_input_uncertainty = k.uncertainty;
-  input_stiffness_positions_ = in_->positions() - before;
+  input_stiffness_positions_ = st.positions() - before;
+  static_test_figures();
 }
 
 // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
 // quasi-statically over +-h about its equilibrium, both forces recorded; k_in,test = the
 // largest |dF_in/dx|, k_a,test = the largest |dF_fast/dx_in| / n over that range (from the
-// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them.
+// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them. The range's
+// middle is the stable point, where the input's slope is k_in's stencil (direct solves, not
+// the interpolant's: input_local_stiffness), so k_in,test is at least k_in.
 void GearAnalysis::static_test_figures() {
   const double h = opt_.static_test_half_range;
   if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
@@ -76,7 +93,7 @@ void GearAnalysis::static_test_figures() {
   }
   const double n = std::abs(g_.ratio_kinematic);
   g_.static_test_half_range = h;
-  g_.k_input_test = kin;
+  g_.k_input_test = std::max(kin, std::abs(g_.k_input));
   if (n > 0) g_.k_a_test = kfast / n;
   if (g_.k_a_test > 0) g_.ratio_stiffness_test = std::sqrt(g_.k_input_test / g_.k_a_test);
 }

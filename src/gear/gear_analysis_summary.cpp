@@ -340,7 +340,7 @@ void GearAnalysis::summarise_demagnetisation() {
 
 void GearAnalysis::collect_statistics() {
   std::vector<const study::SlidingStudy*> all;
-  for (const study::SlidingStudy* st : {in_.get(), fa_.st.get(), fb_.st.get(), fc_.st.get(), fs_.st.get()})
+  for (const study::SlidingStudy* st : {in_.get(), in_k_.get(), fa_.st.get(), fb_.st.get(), fc_.st.get(), fs_.st.get()})
     if (st) all.push_back(st);
   g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0, g_.factorizations = 0;
   for (const auto* st : all) {
