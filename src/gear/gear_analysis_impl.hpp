@@ -219,7 +219,8 @@ class GearAnalysis {
   int nf_ = 0;                                      // its samples
   Equilibrium fast_eq_guess_;                       // its stable point nearest nominal
   int i_in_ = -1, i_fast_ = -1, displacement_positions_ = 0;
-  int input_curve_positions_ = 0, input_stiffness_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;  // solved by each step
+  // positions solved by each step
+  int input_curve_positions_ = 0, input_stiffness_positions_ = 0, stall_positions_ = 0, fast_curve_positions_ = 0;
   int amplitude_positions_ = 0, damping_positions_ = 0, fast_on_study_b_ = 0;
   bool fast_stable_ = false;
   bool fast_resolves_ripple_ = true;  // the fast curve has >= 3 samples per shortest cogging period

@@ -53,6 +53,7 @@ void GearAnalysis::sample_input_curve() {
 // share of the slope, is below 7e-2 of that share up to j = 10 with S <= pitch / 32 (the
 // prototype's S = pitch / 73, its tenth harmonic's share 7e-4). A band not uniform, or coarser:
 // x0 -+ d, -+ 2d with d a quarter of the input curve's spacing.
+//
 // On the input study's twin (the same strips), started from the curve's sample nearest the
 // stable point, so that it may run beside the stall and the temperatures on the other worker;
 // then the static test's figures, which read k_in.

@@ -352,14 +352,15 @@ void GearAnalysis::collect_statistics() {
     g_.factorizations += st->factorizations();
   }
   g_.notes.push_back(fmt::format(
-      "positions solved: input curve {} ({} samples{}), k_in's stencil {}, stall search {}, fast curve {} ({} samples, {} of them on "
-      "a second study), fast "
-      "stiffnesses and stall {}, amplitude curve {}, displacement ratio {}, eddy damping {}, temperatures {}",
-      input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "", input_stiffness_positions_, stall_positions_,
-      fast_curve_positions_, g_.fast_curve.shift.size(), fast_on_study_b_, g_.fast_stiffness_positions, amplitude_positions_,
-      displacement_positions_, damping_positions_,
-      g_.positions - input_curve_positions_ - input_stiffness_positions_ - stall_positions_ - fast_curve_positions_ - g_.fast_stiffness_positions -
-          amplitude_positions_ - displacement_positions_ - damping_positions_));
+      "positions solved: input curve {} ({} samples{}), k_in's stencil {}, stall search {}, fast curve {} ({} "
+      "samples, {} of them on a second study), fast stiffnesses and stall {}, amplitude curve {}, displacement "
+      "ratio {}, eddy damping {}, temperatures {}",
+      input_curve_positions_, g_.input_curve.shift.size(), odd_ ? ", the rest mirrored" : "",
+      input_stiffness_positions_, stall_positions_, fast_curve_positions_, g_.fast_curve.shift.size(),
+      fast_on_study_b_, g_.fast_stiffness_positions, amplitude_positions_, displacement_positions_,
+      damping_positions_,
+      g_.positions - input_curve_positions_ - input_stiffness_positions_ - stall_positions_ - fast_curve_positions_ -
+          g_.fast_stiffness_positions - amplitude_positions_ - displacement_positions_ - damping_positions_));
 }
 
 }  // namespace zg::gear::detail
