@@ -75,7 +75,12 @@ class DeviceStaticTestSweep {
                         double half_range, bool paired = false);
   int positions() const;  // solved (with odd forces: the positive shifts only)
   void solve_part(int part);  // 0 or 1
-  DeviceStaticTest figures() const;
+  // `cell_k_input` (N/m, device scale; 0: none): the cell's k_in at its equilibrium from direct
+  // solves (GearFigures::k_input). The device's input slopes (k_in, k_in,test) then take the
+  // cell's part from the cell curve's interpolant corrected by its error at the equilibrium
+  // (the interpolant's slope carries the band's error off its lattice: gear_analysis_input.cpp);
+  // the end effects' part is the spline's.
+  DeviceStaticTest figures(double cell_k_input = 0) const;
 
  private:
   model::RegionsModel box_;

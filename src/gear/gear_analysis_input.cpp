@@ -79,22 +79,24 @@ void GearAnalysis::input_local_stiffness() {
 // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
 // quasi-statically over +-h about its equilibrium, both forces recorded; k_in,test = the
 // largest |dF_in/dx|, k_a,test = the largest |dF_fast/dx_in| / n over that range (from the
-// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them. The range's
-// middle is the stable point, where the input's slope is k_in's stencil (direct solves, not
-// the interpolant's: input_local_stiffness), so k_in,test is at least k_in.
+// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them. The input's
+// slopes are its interpolant's corrected by the interpolant's error at the stable point, where
+// k_in's stencil (direct solves: input_local_stiffness) gives the slope (the shipped
+// mirror-symmetric designs have their largest slope there).
 void GearAnalysis::static_test_figures() {
   const double h = opt_.static_test_half_range;
   if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
   const TrigInterpolant ff(g_.fast_force_vs_input, ls_);
+  const double offset = -g_.k_input - fin_->slope(g_.input_equilibrium);
   double kin = 0, kfast = 0;
   for (int k = -100; k <= 100; ++k) {
     const double x = g_.input_equilibrium + h * k / 100;
-    kin = std::max(kin, std::abs(fin_->slope(x)));
+    kin = std::max(kin, std::abs(fin_->slope(x) + offset));
     kfast = std::max(kfast, std::abs(ff.slope(x)));
   }
   const double n = std::abs(g_.ratio_kinematic);
   g_.static_test_half_range = h;
-  g_.k_input_test = std::max(kin, std::abs(g_.k_input));
+  g_.k_input_test = kin;
   if (n > 0) g_.k_a_test = kfast / n;
   if (g_.k_a_test > 0) g_.ratio_stiffness_test = std::sqrt(g_.k_input_test / g_.k_a_test);
 }

@@ -210,7 +210,7 @@ void GearAnalysis::device_damping() {
 }
 
 void GearAnalysis::device_figures() {
-  g_.device = device_->figures();
+  g_.device = device_->figures(g_.k_input);
   const DeviceStaticTest& t = g_.device;
   g_.device_done = true;
   g_.scope = "cell + device";
