@@ -70,7 +70,9 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                       {"definition",
                        "the paper's static test (Fig. 10): fast stage locked, input moved over +-half_range about "
                        "its equilibrium; k_input = max |dF_in/dx|, k_a = max |dF_fast/dx_in| / n over that range "
-                       "(n kinematic), ratio_stiffness = sqrt(k_input / k_a) (eq. 24)"}};
+                       "(n kinematic), ratio_stiffness = sqrt(k_input / k_a) (eq. 24); the slopes from the "
+                       "curves' interpolants, dF_in/dx corrected by its error at the equilibrium, where k_in's "
+                       "stencil gives it"}};
   j["cogging_N"] = {{"input", g.cogging_input}, {"fast", g.cogging_fast}};
   j["cogging_period_mm"] = {{"input", g.cogging_period_input * 1e3}, {"fast", g.cogging_period_fast * 1e3}};
   const bool demag = std::isfinite(g.demag_min_margin);
