@@ -143,7 +143,8 @@ TEST(DeviceStaticTest, PairedWithItsOwnCellMeshGivesTheUnpairedFigures) {
   c.equilibrium = g.input_equilibrium, c.stall_shift = g.stall_shift, c.ratio = g.ratio_kinematic;
   gear::DeviceStaticTestSweep paired(d, options(), c, 4.5e-3, true);
   paired.solve_part(0), paired.solve_part(1);
-  const gear::DeviceStaticTest p = paired.figures(g.k_input), &t = g.device;  // both with the cell's k_in stencil
+  // Both with the cell's k_in stencil and its fast-force slope.
+  const gear::DeviceStaticTest p = paired.figures(g.k_input, g.fast_slope_vs_input), &t = g.device;
   // The cell curve's measured interpolation errors: of its values and of its slopes.
   const double tol = g.input_curve_error, tol_slope = std::max(g.input_curve_error, g.input_slope_change);
   std::printf("paired / unpaired: stall %.3f / %.3f N, k_in %.3f / %.3f, k_a,test %.4f / %.4f N/mm; cell curve's "

@@ -66,12 +66,12 @@ struct Figures {
 // bisection on the bracket found within one sample step; the stall: the largest |F_in| on a
 // grid of step / 100 about the cell's stall shift, refined by a parabola; the test's
 // stiffnesses: the largest slopes over +-half_range about the device's equilibrium, at 1/100
-// of the range (as the cell's static test reads its curves). `slope_offset` (N/m): what the
-// cell's direct solves add to its interpolant's slope at the equilibrium, added to F_in's
-// slope for k_in and across the range for k_in,test (whose largest slope is the
-// equilibrium's on the shipped mirror-symmetric designs).
+// of the range (as the cell's static test reads its curves). `slope_offset`, `fast_offset`
+// (N/m): what the cell's direct solves add to its interpolants' slopes of F_in and F_fast at
+// the equilibrium, added to F_in's slope for k_in, and for k_in,test and k_a,test where the
+// largest slope is the equilibrium's (largest_slope: the shipped mirror-symmetric designs).
 Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCurves& cell, double step, double H,
-             double slope_offset) {
+             double slope_offset, double fast_offset) {
   Figures r;
   r.eq = cell.equilibrium;
   {
@@ -102,11 +102,9 @@ Figures read(const DeviceCurve& fin, const DeviceCurve& ffast, const CellInputCu
     const double ff = std::abs(ffast.value(r.stall_at));
     if (ff > 0) r.force_ratio = std::abs(fin.value(r.stall_at)) / ff;
   }
-  for (int k = -100; k <= 100; ++k) {
-    const double x = r.eq + H * k / 100;
-    r.k_in_test = std::max(r.k_in_test, std::abs(fin.slope(x) + slope_offset));
-    if (std::abs(ffast.slope(x)) > r.k_a_test) r.k_a_test = std::abs(ffast.slope(x)), r.k_a_test_at = x;
-  }
+  r.k_in_test = largest_slope([&](double x) { return fin.slope(x); }, r.eq, H, slope_offset).slope;
+  const LargestSlope kf = largest_slope([&](double x) { return ffast.slope(x); }, r.eq, H, fast_offset);
+  r.k_a_test = kf.slope, r.k_a_test_at = kf.x;
   if (cell.ratio != 0) r.k_a_test /= std::abs(cell.ratio);
   return r;
 }
@@ -193,7 +191,7 @@ void DeviceStaticTestSweep::solve_part(int part) {
   margin_[part] = st.worst_magnet_margin();
 }
 
-DeviceStaticTest DeviceStaticTestSweep::figures(double cell_k_input) const {
+DeviceStaticTest DeviceStaticTestSweep::figures(double cell_k_input, std::optional<double> cell_fast_slope) const {
   DeviceStaticTest t;
   t.shift = x_, t.f_input = f_in_, t.f_fast = f_fast_;
   t.half_range = half_range_;
@@ -210,15 +208,16 @@ DeviceStaticTest DeviceStaticTestSweep::figures(double cell_k_input) const {
   const double step = cell_.period / kStepsPerPitch;
   const TrigInterpolant cin(*cell_.input, cell_.period), cfast(*cell_.fast, cell_.period);
   const double offset = cell_k_input > 0 ? -cell_k_input - cin.slope(cell_.equilibrium) : 0.0;
+  const double fast_offset = cell_fast_slope ? *cell_fast_slope - cfast.slope(cell_.equilibrium) : 0.0;
   const auto* pin = pair_.on ? &p_in_ : nullptr;
   const auto* pfast = pair_.on ? &p_fast_ : nullptr;
   const Figures a = read(DeviceCurve(x_, f_in_, &cin, pin), DeviceCurve(x_, f_fast_, &cfast, pfast), cell_, step, half_range_,
-                       offset);
+                       offset, fast_offset);
   std::vector<double> xh, fih, ffh, pih, pfh;  // every other sample, the equilibrium's included
   for (size_t k = 0; k < x_.size(); k += 2)
     xh.push_back(x_[k]), fih.push_back(f_in_[k]), ffh.push_back(f_fast_[k]), pih.push_back(p_in_[k]), pfh.push_back(p_fast_[k]);
   const Figures b = read(DeviceCurve(xh, fih, &cin, pair_.on ? &pih : nullptr), DeviceCurve(xh, ffh, &cfast, pair_.on ? &pfh : nullptr),
-                         cell_, step, half_range_, offset);
+                         cell_, step, half_range_, offset, fast_offset);
   t.stall_force = a.stall, t.stall_shift = a.stall_at, t.force_ratio = a.force_ratio;
   t.equilibrium = a.eq, t.k_input = a.k_in;
   t.k_input_test = a.k_in_test, t.k_a_test = a.k_a_test, t.k_a_test_shift = a.k_a_test_at;

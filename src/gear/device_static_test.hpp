@@ -13,6 +13,7 @@
 // interpolation check (an upper bound of the error: the spline's error falls as step^4).
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,8 +80,10 @@ class DeviceStaticTestSweep {
   // solves (GearFigures::k_input). The device's input slopes (k_in, k_in,test) then take the
   // cell's part from the cell curve's interpolant corrected by its error at the equilibrium
   // (the interpolant's slope carries the band's error off its lattice: gear_analysis_input.cpp);
-  // the end effects' part is the spline's.
-  DeviceStaticTest figures(double cell_k_input = 0) const;
+  // the end effects' part is the spline's. `cell_fast_slope` (N/m, device scale): the cell's
+  // dF_fast/dx_in there from the same direct solves (GearFigures::fast_slope_vs_input), the
+  // same correction for k_a,test.
+  DeviceStaticTest figures(double cell_k_input = 0, std::optional<double> cell_fast_slope = std::nullopt) const;
 
  private:
   model::RegionsModel box_;

@@ -124,6 +124,24 @@ double peak_abs(const TrigInterpolant& f, double& x_at) {
   return std::abs(f.value(x_at));
 }
 
+LargestSlope largest_slope(const std::function<double(double)>& slope, double x_eq, double H, double offset) {
+  constexpr int kReadings = 100;
+  LargestSlope r;
+  int at = 0;
+  for (int k = -kReadings; k <= kReadings; ++k)
+    if (const double s = std::abs(slope(x_eq + H * k / kReadings)); s > r.slope) r.slope = s, at = k;
+  r.x = x_eq + H * at / kReadings;
+  if (offset == 0) return r;
+  if (std::abs(at) > 1) {  // elsewhere; x_eq's own reading, corrected, still counts
+    if (const double s = std::abs(slope(x_eq) + offset); s > r.slope) r.slope = s, r.x = x_eq, r.corrected = true;
+    return r;
+  }
+  r.corrected = true, r.slope = 0;
+  for (int k = -kReadings; k <= kReadings; ++k)
+    if (const double s = std::abs(slope(x_eq + H * k / kReadings) + offset); s > r.slope) r.slope = s, r.x = x_eq + H * k / kReadings;
+  return r;
+}
+
 double describing_stiffness(const TrigInterpolant& f, double xe, double X) {
   const int m = 256;
   double s = 0;

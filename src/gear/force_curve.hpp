@@ -7,6 +7,7 @@
 // stiffnesses are all read from that interpolant — spectrally accurate, where linear
 // interpolation or finite differences of the samples would be first or second order.
 #pragma once
+#include <functional>
 #include <vector>
 
 namespace zg::gear {
@@ -47,6 +48,18 @@ Equilibrium nearest(const std::vector<Equilibrium>& eq, double x_ref, double per
 
 // Largest |F| over one period on the interpolant; its position in x_at.
 double peak_abs(const TrigInterpolant& f, double& x_at);
+
+// The static test's largest |dF/dx| over x_eq -+ H, read at H/100 apart from `slope`.
+// `offset` (N/m) is a correction measured at x_eq only (the slope's error there, from direct
+// solves): it is added where the largest slope is x_eq's own (within one reading of it, as on
+// a mirror-symmetric cell), and not elsewhere, where nothing measured it (x_eq's own reading
+// is corrected either way).
+struct LargestSlope {
+  double slope = 0;  // N/m, |dF/dx|
+  double x = 0;      // m, where
+  bool corrected = false;
+};
+LargestSlope largest_slope(const std::function<double(double)>& slope, double x_eq, double H, double offset);
 
 // First-harmonic (describing-function) stiffness around xe at amplitude X:
 // k = -(1/(pi X)) int_0^{2 pi} F(xe + X sin t) sin t dt.

@@ -84,6 +84,10 @@ struct GearFigures {
   // (N/m), and the input curve interpolant's slope there (N/m), which k_in was before.
   double k_input_stencil_step = 0, k_input_uncertainty = 0, k_input_curve = 0;
   bool k_input_on_band_lattice = false;
+  // The fast stage's force slope against the input, dF_fast/dx_in (N/m), at the input's stable
+  // point: from k_in's stencil (the same solves) and from the input curve's interpolant of
+  // the fast force; the static tests' k_a,test take the difference as their correction.
+  double fast_slope_vs_input = 0, fast_slope_vs_input_curve = 0;
   // Fast-stage stiffnesses from direct solves (gear/local_stiffness.hpp): the local k_a's
   // stencil minus its central difference (N/m), the describing function's
   // quadrature points and its measured change from half of them (fraction).

@@ -65,13 +65,31 @@ void GearAnalysis::input_local_stiffness() {
   const bool on_mirror = odd_ && std::abs(g_.input_equilibrium) < 1e-9 * ls_;
   const double x0 = on_mirror ? 0.0 : g_.input_equilibrium;
   if (input_stencil_start_.size() > 0) st.set_warm_start(input_stencil_start_);
-  const auto F = [&](double x) { return per_device_ * st.solve_at(x)[i_in_]; };
+  // Each point's forces kept: the fast stage's force at the same points gives its slope
+  // against the input (the static test's k_a,test) from the same solves.
+  std::vector<std::pair<double, std::vector<double>>> solved;
+  const auto forces_at = [&](double x) -> const std::vector<double>& {
+    for (const auto& [xs, f] : solved)
+      if (xs == x) return f;
+    solved.emplace_back(x, st.solve_at(x));
+    return solved.back().second;
+  };
+  const auto F = [&](double x) { return per_device_ * forces_at(x)[i_in_]; };
+  const auto F_fast = [&](double x) { return per_device_ * forces_at(x)[i_fast_]; };
   g_.k_input_curve = g_.k_input;
   g_.k_input_on_band_lattice = S > 0 && S <= ls_ / 32;
   g_.k_input_stencil_step = g_.k_input_on_band_lattice ? S : spacing / 4;
-  const LocalStiffness k = g_.k_input_on_band_lattice ? local_stiffness_staggered(F, x0, S, on_mirror)
-                                                      : local_stiffness(F, x0, spacing / 4);
+  const auto stencil = [&](const ForceAt& f) {
+    return g_.k_input_on_band_lattice ? local_stiffness_staggered(f, x0, S, on_mirror)
+                                      : local_stiffness(f, x0, spacing / 4);
+  };
+  const LocalStiffness k = stencil(F);
   g_.k_input = k.k, g_.k_input_uncertainty = k.uncertainty;
+  if (!g_.fast_force_vs_input.force.empty()) {
+    const LocalStiffness kf = stencil(F_fast);  // no new solves: the same points
+    g_.fast_slope_vs_input = -kf.k;
+    g_.fast_slope_vs_input_curve = TrigInterpolant(g_.fast_force_vs_input, ls_).slope(x0);
+  }
   input_stiffness_positions_ = st.positions() - before;
   static_test_figures();
 }
@@ -79,25 +97,24 @@ void GearAnalysis::input_local_stiffness() {
 // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
 // quasi-statically over +-h about its equilibrium, both forces recorded; k_in,test = the
 // largest |dF_in/dx|, k_a,test = the largest |dF_fast/dx_in| / n over that range (from the
-// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them. The input's
-// slopes are its interpolant's corrected by the interpolant's error at the stable point, where
-// k_in's stencil (direct solves: input_local_stiffness) gives the slope (the shipped
-// mirror-symmetric designs have their largest slope there).
+// two curves' interpolants at 1/100 of the range), and eq. 24's ratio with them. Where the
+// largest slope is the stable point's (the shipped mirror-symmetric designs), it is the
+// interpolant's corrected by its error there, where k_in's stencil (direct solves:
+// input_local_stiffness) gives both slopes (largest_slope): the fast force's interpolant alone moved k_a,test by
+// +0.31 % on the prototype when its 40 samples became 48 (47.29 -> 47.44 N/mm; the stencil
+// 47.44), the band's error off its lattice as in k_in.
 void GearAnalysis::static_test_figures() {
   const double h = opt_.static_test_half_range;
   if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
   const TrigInterpolant ff(g_.fast_force_vs_input, ls_);
-  const double offset = -g_.k_input - fin_->slope(g_.input_equilibrium);
-  double kin = 0, kfast = 0;
-  for (int k = -100; k <= 100; ++k) {
-    const double x = g_.input_equilibrium + h * k / 100;
-    kin = std::max(kin, std::abs(fin_->slope(x) + offset));
-    kfast = std::max(kfast, std::abs(ff.slope(x)));
-  }
+  const double x0 = g_.input_equilibrium;
+  const LargestSlope kin = largest_slope([&](double x) { return fin_->slope(x); }, x0, h, -g_.k_input - fin_->slope(x0));
+  const LargestSlope kfast = largest_slope([&](double x) { return ff.slope(x); }, x0, h,
+                                           g_.fast_slope_vs_input - g_.fast_slope_vs_input_curve);
   const double n = std::abs(g_.ratio_kinematic);
   g_.static_test_half_range = h;
-  g_.k_input_test = kin;
-  if (n > 0) g_.k_a_test = kfast / n;
+  g_.k_input_test = kin.slope;
+  if (n > 0) g_.k_a_test = kfast.slope / n;
   if (g_.k_a_test > 0) g_.ratio_stiffness_test = std::sqrt(g_.k_input_test / g_.k_a_test);
 }
 

@@ -210,7 +210,8 @@ void GearAnalysis::device_damping() {
 }
 
 void GearAnalysis::device_figures() {
-  g_.device = device_->figures(g_.k_input);
+  g_.device = device_->figures(g_.k_input, g_.fast_slope_vs_input != 0 ? std::optional<double>(g_.fast_slope_vs_input)
+                                                                       : std::nullopt);
   const DeviceStaticTest& t = g_.device;
   g_.device_done = true;
   g_.scope = "cell + device";

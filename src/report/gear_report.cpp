@@ -71,8 +71,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                        "the paper's static test (Fig. 10): fast stage locked, input moved over +-half_range about "
                        "its equilibrium; k_input = max |dF_in/dx|, k_a = max |dF_fast/dx_in| / n over that range "
                        "(n kinematic), ratio_stiffness = sqrt(k_input / k_a) (eq. 24); the slopes from the "
-                       "curves' interpolants, dF_in/dx corrected by its error at the equilibrium, where k_in's "
-                       "stencil gives it"}};
+                       "curves' interpolants, each corrected by its error at the equilibrium, where k_in's "
+                       "stencil gives both slopes"}};
   j["cogging_N"] = {{"input", g.cogging_input}, {"fast", g.cogging_fast}};
   j["cogging_period_mm"] = {{"input", g.cogging_period_input * 1e3}, {"fast", g.cogging_period_fast * 1e3}};
   const bool demag = std::isfinite(g.demag_min_margin);
@@ -234,6 +234,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"k_in_stencil_step_mm", g.k_input_stencil_step * 1e3},
                          {"k_in_stencil_on_band_lattice", g.k_input_on_band_lattice},
                          {"k_in_of_the_input_curve_N_per_mm", g.k_input_curve * 1e-3},
+                         {"fast_force_slope_at_input_equilibrium_N_per_mm", g.fast_slope_vs_input * 1e-3},
+                         {"fast_force_slope_of_the_input_curve_N_per_mm", g.fast_slope_vs_input_curve * 1e-3},
                          {"k_a_uncertainty_N_per_mm", g.k_a_uncertainty * 1e-3},
                          {"k_a_stencil_step_mm", g.k_a_stencil_step * 1e3},
                          {"k_a_stencil_on_band_lattice", g.k_a_on_band_lattice},
@@ -252,8 +254,12 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                           "k_in from a stencil at the input's stable point, every point solved (on the band lattice: x -+ S/2, "
                           "-+ 3S/2 with S = k_in_stencil_step_mm, else x -+ d, -+ 2d), not the input curve's slope "
                           "(k_in_of_the_input_curve_N_per_mm: the band's error off its lattice enters each sample "
-                          "differently and the slope weights harmonic j by j); "
-                                      "k_a from a stencil at the stable point, every point solved (on the band lattice: "
+                          "differently and the slope weights harmonic j by j); the fast force's slope against the "
+                          "input at the input's stable point from the same stencil's solves "
+                          "(fast_force_slope_at_input_equilibrium_N_per_mm; its interpolant's: "
+                          "fast_force_slope_of_the_input_curve_N_per_mm), which the static tests' k_a,test take their "
+                          "correction from; "
+                          "k_a from a stencil at the stable point, every point solved (on the band lattice: "
                           "x -+ S/2, -+ 3S/2 with S = k_a_stencil_step_mm, where the sliding band's error cancels; else "
                           "x -+ d, -+ 2d; uncertainty: its difference from the central difference), at two layer counts across the "
                           "inner gap (k_a_inner_gap_layers; k_a_at_inner_gap_layers_N_per_mm), and k_a their extrapolation to "
