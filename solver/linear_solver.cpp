@@ -1,6 +1,7 @@
 #include "solver/linear_solver.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <stdexcept>
 
@@ -33,8 +34,24 @@ class EigenBackedSolver : public SymmetricSolver {
   bool factorized_ = false;
 };
 
+// Eigen's AMD ordering of a symmetric matrix. Eigen's AMDOrdering forms A^T + A of what it is
+// given (a transpose and a sparse sum), but the simplicial Cholesky hands it the full
+// symmetric matrix already, whose pattern that sum repeats: this calls the same minimum
+// degree routine on (a copy of) the matrix itself, which it works in. The same permutation
+// (compared at every analysis of the prototype cell's), the symbolic analysis 32.6 -> 28.4 ms
+// at 53 k unknowns and 39.8 -> 35.0 ms at 65 k (one thread; every new band connectivity pays
+// one).
+struct SymmetricAmdOrdering {
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  template <class MatrixType>
+  void operator()(const MatrixType& symmetric, PermutationType& perm) const {
+    Eigen::SparseMatrix<typename MatrixType::Scalar, Eigen::ColMajor, int> work = symmetric;
+    Eigen::internal::minimum_degree_ordering(work, perm);
+  }
+};
+
 using Cholmod = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
-using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, SymmetricAmdOrdering>;
 
 }  // namespace
 

@@ -110,6 +110,17 @@ class MagnetostaticSystem {
   double z_centre_ = 0;  // centre of the open boundary's sphere
   std::shared_ptr<ElementCache> cache_;
   int cached_ = 0;
+  // The linear elements' terms summed once per system (assemble): their Jacobian's values on
+  // the pattern, their residual at A = 0; assemble adds the nonlinear elements to them.
+  // Filled at the first assembly, cleared when the physics or the vertices change.
+  struct LinearPart {
+    bool ready = false;
+    SparseMatrix K;
+    Eigen::VectorXd offset;
+    std::vector<int> nonlinear_elements;
+  };
+  mutable LinearPart linear_part_;
+  void sum_linear_part() const;
   // Reference shape tables at the quadrature points.
   std::vector<double> refN_, refdx_, refde_;
 };
