@@ -153,15 +153,21 @@ GearFigures GearAnalysis::run() {
   });
   // k_a effective's first quadrature round on the cell's mesh: the nearer half on study A, the
   // rest on study B; where the curve has a mesh of its own, those are the difference's points
-  // and study C solves the whole quadrature on its mesh once the fast stall is done with it.
+  // and study C solves the whole quadrature on its mesh once the fast stall is done with it,
+  // before them: each of their points then starts from C's solution there (twenty-sixth
+  // session, the prototype on one thread: the two halves 14 + 11 -> 8 + 8 Newton steps, 8 + 6
+  // -> 4 + 3 factorisations, 3.4 -> 2.4 s).
+  TaskGraph::Id on_curve_mesh = near;
   if (curve_apart_)
-    steps.add("k_a effective on the curve's mesh", {near, stall}, [&] {
+    on_curve_mesh = steps.add("k_a effective on the curve's mesh", {near, stall}, [&] {
       if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
       const int c0 = fc_.st->positions();
+      fc_.keep_solutions = true;  // they start the cell mesh's solves at the same points
       timed("fast effective stiffness, the curve's mesh", [&] { effective_stiffness_on_curve_mesh(); });
+      fc_.keep_solutions = false;
       count_fast_stiffness_positions(fc_.st->positions() - c0);
     });
-  steps.add("k_a effective, nearer half", {near}, [&] {
+  steps.add("k_a effective, nearer half", {near, on_curve_mesh}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int a0 = fa_.st->positions();
     timed("fast effective stiffness, nearer half", [&] {
@@ -188,7 +194,7 @@ GearFigures GearAnalysis::run() {
     timed("fast stiffness, the preset's gap layers", [&] { fast_local_stiffness_coarse_gap(); });
     count_fast_stiffness_positions(fb_.st->positions() - b0);
   });
-  steps.add("k_a effective, farther half", {near, far, stencil_b}, [&] {
+  steps.add("k_a effective, farther half", {near, far, stencil_b, on_curve_mesh}, [&] {
     if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
     const int b0 = fb_.st->positions();
     timed("fast effective stiffness, farther half", [&] {

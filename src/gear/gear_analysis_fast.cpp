@@ -18,7 +18,9 @@ double GearAnalysis::fast_force(FastSide& side, double x) {
 double GearAnalysis::fast_force_solved(FastSide& side, double x) {
   const auto it = side.memo.find(x);
   if (it != side.memo.end()) return it->second;
-  return side.memo[x] = per_device_ * side.st->solve_at(x)[i_fast_];
+  const double f = side.memo[x] = per_device_ * side.st->solve_at(x)[i_fast_];
+  if (side.keep_solutions) side.solutions[x] = side.st->common_solution();
+  return f;
 }
 
 // The first solve of a series of direct solves away from the last one starts from the
@@ -434,7 +436,17 @@ void GearAnalysis::presolve_describing_points(FastSide& side, const std::vector<
   if (first >= last) return;
   std::vector<double> sweep(xs.begin() + first, xs.begin() + last);
   std::sort(sweep.begin(), sweep.end());
-  for (size_t i = 0; i < sweep.size(); ++i) i == 0 ? fast_force_jump(side, sweep[i]) : fast_force(side, sweep[i]);
+  for (size_t i = 0; i < sweep.size(); ++i) {
+    // Study C's solution at the same position, where it solved one (its quadrature's points
+    // include these), carried onto this mesh: a nearer start than the curve's samples or the
+    // sweep's last point.
+    if (const auto c = fc_.solutions.find(sweep[i]); &side != &fc_ && c != fc_.solutions.end() && !side.memo.count(sweep[i])) {
+      side.st->set_warm_start(fc_.st->field_at(c->second, side.st->common_places()));
+      fast_force(side, sweep[i]);
+      continue;
+    }
+    i == 0 ? fast_force_jump(side, sweep[i]) : fast_force(side, sweep[i]);
+  }
 }
 
 void GearAnalysis::count_fast_stiffness_positions(int n) {

@@ -145,6 +145,10 @@ class GearAnalysis {
   struct FastSide {
     std::unique_ptr<study::SlidingStudy> st;
     std::map<double, double> memo;
+    // Where kept (study C's quadrature: keep_solutions), each solved position's shared
+    // unknowns, which start the cell mesh's solves at the same positions.
+    bool keep_solutions = false;
+    std::map<double, Eigen::VectorXd> solutions;
   };
   double fast_force(FastSide& side, double x);
   double fast_force_solved(FastSide& side, double x);  // at x itself, even where the cell is odd
