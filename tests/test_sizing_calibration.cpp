@@ -95,7 +95,7 @@ TEST(SizingCalibration, EachCandidateTakesTheCalibrationMeasuredNearestToIt) {
   const opt::Progress progress;
   const std::function<void(const opt::SizingRun&)> after;
   opt::SizingRun run;
-  opt::search::Context ctx{spec, progress, after, run, opt::search::Clock::now()};
+  opt::search::Context ctx{spec, progress, after, run, opt::search::Clock::now(), {}, {}, false, {}, nullptr, {}, {}, {}};
   ctx.calibration.stall_quantile = 0.97;  // handed over, no place
   opt::Evaluation e;
   e.combo = 0, e.x = {0.5, 0.5};

@@ -63,7 +63,9 @@ TEST(SolutionTransfer, QuadraticFieldsCarryExactlyBetweenMeshes) {
     std::printf("%s: %d of %zu places in %d strips, largest difference %.2e\n", pass == 0 ? "r (R - r)" : "f(r, z)",
                 checked, to.size(), strips, worst);
     EXPECT_GT(checked, pass == 0 ? static_cast<int>(to.size()) - 1 : static_cast<int>(to.size()) / 4);
-    if (pass == 0) EXPECT_EQ(strips, 3);  // the stator's, the teeth's (between two bands), the air's above
+    if (pass == 0) {
+      EXPECT_EQ(strips, 3);  // the stator's, the teeth's (between two bands), the air's above
+    }
     EXPECT_LT(worst, 1e-12);
   }
 }
