@@ -34,6 +34,9 @@ void interpolation_error(const ForceCurve& c, double period, double& value_error
 namespace {
 
 bool mirrored(const CurveSampling& s, double x) { return s.odd && x > 0.5 * s.period + 1e-12 * s.period; }
+bool on_mirror_plane(const CurveSampling& s, double x) {
+  return s.odd && (std::abs(x) < 1e-12 * s.period || std::abs(x - 0.5 * s.period) < 1e-12 * s.period);
+}
 
 // The samples of one pass at x_k: the stage's forces, the other body's, each solved
 // sample's shared unknowns (when kept), and which were solved.
@@ -48,7 +51,7 @@ struct Pass {
 std::vector<size_t> solved_indices(const CurveSampling& s, const Pass& p) {
   std::vector<size_t> idx;
   for (size_t k = 0; k < p.x.size(); ++k)
-    if (!mirrored(s, p.x[k])) idx.push_back(k);
+    if (!mirrored(s, p.x[k]) && (s.solve_mirror_planes || !on_mirror_plane(s, p.x[k]))) idx.push_back(k);
   return idx;
 }
 

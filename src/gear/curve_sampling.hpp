@@ -35,6 +35,10 @@ struct CurveSampling {
     return std::max(study_tolerance, sample_tolerance_share * tolerance);
   }
   bool odd = false;              // mirror-symmetric cell
+  // On a mirror-symmetric cell the samples on the mirror planes (x = 0, P/2) carry zero force
+  // by symmetry: solved only for their solutions (warm starts and the magnets' working points
+  // there), when this is set.
+  bool solve_mirror_planes = true;
   bool keep_solutions = false;   // each sample's shared unknowns, for later warm starts
   std::string what;              // "input", "fast": for progress lines
   std::function<void(const std::string&)> say;

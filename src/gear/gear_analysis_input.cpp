@@ -11,6 +11,8 @@ void GearAnalysis::sample_input_curve() {
   CurveSampling cs = sampling("input", i_in_, ls_, n0 * opt_.sample_factor, opt_.max_doublings);
   cs.other_body = i_fast_;
   cs.keep_solutions = true;  // k_in's stencil starts from the sample nearest the stable point
+  // Zero by symmetry: not solved (k_in's stencil starts from the nearest solved sample).
+  cs.solve_mirror_planes = false;
   SampledCurve sc = sample_curve(*in_, cs);
   input_curve_positions_ = in_->positions();
   g_.input_curve = std::move(sc.curve);
