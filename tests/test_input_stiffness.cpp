@@ -18,12 +18,26 @@
 
 using namespace zg;
 
-TEST(InputStiffness, TheBandLatticeStencilConvergesUnderRefinement) {
+namespace {
+
+gear::GearDesign prototype_cell() {
   gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
   d.scope = gear::Scope::Cell;
+  return d;
+}
+
+gear::AnalysisOptions input_stage_alone() {
   gear::AnalysisOptions o;
   o.fast_stage = false;
   o.temperature_sweep = false;
+  return o;
+}
+
+}  // namespace
+
+TEST(InputStiffness, TheBandLatticeStencilConvergesUnderRefinement) {
+  const gear::GearDesign d = prototype_cell();
+  gear::AnalysisOptions o = input_stage_alone();
   const gear::GearFigures a = gear::analyze_gear(d, o), b = gear::analyze_gear(d, gear::refined_options(o));
   ASSERT_TRUE(a.k_input_on_band_lattice);
   ASSERT_TRUE(b.k_input_on_band_lattice);
@@ -46,13 +60,10 @@ TEST(InputStiffness, TheBandLatticeStencilConvergesUnderRefinement) {
 // +0.31 % on the prototype when the curve's 40 samples became 48 (the band's error off its
 // lattice, as in k_in); corrected at the stable point by the slope k_in's stencil's solves
 // give (the largest slope is there on this mirror-symmetric cell), it must not depend on the
-// samples beyond the interpolant's measured slope change between them at that point.
+// samples beyond the stencil's own Newton tolerance.
 TEST(InputStiffness, TheStaticTestsFastSlopeDoesNotDependOnTheInputCurvesSamples) {
-  gear::GearDesign d = gear::load_gear_design(std::string(ZGEAR_SOURCE_DIR) + "/designs/ztva-prototype.yaml");
-  d.scope = gear::Scope::Cell;
-  gear::AnalysisOptions o;
-  o.fast_stage = false;
-  o.temperature_sweep = false;
+  const gear::GearDesign d = prototype_cell();
+  gear::AnalysisOptions o = input_stage_alone();
   o.input_steps = 40;
   const gear::GearFigures a = gear::analyze_gear(d, o);
   o.input_steps = 48;
