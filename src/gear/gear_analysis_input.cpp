@@ -113,6 +113,12 @@ void GearAnalysis::static_test_figures() {
   const LargestSlope kin = largest_slope([&](double x) { return fin_->slope(x); }, x0, h, -g_.k_input - fin_->slope(x0));
   const LargestSlope kfast = largest_slope([&](double x) { return ff.slope(x); }, x0, h,
                                            g_.fast_slope_vs_input - g_.fast_slope_vs_input_curve);
+  if (!kin.corrected || !kfast.corrected)
+    note(fmt::format("static test: the largest slope{} of the input curve lie{} off its stable point (k_in,test at "
+                     "{:.2f} mm, k_a,test at {:.2f} mm): read from the interpolants there, without the stable "
+                     "point's correction by direct solves",
+                     !kin.corrected && !kfast.corrected ? "s" : "", !kin.corrected && !kfast.corrected ? "" : "s",
+                     kin.x * 1e3, kfast.x * 1e3));
   const double n = std::abs(g_.ratio_kinematic);
   g_.static_test_half_range = h;
   g_.k_input_test = kin.slope;
