@@ -157,11 +157,14 @@ void GearAnalysis::find_stall() {
 void GearAnalysis::displacement_ratio() {
   if (!fast_stable_) return;
   const int before = in_->positions();
-  // Tolerances: 1e-6 of the fast stall force, and 1e-5 of the fast stage's travel.
+  // Tolerances: 1e-6 of the fast stall force, and 1e-4 of the fast stage's travel: the ratio
+  // to 1e-4 at most, twenty times inside the convergence check's 0.2 % (the root returned is
+  // the regula falsi's next estimate, well inside its last step). 1e-5 cost the prototype two
+  // more solves (7 -> 4, the ratio moved 4e-7) and gear-n4 one.
   const double a = opt_.displacement_span > 0 ? opt_.displacement_span : d_.stroke > 0 ? d_.stroke : 5e-3;
   g_.displacement_span = a;
   const double ftol = 1e-6 * std::max(1.0, g_.fast_stall_force) / per_device_;
-  const double xtol = 1e-5 * std::abs(g_.ratio_kinematic) * a;
+  const double xtol = 1e-4 * std::abs(g_.ratio_kinematic) * a;
   say(fmt::format("fast-stage equilibria with the input at -/+ {:.2f} mm", a * 1e3));
   const FastEquilibria fe = fast_equilibria(
       *in_, i_fast_, g_.ratio_kinematic, g_.fast_equilibrium, a, std::max(g_.k_a, g_.k_a_gearing) / per_device_,

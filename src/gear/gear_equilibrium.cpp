@@ -31,12 +31,18 @@ double stable_root(const std::function<double(double)>& F, double x0, double k, 
     if (secant && std::abs(fb) / slope < xtol) return ok = true, b + dir * std::abs(fb) / slope;
     if (it == 199) return b;
   }
+  double last = b;  // the last point solved
   if (fa < 0) std::swap(a, b), std::swap(fa, fb);  // now F(a) > 0 > F(b)
   int kept = 0;
   double x = 0.5 * (a + b);
   for (int it = 0; it < 60; ++it) {
     x = (a * fb - b * fa) / (fb - fa);
+    // An estimate within xtol of the last solved point: the iteration has converged to
+    // within its step (superlinearly: the prototype's displacement ratio took two more
+    // solves to change x by 5e-5 mm, its forces then at the Newton tolerance's noise).
+    if (std::abs(x - last) < xtol) return ok = true, x;
     const double f = F(x);
+    last = x;
     if (std::abs(f) < ftol || std::abs(b - a) < xtol) return ok = true, x;
     if (f > 0) {
       a = x, fa = f;

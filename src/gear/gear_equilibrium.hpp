@@ -11,7 +11,8 @@ namespace zg::gear {
 // The stable zero a stage released at x0 settles into under the force F (N): it steps along
 // F by F/k (k > 0, N/m; then by the secant slope of its last two solves while that is
 // positive), at most max_step, until F changes sign, then regula falsi (Illinois) in the
-// bracket, to |F| < ftol, a bracket narrower than xtol, or a secant step below xtol.
+// bracket, to |F| < ftol, a bracket narrower than xtol, or a secant or regula falsi step
+// below xtol (that step's estimate returned, not solved).
 double stable_root(const std::function<double(double)>& F, double x0, double k, double max_step, double ftol,
                    double xtol, bool& ok);
 
