@@ -8,7 +8,10 @@ description: "low-cogging n = 9 gear: the prototype's cross-section and 14 mm to
 temperature_C: 20
 temperature_range_C: [20, 80]
 scope: cell
-mesh_quality: normal
+# draft: `zgear analyze --check` at draft (twenty-seventh session) moves every figure by less
+# than 0.2 % (stall -0.018 %, k_in -0.013 %, k_a local -0.051 %, k_a,test -0.139 %, the
+# demagnetisation margin -0.018 %) and agrees with normal within 0.1 %, in 19.5 s against 44 s.
+mesh_quality: draft
 common_length_mm: 126
 periods: 2
 structural_mass_kg: 0.8
