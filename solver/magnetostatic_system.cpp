@@ -35,13 +35,14 @@ MagnetostaticSystem::MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::
   init(std::move(physics));
 }
 
-MagnetostaticSystem::MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics)
+MagnetostaticSystem::MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics,
+                                         const LeadingPattern* leading)
     : space_(std::move(space)), labels_(std::move(labels)) {
   space_.outer_edges.clear();
-  init(std::move(physics));
+  init(std::move(physics), leading);
 }
 
-void MagnetostaticSystem::init(std::vector<RegionPhysics> physics) {
+void MagnetostaticSystem::init(std::vector<RegionPhysics> physics, const LeadingPattern* leading) {
   const int order = space_.order;
   npe_ = nodes_per_triangle(order);
   for (int l : labels_)
@@ -58,7 +59,9 @@ void MagnetostaticSystem::init(std::vector<RegionPhysics> physics) {
       refde_.push_back(de[i]);
     }
   }
-  build_pattern();
+  ElementPattern p = leading ? element_pattern(space_, *leading) : element_pattern(space_);
+  pattern_ = std::move(p.pattern);
+  scatter_ = std::move(p.scatter);
 }
 
 void MagnetostaticSystem::set_physics(std::vector<RegionPhysics> physics) {
@@ -80,64 +83,6 @@ MagnetostaticSystem::ElementGeometry MagnetostaticSystem::geometry(int e) const 
   return g;
 }
 
-void MagnetostaticSystem::build_pattern() {
-  // The lower triangle's entries bucketed by column (duplicates included), then sorted and
-  // made unique column by column: a tenth of the time of triplets through setFromTriplets,
-  // which a sliding sweep pays at every position.
-  const int n = space_.num_dofs;
-  auto for_each_entry = [&](auto&& take) {
-    int d[kMaxNpe];
-    for (const auto& el : space_.elements) {
-      for (int i = 0; i < npe_; ++i) d[i] = space_.dof[el[i]];
-      for (int i = 0; i < npe_; ++i)
-        for (int j = 0; j < npe_; ++j)
-          if (d[i] >= 0 && d[j] >= d[i]) take(d[i], d[j]);  // (column, row), row >= column
-    }
-    for (const auto& be : space_.outer_edges) {
-      const int nd[3] = {be.a, be.b, be.mid};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          if (nd[i] < 0 || nd[j] < 0) continue;
-          const int di = space_.dof[nd[i]], dj = space_.dof[nd[j]];
-          if (di >= 0 && dj >= di) take(di, dj);
-        }
-    }
-  };
-  std::vector<int> start(n + 1, 0);
-  for_each_entry([&](int c, int) { start[c + 1]++; });
-  for (int c = 0; c < n; ++c) start[c + 1] += start[c];
-  std::vector<int> rows(start[n]), fill(start.begin(), start.end() - 1);
-  for_each_entry([&](int c, int r) { rows[fill[c]++] = r; });
-  std::vector<int> outer(n + 1, 0);
-  int nnz = 0;
-  for (int c = 0; c < n; ++c) {
-    const auto b = rows.begin() + start[c], e = rows.begin() + start[c + 1];
-    std::sort(b, e);
-    const auto u = std::unique(b, e);
-    for (auto k = b; k != u; ++k) rows[nnz++] = *k;  // compacted in place (nnz <= start[c])
-    outer[c + 1] = nnz;
-  }
-  pattern_.resize(n, n);
-  pattern_.resizeNonZeros(nnz);
-  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
-  std::copy(rows.begin(), rows.begin() + nnz, pattern_.innerIndexPtr());
-  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + nnz, 0.0);
-  // Scatter map: where each local (i, j) of each element lands in the value array.
-  auto find = [&](int row, int col) {
-    const int* beg = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
-    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
-    return static_cast<int>(std::lower_bound(beg, end, row) - pattern_.innerIndexPtr());
-  };
-  scatter_.assign(space_.elements.size() * npe_ * npe_, -1);
-  for (size_t e = 0; e < space_.elements.size(); ++e) {
-    const auto& el = space_.elements[e];
-    for (int i = 0; i < npe_; ++i)
-      for (int j = 0; j < npe_; ++j) {
-        const int di = space_.dof[el[i]], dj = space_.dof[el[j]];
-        if (di >= 0 && dj >= 0 && di >= dj) scatter_[(e * npe_ + i) * npe_ + j] = find(di, dj);
-      }
-  }
-}
 
 std::vector<double> MagnetostaticSystem::field_values(const Eigen::VectorXd& x) const {
   std::vector<double> A(space_.nodes.size(), 0.0);

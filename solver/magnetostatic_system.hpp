@@ -15,6 +15,7 @@
 
 #include "solver/fe_space.hpp"
 #include "solver/material_law.hpp"
+#include "solver/sparsity_pattern.hpp"
 
 namespace zg::solver {
 
@@ -41,8 +42,11 @@ class MagnetostaticSystem {
   // physics[label + 1] describes the triangles of that label (label -1: background air).
   MagnetostaticSystem(const mesh::TriMesh& mesh, const mesh::Domain& domain,
                       const BoundarySpec& bc, int order, std::vector<RegionPhysics> physics);
-  // From a prepared space (e.g. sliding strips joined by a band); no open boundary.
-  MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics);
+  // From a prepared space (e.g. sliding strips joined by a band); no open boundary. With
+  // `leading` (the pattern of this space's first elements, e.g. the strips' at another
+  // position: solver/sparsity_pattern.hpp), only the other elements' entries are sorted in.
+  MagnetostaticSystem(FeSpace space, std::vector<int> labels, std::vector<RegionPhysics> physics,
+                      const LeadingPattern* leading = nullptr);
 
   const FeSpace& space() const { return space_; }
   int num_dofs() const { return space_.num_dofs; }
@@ -93,8 +97,7 @@ class MagnetostaticSystem {
     double detj;
   };
   ElementGeometry geometry(int e) const;
-  void init(std::vector<RegionPhysics> physics);
-  void build_pattern();
+  void init(std::vector<RegionPhysics> physics, const LeadingPattern* leading = nullptr);
   // Element e's local residual (and lower-triangle Jacobian, if ke) at local values al.
   void element_terms(int e, const double* al, double* re, double* ke) const;
   // Element e's residual (and Jacobian) at nodal values A, times sign, into R (and K).

@@ -194,7 +194,11 @@ std::vector<double> SlidingStudy::solve_at(const std::map<std::string, double>& 
   // The pattern depends on the connectivity and on this numbering: both make the key.
   const std::string topology =
       sm.topology + "#" + number_band_nodes_by_place(space, common, model_.boundary.z0, model_.boundary.z1 - model_.boundary.z0);
-  solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_));
+  // The strips' elements and unknowns are the same at every position: their pattern is
+  // kept, and only the band's entries are merged into it (solver/sparsity_pattern.hpp).
+  if (!strip_pattern_ || strip_pattern_->signature != solver::leading_signature(space, sm.strip_triangles))
+    strip_pattern_ = std::make_shared<const solver::LeadingPattern>(solver::leading_pattern(space, sm.strip_triangles));
+  solver::MagnetostaticSystem sys(std::move(space), sm.labels, region_physics(model_), strip_pattern_.get());
   sys.use_element_cache(element_cache_, sm.strip_triangles);
   times_.build += seconds_since(t_stage);
   t_stage = std::chrono::steady_clock::now();

@@ -164,6 +164,7 @@ class SlidingStudy {
     std::vector<double> factorised_at;
     int dofs = 0;
   };
+  std::shared_ptr<const solver::LeadingPattern> strip_pattern_;  // the strips' elements' pattern
   std::map<std::string, Analysis> analysed_;
   std::deque<std::string> analysed_order_;                                      // oldest first
   MagnetMargin worst_margin_;
