@@ -212,8 +212,13 @@ namespace {
 
 // The largest F near x0 (F(x0) = f0 given): the bracket x0 -+ d moved by d until its middle is
 // the largest, then successive parabolic interpolation (each vertex solved and put in the
-// bracket) until the vertex moves less than d / 8. The largest F solved and where.
-std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, double x0, double f0, double d) {
+// bracket) until the vertex moves less than d / 8. The largest F solved and where. A lobe
+// that cannot reach `beat` (another lobe's summit, found before) is left at its bracket: the
+// bracket's parabola's vertex below beat by more than 1e-3 of it. That vertex is the summit
+// to ~3e-4 (the prototype's lobes: 716.995 against 717.223 N climbed, 710.373 against 710.4);
+// the prototype's second lobe (0.95 % below) and gear-n11's third (5.5 %) are left so.
+std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, double x0, double f0, double d,
+                                        double beat) {
   std::array<double, 3> X{x0 - d, x0, x0 + d}, Fx{F(x0 - d), f0, F(x0 + d)};
   for (int k = 0; k < 8 && !(Fx[1] >= Fx[0] && Fx[1] >= Fx[2]); ++k) {
     if (Fx[0] > Fx[2]) {
@@ -224,6 +229,10 @@ std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, 
       X = {X[1], X[2], x}, Fx = {Fx[1], Fx[2], F(x)};
     }
   }
+  const double curvature = 2 * Fx[1] - Fx[0] - Fx[2];  // the bracket's points are d apart
+  if (beat > 0 && Fx[1] >= Fx[0] && Fx[1] >= Fx[2] && curvature > 0 &&
+      Fx[1] + (Fx[2] - Fx[0]) * (Fx[2] - Fx[0]) / (8 * curvature) < (1 - 1e-3) * beat)
+    return {X[1], Fx[1]};
   for (int k = 0; k < 6; ++k) {
     const double a = X[1] - X[0], b = X[1] - X[2], den = a * (Fx[1] - Fx[2]) - b * (Fx[1] - Fx[0]);
     if (!(std::abs(den) > 0)) break;
@@ -272,7 +281,7 @@ void GearAnalysis::fast_stall(FastSide& side) {
       for (int k = -reach + 1; k <= reach; ++k)
         if (const double f = F(xc + k * d); f > f0) f0 = f, x0 = xc + k * d;
     }
-    const auto [x_top, f_top] = climb_to_peak(F, x0, f0, d);
+    const auto [x_top, f_top] = climb_to_peak(F, x0, f0, d, f_best);
     if (f_top > f_best) f_best = f_top, x_best = x_top;
   }
   x_fast_peak_ = x_best;
