@@ -1,5 +1,5 @@
-// Issue 9: the fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh; coarse by
-// default when the cell is finer). The curve only places the fast stage's direct solves
+// Issue 9: the curves on a mesh of their own (AnalysisOptions::fast_curve_mesh; coarse by
+// default when the cell is finer). The fast curve only places the fast stage's direct solves
 // (the stable point, the stencil, the stall's parabola), which stay on the cell's mesh; so
 // the figures they give must be the same whichever mesh the curve was sampled on, to the
 // solves' own settling (Newton's force tolerance, 1e-5, on differences of 0.1-1 mm), while
@@ -54,9 +54,18 @@ TEST(FastCurveMesh, DirectSolvedFiguresDoNotDependOnTheCurvesMesh) {
   EXPECT_LT(rel(apart.k_a_effective, same.k_a_effective), 1e-4);
   EXPECT_LT(rel(apart.fast_stall_force, same.fast_stall_force), 1e-4);
   EXPECT_LT(rel(apart.natural_frequency_effective, same.natural_frequency_effective), 1e-4);
-  // The input stage's figures are not touched at all.
-  EXPECT_EQ(apart.stall_force, same.stall_force);
-  EXPECT_EQ(apart.k_input, same.k_input);
+  // The input stage's: its curve is on that mesh too (twenty-seventh session), and its
+  // figures are direct solves on the cell's mesh which the curve only starts. The stall, a
+  // parabola's vertex through three solves each settled to 1e-5 of the largest force: to
+  // ~1e-5; k_in, over its stencil's step, as k_a over its; the static test's k_a,test, solved
+  // where its largest slope lies (2.8 mm off the stable point here), as k_in.
+  std::printf("stall %.4f / %.4f N, k_in %.5f / %.5f N/mm, k_a,test %.5f / %.5f N/mm\n", apart.stall_force,
+              same.stall_force, apart.k_input * 1e-3, same.k_input * 1e-3, apart.k_a_test * 1e-3, same.k_a_test * 1e-3);
+  EXPECT_LT(rel(apart.stall_force, same.stall_force), 1e-4);
+  const double k_in_settling = 1.5 * 1e-5 * same.stall_force / same.k_input_stencil_step / same.k_input;
+  EXPECT_LT(rel(apart.k_input, same.k_input), 2 * k_in_settling);
+  const double k_test_settling = 1.5 * 1e-5 * same.stall_force / same.k_input_stencil_step / same.k_input_test;
+  EXPECT_LT(rel(apart.k_input_test, same.k_input_test), 2 * k_test_settling);
   // The curve's own figure: the coarse mesh's force error, not more.
   EXPECT_LT(rel(apart.k_a_gearing, same.k_a_gearing), 2e-3);
   EXPECT_GT(rel(apart.k_a_gearing, same.k_a_gearing), 0);  // it was solved on another mesh

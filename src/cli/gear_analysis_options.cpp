@@ -48,9 +48,10 @@ void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
                 "by ~3e-3; README)")
       ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_option("--fast-curve-mesh", a.fast_curve_mesh,
-                "the fast curve's mesh (its samples, 3 mm apart on the prototype, resolve the curve to ~4e-2 of its "
-                "peak: a hundred times the coarse mesh's force error); the fast stage's figures stay direct solves on "
-                "the cell's mesh; the cell's own preset: the curve on it too (default: coarse when the cell is finer)")
+                "the force curves' mesh, the fast curve's and the input curve's (the fast curve's samples, 3 mm apart "
+                "on the prototype, resolve it to ~4e-2 of its peak: a hundred times the coarse mesh's force error); "
+                "the figures stay direct solves on the cell's mesh; the cell's own preset: the curves on it too "
+                "(default: coarse when the cell is finer)")
       ->check(CLI::IsMember(gear::mesh_presets()));
   c->add_flag("--damping-over-stroke", a.damping_over_stroke,
               "also c_a along the fast stage's working stroke and c_a effective at the working amplitude (the "

@@ -41,9 +41,15 @@ GearFigures GearAnalysis::run() {
   g_.fast_curve_mesh = fast_curve_preset();
   curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
   if (curve_apart_) {
-    GearDesign dc = d_;
-    dc.mesh_quality = g_.fast_curve_mesh;
-    fc_.st = std::make_unique<study::SlidingStudy>(expand_gear(dc, Scope::Cell), so_, "fast");
+    const model::RegionsModel curve_cell = curves_cell();
+    fc_.st = std::make_unique<study::SlidingStudy>(curve_cell, so_, "fast");
+    // The input curve there too: its samples serve the interpolant (cogging, the gearing
+    // harmonic, where the peak and the stable point lie, the static test's largest slopes,
+    // solved directly where they lie) and the plots; stall, k_in and every other input figure
+    // are direct solves on the cell's mesh, started from the samples (gear_analysis_input.cpp).
+    // The prototype cell, one thread: the curve 4.3 -> 1.9 s, its figures within 1e-5 but the
+    // input's cogging (-2.3 %: 64.5 -> 63.1 N, the coarse mesh's resolution of its ripple).
+    ic_ = std::make_unique<study::SlidingStudy>(curve_cell, so_, "input");
   }
   // Study S: the local k_a's stencil at the stable point, on the cell with the inner gap
   // meshed finer than the preset's: the local slope is the figure the inner gap's resolution
@@ -64,6 +70,7 @@ GearFigures GearAnalysis::run() {
       [&] {
         in_->setup();
         in_k_ = in_->twin();
+        if (ic_) ic_->setup();
         if (fc_.st) fc_.st->setup();
         if (fs_.st) fs_.st->setup();
       },
@@ -212,9 +219,10 @@ GearFigures GearAnalysis::run() {
   steps.add("input stiffness", {input_curve}, [&] { timed("input stiffness", [&] { input_local_stiffness(); }); });
   steps.run(g_.threads);
   if (curve_apart_)
-    note(fmt::format("the fast curve solved on the {} mesh (the cell's: {}); its direct solves (stable point, k_a "
-                     "local and effective, fast stall) on the cell's; the curve's positions do not enter the "
-                     "demagnetisation margins",
+    note(fmt::format("both curves solved on the {} mesh (the cell's: {}); their direct solves (stall, k_in, the "
+                     "stable point, k_a local and effective, fast stall, temperatures) on the cell's; the input "
+                     "curve's positions enter the demagnetisation margins (the magnets' corners are meshed alike "
+                     "on every preset), the fast curve's do not",
                      to_string(g_.fast_curve_mesh), to_string(d_.mesh_quality)));
   if (fast_stable_ && fs_.st) extrapolate_local_stiffness();
   if (fast_stable_) {
@@ -244,6 +252,14 @@ GearFigures GearAnalysis::run_input_stage() {
   in_->set_uniform_band_lines(true);
   in_->setup();
   in_k_ = in_->twin();
+  // The input curve where the whole analysis samples it (run), so that its input figures are
+  // this run's bit for bit.
+  g_.fast_curve_mesh = fast_curve_preset();
+  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  if (curve_apart_) {
+    ic_ = std::make_unique<study::SlidingStudy>(curves_cell(), so_, "input");
+    ic_->setup();
+  }
   timed("input curve", [&] { sample_input_curve(); });
   timed("input stiffness", [&] { input_local_stiffness(); });
   timed("stall", [&] { find_stall(); });
@@ -326,6 +342,12 @@ CurveSampling GearAnalysis::sampling(const char* what, int body, double period, 
 void GearAnalysis::note(const std::string& s) {
   std::lock_guard<std::mutex> lock(progress_mutex_);
   g_.notes.push_back(s);
+}
+
+model::RegionsModel GearAnalysis::curves_cell() const {
+  GearDesign dc = d_;
+  dc.mesh_quality = g_.fast_curve_mesh;
+  return expand_gear(dc, Scope::Cell);
 }
 
 // Period of the largest ripple harmonic.

@@ -75,7 +75,7 @@ struct GearFigures {
   // The fast curve is not refined: its stiffnesses come from direct solves (below), and it
   // serves the gearing harmonic, the peak's neighbourhood, cogging and the plots.
   double input_curve_error = 0, fast_curve_error = 0;
-  // The mesh preset the fast curve was solved on (AnalysisOptions::fast_curve_mesh).
+  // The mesh preset both curves were solved on (AnalysisOptions::fast_curve_mesh).
   MeshPreset fast_curve_mesh = MeshPreset::Coarse;
   double input_slope_change = 0;
   // k_in's stencil at the input's stable point (gear_analysis_input.cpp): its points' spacing
@@ -238,12 +238,13 @@ struct AnalysisOptions {
   // shifts, and the device's figures are this analysis's cell plus the pair's difference (the
   // end effects; device_static_test.hpp).
   std::optional<MeshPreset> device_mesh;
-  // The fast curve's mesh preset: unset, coarse when the cell's preset is finer (the curve's
-  // sampling error, ~4e-2 of its peak on the prototype at 3 mm steps, is a hundred times the
-  // coarse mesh's force error, 6e-4), else the cell's. The figures that need the cell's mesh
-  // (k_a local and effective, the fast stall, the stable point) are direct solves on it,
-  // started where the curve puts them; the curve's positions then do not enter the
-  // demagnetisation margins (they are another mesh's).
+  // The force curves' mesh preset (the fast curve's and, since the twenty-seventh session, the
+  // input curve's): unset, coarse when the cell's preset is finer (the fast curve's sampling
+  // error, ~4e-2 of its peak on the prototype at 3 mm steps, is a hundred times the coarse
+  // mesh's force error, 6e-4), else the cell's. The figures that need the cell's mesh (stall,
+  // k_in, the static test's slopes, k_a local and effective, the fast stall, the stable
+  // point) are direct solves on it, started where the curves put them; the fast curve's
+  // positions then do not enter the demagnetisation margins, the input curve's do.
   std::optional<MeshPreset> fast_curve_mesh;
 };
 

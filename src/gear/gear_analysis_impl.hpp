@@ -180,6 +180,7 @@ class GearAnalysis {
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
   MeshPreset fast_curve_preset() const;
+  model::RegionsModel curves_cell() const;  // the cell on the curves' preset (g_.fast_curve_mesh)
   double working_amplitude();
   void amplitude_figures();
   void fast_over_temperature(study::SlidingStudy& st, double x);
@@ -233,6 +234,18 @@ class GearAnalysis {
   // k_in's stencil: the input study's twin (same strips), started from the curve's sample
   // nearest the stable point (its shared unknowns), so that it runs beside the stall.
   std::unique_ptr<study::SlidingStudy> in_k_;
+  // The input curve's study when the curves have a mesh of their own (curve_apart_: the fast
+  // curve's preset), else none and the curve is on in_ (gear_analysis_input.cpp).
+  std::unique_ptr<study::SlidingStudy> ic_;
+  study::SlidingStudy& input_curve_study() { return ic_ ? *ic_ : *in_; }
+  // A shared-unknown start on in_ (and its twin) from one of the input curve's samples.
+  Eigen::VectorXd input_start_from_curve(const Eigen::VectorXd& sample) const;
+  Eigen::VectorXd input_stall_start_;  // the curve's sample nearest its peak, for the stall search
+  struct InputStencil {
+    LocalStiffness input, fast;  // -dF/dx of the input's and the fast stage's force (device)
+  };
+  // k_in's stencil at x on in_k_ (direct solves), both forces' slopes from the same solves.
+  InputStencil input_stencil(double x, bool odd_about_x);
   Eigen::VectorXd input_stencil_start_;
   bool input_stable_ = false;  // the input curve has a stable point (k_in and the static test)
   FastSide fa_, fb_;  // two fast-stage studies of the same strips (see run)

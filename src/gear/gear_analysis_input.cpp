@@ -13,8 +13,9 @@ void GearAnalysis::sample_input_curve() {
   cs.keep_solutions = true;  // k_in's stencil starts from the sample nearest the stable point
   // Zero by symmetry: not solved (k_in's stencil starts from the nearest solved sample).
   cs.solve_mirror_planes = false;
-  SampledCurve sc = sample_curve(*in_, cs);
-  input_curve_positions_ = in_->positions();
+  study::SlidingStudy& st = input_curve_study();
+  SampledCurve sc = sample_curve(st, cs);
+  input_curve_positions_ = st.positions();
   g_.input_curve = std::move(sc.curve);
   g_.fast_force_vs_input = std::move(sc.other);
   g_.input_curve_error = sc.error, g_.input_slope_change = sc.slope_change;
@@ -37,11 +38,28 @@ void GearAnalysis::sample_input_curve() {
       const double d = std::abs(nearest_image(g_.input_curve.shift[k] - g_.input_equilibrium, ls_));
       if (sc.solutions[k].size() > 0 && (best == n || d < d_best)) best = k, d_best = d;
     }
-    if (best < n) input_stencil_start_ = std::move(sc.solutions[best]);
+    if (best < n) input_stencil_start_ = input_start_from_curve(sc.solutions[best]);
   } else {
     note("the input curve has no stable equilibrium");
   }
-  demag_in_.take(*in_, "input", d_.temperature_C, ls_);
+  // The stall search's start: the sample nearest the interpolant's peak (on in_ the curve's
+  // last sample was, when the curve was solved there).
+  if (ic_) {
+    double s_peak = 0;
+    peak_abs(*fin_, s_peak);
+    size_t best = sc.solutions.size();
+    double d_best = 0;
+    for (size_t k = 0; k < sc.solutions.size(); ++k) {
+      const double d = std::abs(nearest_image(g_.input_curve.shift[k] - s_peak, ls_));
+      if (sc.solutions[k].size() > 0 && (best == sc.solutions.size() || d < d_best)) best = k, d_best = d;
+    }
+    if (best < sc.solutions.size()) input_stall_start_ = input_start_from_curve(sc.solutions[best]);
+  }
+  demag_in_.take(st, "input", d_.temperature_C, ls_);
+}
+
+Eigen::VectorXd GearAnalysis::input_start_from_curve(const Eigen::VectorXd& sample) const {
+  return ic_ ? ic_->field_at(sample, in_->common_places()) : sample;
 }
 
 // k_in from direct solves at the stable point, as the local k_a: the interpolant's slope is the
@@ -63,37 +81,45 @@ void GearAnalysis::input_local_stiffness() {
   if (!input_stable_) return;
   study::SlidingStudy& st = *in_k_;
   const int before = st.positions();
-  const double S = st.band_lattice(), spacing = ls_ / static_cast<double>(g_.input_curve.shift.size());
+  const double S = st.band_lattice();
   const bool on_mirror = odd_ && std::abs(g_.input_equilibrium) < 1e-9 * ls_;
   const double x0 = on_mirror ? 0.0 : g_.input_equilibrium;
   if (input_stencil_start_.size() > 0) st.set_warm_start(input_stencil_start_);
-  // Each point's forces kept: the fast stage's force at the same points gives its slope
-  // against the input (the static test's k_a,test) from the same solves.
-  std::vector<std::pair<double, std::vector<double>>> solved;
-  const auto forces_at = [&](double x) -> const std::vector<double>& {
-    for (const auto& [xs, f] : solved)
-      if (xs == x) return f;
-    solved.emplace_back(x, st.solve_at(x));
-    return solved.back().second;
-  };
-  const auto F = [&](double x) { return per_device_ * forces_at(x)[i_in_]; };
-  const auto F_fast = [&](double x) { return per_device_ * forces_at(x)[i_fast_]; };
   g_.k_input_curve = g_.k_input;
   g_.k_input_on_band_lattice = S > 0 && S <= ls_ / 32;
-  g_.k_input_stencil_step = g_.k_input_on_band_lattice ? S : spacing / 4;
-  const auto stencil = [&](const ForceAt& f) {
-    return g_.k_input_on_band_lattice ? local_stiffness_staggered(f, x0, S, on_mirror)
-                                      : local_stiffness(f, x0, spacing / 4);
-  };
-  const LocalStiffness k = stencil(F);
-  g_.k_input = k.k, g_.k_input_uncertainty = k.uncertainty;
+  g_.k_input_stencil_step = g_.k_input_on_band_lattice ? S : ls_ / static_cast<double>(g_.input_curve.shift.size()) / 4;
+  const InputStencil k = input_stencil(x0, on_mirror);
+  g_.k_input = k.input.k, g_.k_input_uncertainty = k.input.uncertainty;
   if (!g_.fast_force_vs_input.force.empty()) {
-    const LocalStiffness kf = stencil(F_fast);  // no new solves: the same points
-    g_.fast_slope_vs_input = -kf.k;
+    g_.fast_slope_vs_input = -k.fast.k;
     g_.fast_slope_vs_input_curve = TrigInterpolant(g_.fast_force_vs_input, ls_).slope(x0);
   }
-  input_stiffness_positions_ = st.positions() - before;
   static_test_figures();
+  input_stiffness_positions_ = st.positions() - before;
+}
+
+// Both forces' slopes against the input at x, from the stencil's direct solves on k_in's
+// study (each point's forces kept: the fast stage's force at the same points gives its slope
+// against the input, the static test's k_a,test, from the same solves).
+GearAnalysis::InputStencil GearAnalysis::input_stencil(double x, bool odd_about_x) {
+  study::SlidingStudy& st = *in_k_;
+  std::vector<std::pair<double, std::vector<double>>> solved;
+  const auto forces_at = [&](double xs) -> const std::vector<double>& {
+    for (const auto& [at, f] : solved)
+      if (at == xs) return f;
+    solved.emplace_back(xs, st.solve_at(xs));
+    return solved.back().second;
+  };
+  const auto F = [&](double xs) { return per_device_ * forces_at(xs)[i_in_]; };
+  const auto F_fast = [&](double xs) { return per_device_ * forces_at(xs)[i_fast_]; };
+  const double h = g_.k_input_stencil_step;
+  const auto stencil = [&](const ForceAt& f) {
+    return g_.k_input_on_band_lattice ? local_stiffness_staggered(f, x, h, odd_about_x) : local_stiffness(f, x, h);
+  };
+  InputStencil out;
+  out.input = stencil(F);
+  out.fast = stencil(F_fast);  // no new solves: the same points
+  return out;
 }
 
 // The static test as the paper ran it (its Fig. 10): the fast stage locked, the input moved
@@ -110,13 +136,22 @@ void GearAnalysis::static_test_figures() {
   if (!(h > 0) || g_.fast_force_vs_input.force.empty()) return;
   const TrigInterpolant ff(g_.fast_force_vs_input, ls_);
   const double x0 = g_.input_equilibrium;
-  const LargestSlope kin = largest_slope([&](double x) { return fin_->slope(x); }, x0, h, -g_.k_input - fin_->slope(x0));
-  const LargestSlope kfast = largest_slope([&](double x) { return ff.slope(x); }, x0, h,
-                                           g_.fast_slope_vs_input - g_.fast_slope_vs_input_curve);
+  LargestSlope kin = largest_slope([&](double x) { return fin_->slope(x); }, x0, h, -g_.k_input - fin_->slope(x0));
+  LargestSlope kfast = largest_slope([&](double x) { return ff.slope(x); }, x0, h,
+                                     g_.fast_slope_vs_input - g_.fast_slope_vs_input_curve);
+  // A largest slope off the stable point: the stencil's direct solves there (the largest slope
+  // is stationary where it lies, so the interpolant's error in placing it costs nothing to
+  // first order). gear-n4, its largest slopes 2.8 mm off: read from the interpolants, its
+  // k_a,test moved -0.144 % under the check's refinement with the curve on the cell's mesh
+  // and -0.276 % with the curve on coarse.
+  for (LargestSlope* ls : {&kin, &kfast})
+    if (!ls->corrected) {
+      const InputStencil k = input_stencil(ls->x, false);
+      ls->slope = std::abs(ls == &kin ? k.input.k : k.fast.k);
+    }
   if (!kin.corrected || !kfast.corrected)
     note(fmt::format("static test: the largest slope{} of the input curve lie{} off its stable point (k_in,test at "
-                     "{:.2f} mm, k_a,test at {:.2f} mm): read from the interpolants there, without the stable "
-                     "point's correction by direct solves",
+                     "{:.2f} mm, k_a,test at {:.2f} mm): from direct solves there",
                      !kin.corrected && !kfast.corrected ? "s" : "", !kin.corrected && !kfast.corrected ? "" : "s",
                      kin.x * 1e3, kfast.x * 1e3));
   const double n = std::abs(g_.ratio_kinematic);
@@ -139,9 +174,27 @@ void GearAnalysis::find_stall() {
   const int before = in_->positions();
   say("stall force search");
   double s_peak = 0;
-  peak_abs(*fin_, s_peak);
+  const double f_peak = peak_abs(*fin_, s_peak);
   s_peak = nearest_image(s_peak, ls_);  // the device is solved at this shift
-  stall_near(s_peak, g_.stall_shift);
+  if (input_stall_start_.size() > 0) in_->set_warm_start(input_stall_start_);
+  double stall = stall_near(s_peak, g_.stall_shift);
+  // Without the mirror symmetry the curve's other lobe (the force's other sign) is a peak of
+  // its own; within 2e-3 of this one (the curve's interpolation tolerance; its mesh's force
+  // error, 6e-4 on coarse, is below it) it may be the higher: solved too. gear-n4: lobes
+  // 2471.6 and 2472.2 N on the coarse curve, their stalls 2501.9 and 2502.7 N.
+  if (!odd_) {
+    const double sign = fin_->value(s_peak) > 0 ? 1.0 : -1.0;
+    double x_other = s_peak, f_other = 0;
+    for (int k = 0; k < 512; ++k) {
+      const double x = s_peak + ls_ * k / 512.0, f = -sign * fin_->value(x);
+      if (f > f_other) f_other = f, x_other = x;
+    }
+    if (f_other >= (1 - 2e-3) * f_peak) {
+      double at = 0;
+      const double other = stall_near(nearest_image(x_other, ls_), at);
+      if (other > stall) stall = other, g_.stall_shift = at;
+    }
+  }
   const std::vector<double> f_stall = in_->solve_at(g_.stall_shift);
   g_.stall_force = per_device_ * std::abs(f_stall[i_in_]);
   // Force ratio at stall, as a bench holding both stages measures it: the input's force

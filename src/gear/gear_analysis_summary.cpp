@@ -11,6 +11,10 @@ void GearAnalysis::damping_at_equilibrium() {
   say("eddy-current damping at the equilibrium");
   const double step = damping_step();
   const int before = in_->positions();
+  // With the input curve on a mesh of its own, in_ has solved nothing near the equilibrium:
+  // start from the curve's sample nearest it, as k_in's stencil does (prototype, one thread:
+  // 7 -> 4 factorisations).
+  if (ic_ && input_stencil_start_.size() > 0) in_->set_warm_start(input_stencil_start_);
   damping_ = study::eddy_damping(*in_, {{"input", g_.input_equilibrium}, {"fast", g_.fast_equilibrium}},
                                  {"input", "fast"}, step);
   damping_positions_ = in_->positions() - before;
@@ -341,7 +345,8 @@ void GearAnalysis::summarise_demagnetisation() {
 
 void GearAnalysis::collect_statistics() {
   std::vector<const study::SlidingStudy*> all;
-  for (const study::SlidingStudy* st : {in_.get(), in_k_.get(), fa_.st.get(), fb_.st.get(), fc_.st.get(), fs_.st.get()})
+  for (const study::SlidingStudy* st :
+       {in_.get(), in_k_.get(), ic_.get(), fa_.st.get(), fb_.st.get(), fc_.st.get(), fs_.st.get()})
     if (st) all.push_back(st);
   g_.unknowns = 0, g_.solves = 0, g_.analyses = 0, g_.positions = 0, g_.newton_iterations = 0, g_.factorizations = 0;
   for (const auto* st : all) {

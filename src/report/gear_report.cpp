@@ -228,6 +228,7 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"input_interpolation_error", g.input_curve_error},
                          {"fast_interpolation_error", g.fast_curve_error},
                          {"fast_curve_mesh", gear::to_string(g.fast_curve_mesh)},
+                         {"input_curve_mesh", gear::to_string(g.fast_curve_mesh)},
                          {"input_slope_change", g.input_slope_change},
                          {"fast_stiffness_positions", g.fast_stiffness_positions},
                          {"k_in_uncertainty_N_per_mm", g.k_input_uncertainty * 1e-3},
@@ -248,7 +249,8 @@ nlohmann::json gear_figures_json(const gear::GearDesign& d, const gear::GearFigu
                          {"definition",
                           "interpolation error: interpolant of every other sample against the skipped samples, "
                           "fraction of the peak (the input curve is refined until it is within tolerance; the fast "
-                          "curve is not: it serves the gearing harmonic, cogging and plots, and is solved on fast_curve_mesh); input "
+                          "curve is not: it serves the gearing harmonic, cogging and plots); both curves are solved on fast_curve_mesh "
+                          "(= input_curve_mesh), their figures by direct solves on the cell's mesh; input "
                           "slope change: "
                           "largest change of the interpolant's slope between the two, fraction of the largest slope; "
                           "k_in from a stencil at the input's stable point, every point solved (on the band lattice: x -+ S/2, "
