@@ -23,6 +23,17 @@ void GearAnalysis::sample_input_curve() {
   g_.gearing_force_input = fin_->harmonic_amplitude(1);
   g_.cogging_input = fin_->ripple_without(1);
   g_.cogging_period_input = dominant_period(*fin_);
+  // A start on in_ from the solved sample nearest x (none: empty).
+  const auto start_near = [&](double x) -> Eigen::VectorXd {
+    const size_t n = sc.solutions.size();
+    size_t best = n;
+    double d_best = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double d = std::abs(nearest_image(g_.input_curve.shift[k] - x, ls_));
+      if (sc.solutions[k].size() > 0 && (best == n || d < d_best)) best = k, d_best = d;
+    }
+    return best < n ? input_start_from_curve(sc.solutions[best]) : Eigen::VectorXd();
+  };
   const auto eq_in = stable_points(*fin_);
   if (!eq_in.empty()) {
     const Equilibrium e = nearest(eq_in, 0.0, ls_);
@@ -31,14 +42,7 @@ void GearAnalysis::sample_input_curve() {
     g_.input_equilibrium = nearest_image(e.x, ls_);
     g_.k_input = -e.slope;
     input_stable_ = true;
-    const size_t n = sc.solutions.size();
-    size_t best = n;
-    double d_best = 0;
-    for (size_t k = 0; k < n; ++k) {
-      const double d = std::abs(nearest_image(g_.input_curve.shift[k] - g_.input_equilibrium, ls_));
-      if (sc.solutions[k].size() > 0 && (best == n || d < d_best)) best = k, d_best = d;
-    }
-    if (best < n) input_stencil_start_ = input_start_from_curve(sc.solutions[best]);
+    input_stencil_start_ = start_near(g_.input_equilibrium);
   } else {
     note("the input curve has no stable equilibrium");
   }
@@ -47,13 +51,7 @@ void GearAnalysis::sample_input_curve() {
   if (ic_) {
     double s_peak = 0;
     peak_abs(*fin_, s_peak);
-    size_t best = sc.solutions.size();
-    double d_best = 0;
-    for (size_t k = 0; k < sc.solutions.size(); ++k) {
-      const double d = std::abs(nearest_image(g_.input_curve.shift[k] - s_peak, ls_));
-      if (sc.solutions[k].size() > 0 && (best == sc.solutions.size() || d < d_best)) best = k, d_best = d;
-    }
-    if (best < sc.solutions.size()) input_stall_start_ = input_start_from_curve(sc.solutions[best]);
+    input_stall_start_ = start_near(s_peak);
   }
   demag_in_.take(st, "input", d_.temperature_C, ls_);
 }
