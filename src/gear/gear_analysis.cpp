@@ -38,8 +38,7 @@ GearFigures GearAnalysis::run() {
   // Uniform band lines, as when study A held the stencil (its k_a effective and the amplitude
   // curve were measured so; study S holds the stencil now).
   fa_.st->set_uniform_band_lines(true);
-  g_.fast_curve_mesh = fast_curve_preset();
-  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  choose_curves_mesh();
   if (curve_apart_) {
     const model::RegionsModel curve_cell = curves_cell();
     fc_.st = std::make_unique<study::SlidingStudy>(curve_cell, so_, "fast");
@@ -254,8 +253,7 @@ GearFigures GearAnalysis::run_input_stage() {
   in_k_ = in_->twin();
   // The input curve where the whole analysis samples it (run), so that its input figures are
   // this run's bit for bit.
-  g_.fast_curve_mesh = fast_curve_preset();
-  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  choose_curves_mesh();
   if (curve_apart_) {
     ic_ = std::make_unique<study::SlidingStudy>(curves_cell(), so_, "input");
     ic_->setup();
@@ -342,6 +340,11 @@ CurveSampling GearAnalysis::sampling(const char* what, int body, double period, 
 void GearAnalysis::note(const std::string& s) {
   std::lock_guard<std::mutex> lock(progress_mutex_);
   g_.notes.push_back(s);
+}
+
+void GearAnalysis::choose_curves_mesh() {
+  g_.fast_curve_mesh = fast_curve_preset();
+  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
 }
 
 model::RegionsModel GearAnalysis::curves_cell() const {

@@ -180,6 +180,7 @@ class GearAnalysis {
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
   MeshPreset fast_curve_preset() const;
+  void choose_curves_mesh();  // g_.fast_curve_mesh and curve_apart_ (run and run_input_stage alike)
   model::RegionsModel curves_cell() const;  // the cell on the curves' preset (g_.fast_curve_mesh)
   double working_amplitude();
   void amplitude_figures();
