@@ -58,11 +58,16 @@ SizeField::SizeField(const MeshSpec& spec)
         }
       }
     }
+  // Finest first: a box can only lower h below its own size, so the query stops at the first
+  // box no finer than the h found (the mesher asks for every triangle it refines; the
+  // prototype's studies, some 200 boxes, spent ~2 % of an analysis here).
+  std::stable_sort(boxes_.begin(), boxes_.end(), [](const Box& a, const Box& b) { return a.h < b.h; });
 }
 
 double SizeField::operator()(double r, double z) const {
   double h = global_;
   for (const auto& b : boxes_) {
+    if (b.h >= h && grading_ >= 0) break;  // this box and every later one: at least h
     const double d = box_distance(r, z, b.r0, b.r1, b.z0, b.z1);
     h = std::min(h, b.h + grading_ * d);
   }

@@ -147,3 +147,27 @@ TEST(Mesh, UniformBandLinesGiveABandLattice) {
     EXPECT_NEAR(S, L / coarsest, 1e-15);
   }
 }
+
+// The size field is the least of the cap and each feature's size grown with the distance
+// from it (a rectangle's interior, its corners, a thin gap), never below the floor: values
+// worked out by hand for two rectangles 1 mm apart, whose gap asks for 1 mm / 3.5 layers.
+TEST(SizeField, LeastOfTheFeaturesGrownWithDistance) {
+  MeshSpec s;
+  s.domain.kind = Domain::Kind::Box;
+  s.domain.r_min = 0, s.domain.r_max = 0.1, s.domain.z_min = 0, s.domain.z_max = 0.1;
+  s.rects = {{0.010, 0.020, 0.010, 0.020, 0, 4e-3}, {0.021, 0.030, 0.010, 0.020, 1, 2e-3}};
+  s.max_size = 8e-3, s.min_size = 1e-4, s.grading = 0.3, s.corner_factor = 0.25, s.gap_layers = 3.5;
+  const SizeField h(s);
+  const double gap = 1e-3 / 3.5;
+  // Inside the gap: its own size.
+  EXPECT_NEAR(h(0.0205, 0.015), gap, 1e-15);
+  // Inside the first rectangle, 4.5 mm from the gap box: the gap's size grown over 4.5 mm
+  // is the least (0.286 + 1.35 = 1.636 mm; its own 4 mm; its corners, 6.73 mm away, 1 mm +
+  // 2.02 mm; the second's, 7.43 mm away, 0.5 mm + 2.23 mm).
+  EXPECT_NEAR(h(0.0155, 0.015), gap + 0.3 * 4.5e-3, 1e-15);
+  // At the second rectangle's outer corner: the corner's own size, 0.5 mm (its interior
+  // 2 mm, the gap box 9 mm away 2.99 mm).
+  EXPECT_NEAR(h(0.030, 0.020), 0.25 * 2e-3, 1e-15);
+  // Far away: the cap.
+  EXPECT_NEAR(h(0.09, 0.09), 8e-3, 1e-15);
+}
