@@ -28,6 +28,9 @@ class EigenBackedSolver : public SymmetricSolver {
   }
   std::string name() const override { return name_; }
 
+ protected:
+  const Factor& factor() const { return f_; }
+
  private:
   std::string name_;
   Factor f_;
@@ -53,6 +56,52 @@ struct SymmetricAmdOrdering {
 using Cholmod = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, SymmetricAmdOrdering>;
 
+// Eigen's simplicial LDL^T with its solve done here on the factor's arrays. Eigen's backward
+// substitution (through L^T, a row view of L's columns) sums each row into one accumulator,
+// so every multiply-subtract waits for the one before: a chain of dependent additions, on
+// the prototype cell ~60 % of the solve's time (one profile: the solves were 19 % of the
+// analysis's thread time, most of them CG's preconditioner applications). Four accumulators
+// break the chain; the forward substitution (a scatter per column) is Eigen's.
+class LdltSolver : public EigenBackedSolver<Ldlt> {
+ public:
+  LdltSolver() : EigenBackedSolver<Ldlt>("eigen-simplicial-ldlt") {}
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
+    const Ldlt& f = factor();
+    if (f.info() != Eigen::Success) throw std::runtime_error(name() + ": solve failed");
+    const auto& L = f.matrixL().nestedExpression();  // strictly lower, unit diagonal implied
+    const int n = static_cast<int>(L.cols());
+    const int* col = L.outerIndexPtr();
+    const int* len = L.innerNonZeroPtr();  // null when compressed
+    const int* row = L.innerIndexPtr();
+    const double* val = L.valuePtr();
+    const bool permuted = f.permutationP().size() > 0;
+    Eigen::VectorXd y = permuted ? Eigen::VectorXd(f.permutationP() * b) : b;
+    double* yp = y.data();
+    for (int j = 0; j < n; ++j) {  // L y = P b
+      const double yj = yp[j];
+      if (yj == 0) continue;
+      const int end = len ? col[j] + len[j] : col[j + 1];
+      for (int p = col[j]; p < end; ++p) yp[row[p]] -= val[p] * yj;
+    }
+    y.array() /= f.vectorD().array();
+    for (int j = n - 1; j >= 0; --j) {  // L^T z = D^-1 y, in place
+      const int end = len ? col[j] + len[j] : col[j + 1];
+      int p = col[j];
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      for (; p + 3 < end; p += 4) {
+        s0 += val[p] * yp[row[p]];
+        s1 += val[p + 1] * yp[row[p + 1]];
+        s2 += val[p + 2] * yp[row[p + 2]];
+        s3 += val[p + 3] * yp[row[p + 3]];
+      }
+      for (; p < end; ++p) s0 += val[p] * yp[row[p]];
+      yp[j] -= (s0 + s1) + (s2 + s3);
+    }
+    if (permuted) return f.permutationPinv() * y;
+    return y;
+  }
+};
+
 }  // namespace
 
 // Measured per factorisation, one thread, OpenBLAS: on bench/bench_solve's rings CHOLMOD
@@ -66,7 +115,7 @@ std::unique_ptr<SymmetricSolver> make_symmetric_solver(SolverChoice choice, int 
   if (choice == SolverChoice::Auto)
     choice = unknowns >= cholmod_crossover(order) ? SolverChoice::Cholmod : SolverChoice::EigenLDLT;
   if (choice == SolverChoice::Cholmod) return std::make_unique<EigenBackedSolver<Cholmod>>("cholmod-supernodal");
-  return std::make_unique<EigenBackedSolver<Ldlt>>("eigen-simplicial-ldlt");
+  return std::make_unique<LdltSolver>();
 }
 
 SolverChoice parse_solver_choice(const std::string& s) {
