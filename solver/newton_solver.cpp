@@ -14,6 +14,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Forces are followed from this relative residual on (each evaluation costs about a tenth
 // of a residual assembly).
 constexpr double kForceWatch = 1e-2;
+// Krylov steps on this solve's own factorisation are tried from this relative residual on.
+// Above it the last Newton step moved the steel's working points too far for the Jacobian it
+// was factorised at: on the prototype cell (one thread, every try logged) CG converged in 2
+// of 43 tries at a residual of 1e-3 or more, 84 of 114 below it; a failed try costs three CG
+// iterations (one solve each) before the factorisation it did not save.
+constexpr double kKrylovWatch = 1e-3;
 double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -171,7 +177,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, const ForceFunctional& forc
       }
       bool stepped = false;
       const SymmetricSolver* M = own_fresh_ ? lin_.get() : held ? held_.get() : nullptr;
-      if (opt_.krylov && M && !sys_.is_linear()) {
+      if (opt_.krylov && M && !sys_.is_linear() && (!own_fresh_ || rel < kKrylovWatch)) {
         t0 = clock::now();
         const CgReport cg = preconditioned_cg(K, *M, -R, dx, {opt_.krylov_tolerance, opt_.krylov_max_iterations, true});
         rep.time_solve += seconds_since(t0);
