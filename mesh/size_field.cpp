@@ -8,11 +8,6 @@
 namespace zg::mesh {
 
 namespace {
-double box_distance(double r, double z, double r0, double r1, double z0, double z1) {
-  const double dr = std::max({r0 - r, 0.0, r - r1});
-  const double dz = std::max({z0 - z, 0.0, z - z1});
-  return std::hypot(dr, dz);
-}
 double domain_extent(const Domain& d) {
   return d.kind == Domain::Kind::Box ? std::max(d.r_max - d.r_min, d.z_max - d.z_min) : 2 * d.radius;
 }
@@ -68,8 +63,11 @@ double SizeField::operator()(double r, double z) const {
   double h = global_;
   for (const auto& b : boxes_) {
     if (b.h >= h && grading_ >= 0) break;  // this box and every later one: at least h
-    const double d = box_distance(r, z, b.r0, b.r1, b.z0, b.z1);
-    h = std::min(h, b.h + grading_ * d);
+    // The distance is at least the larger of its components: a box that cannot lower h
+    // even so is passed without the square root.
+    const double dr = std::max({b.r0 - r, 0.0, r - b.r1}), dz = std::max({b.z0 - z, 0.0, z - b.z1});
+    if (grading_ >= 0 && b.h + grading_ * std::max(dr, dz) >= h) continue;
+    h = std::min(h, b.h + grading_ * std::hypot(dr, dz));
   }
   return std::max(h, floor_);
 }
