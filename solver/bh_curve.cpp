@@ -45,6 +45,9 @@ BHCurve::BHCurve(std::vector<double> Bt, std::vector<double> Ht) : B_(std::move(
     slope_[n - 2] = t * a * d[n - 2];
     slope_[n - 1] = t * b * d[n - 2];
   }
+  bucket_scale_ = kBuckets / B_.back();
+  // One segment back: a b whose bucket is k may lie an ulp below k / bucket_scale_.
+  for (int k = 0; k < kBuckets; ++k) bucket_first_[k] = std::max(0, search_segment(k / bucket_scale_) - 1);
   // Energy at the nodes: Simpson is exact on each cubic segment.
   energy_at_.assign(n, 0.0);
   for (size_t i = 0; i + 1 < n; ++i) {
@@ -53,9 +56,21 @@ BHCurve::BHCurve(std::vector<double> Bt, std::vector<double> Ht) : B_(std::move(
   }
 }
 
-int BHCurve::segment(double b) const {
+int BHCurve::search_segment(double b) const {
   auto it = std::upper_bound(B_.begin(), B_.end(), b);
   return std::clamp(static_cast<int>(it - B_.begin()) - 1, 0, static_cast<int>(B_.size()) - 2);
+}
+
+// The segment holding b: from the bucket's first segment, forward to the last table point at
+// or below b (the binary search's answer, without its unpredictable branches: every
+// nonlinear quadrature point of every assembly asks).
+int BHCurve::segment(double b) const {
+  const double u = b * bucket_scale_;
+  if (!(u >= 0 && u < kBuckets)) return search_segment(b);
+  int i = bucket_first_[static_cast<int>(u)];
+  const int last = static_cast<int>(B_.size()) - 2;
+  while (i < last && B_[i + 1] <= b) ++i;
+  return i;
 }
 
 double BHCurve::H(double b) const {

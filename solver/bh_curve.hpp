@@ -7,6 +7,7 @@
 // the Jacobian stays symmetric positive definite (Cholesky applies) and Newton converges
 // quadratically. nu(b^2) = H(b)/b follows from it.
 #pragma once
+#include <array>
 #include <vector>
 
 namespace zg::solver {
@@ -28,8 +29,12 @@ class BHCurve {
   const std::vector<double>& H_table() const { return H_; }
 
  private:
-  int segment(double b) const;
+  int segment(double b) const;         // the table segment holding b: bucketed
+  int search_segment(double b) const;  // the same by binary search
+  static constexpr int kBuckets = 64;  // equal parts of [0, the last B]
   std::vector<double> B_, H_, slope_, energy_at_;
+  std::array<int, kBuckets> bucket_first_{};  // the segment holding each bucket's start
+  double bucket_scale_ = 0;
 };
 
 }  // namespace zg::solver

@@ -70,3 +70,30 @@ TEST(BHCurve, RejectsNonMonotoneTable) {
   EXPECT_THROW(zg::solver::BHCurve({0, 1.0, 0.9, 1.5}, {0, 100, 200, 300}), std::invalid_argument);
   EXPECT_THROW(zg::solver::BHCurve({0, 1.0, 1.2, 1.5}, {0, 100, 90, 300}), std::invalid_argument);
 }
+
+// The segment search (bucketed): at the table's nodes and an ulp either side H is the table's
+// value, and inside each segment it lies between the segment's ends, on the shipped table and
+// on one whose nodes crowd into a few of the buckets.
+TEST(BHCurve, NodesAndTheirNeighboursReadTheTable) {
+  std::vector<double> Bc{0.0, 0.01, 0.011, 0.0111, 0.5, 0.51, 1.9, 1.95, 1.951, 2.0};
+  std::vector<double> Hc{0.0, 10, 11.5, 11.7, 300, 320, 9e3, 2e4, 2.05e4, 5e4};
+  const zg::solver::BHCurve crowded(Bc, Hc);
+  const auto shipped = zg::model::shipped_bh_table("aisi1010");
+  for (const zg::solver::BHCurve* c : {&crowded, &*shipped}) {
+    const auto& B = c->B_table();
+    const auto& H = c->H_table();
+    for (size_t i = 1; i < B.size(); ++i) {
+      EXPECT_NEAR(c->H(B[i]), H[i], 1e-12 * H[i]);
+      // Within an ulp the cubic moves by its slope times an ulp: 1e-12 of H is far above that.
+      EXPECT_NEAR(c->H(std::nextafter(B[i], 0.0)), H[i], 1e-12 * H[i]);
+      EXPECT_NEAR(c->H(std::nextafter(B[i], 10.0)), H[i], 1e-12 * H[i]);
+      // Inside a segment the monotone interpolant stays between its ends (another
+      // segment's cubic, extrapolated, need not).
+      for (double t : {0.1, 0.5, 0.9}) {
+        const double h = c->H(B[i - 1] + t * (B[i] - B[i - 1]));
+        EXPECT_GT(h, H[i - 1]);
+        EXPECT_LT(h, H[i]);
+      }
+    }
+  }
+}
