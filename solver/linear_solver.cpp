@@ -58,10 +58,11 @@ using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Sy
 
 // Eigen's simplicial LDL^T with its solve done here on the factor's arrays. Eigen's backward
 // substitution (through L^T, a row view of L's columns) sums each row into one accumulator,
-// so every multiply-subtract waits for the one before: a chain of dependent additions, on
-// the prototype cell ~60 % of the solve's time (one profile: the solves were 19 % of the
+// so every multiply-subtract waits for the one before: a chain of dependent additions, about
+// half of the solve's profile samples on the prototype cell (the solves were 19 % of the
 // analysis's thread time, most of them CG's preconditioner applications). Four accumulators
-// break the chain; the forward substitution (a scatter per column) is Eigen's.
+// break the chain (the same solves timed both ways in one run: 16-22 % less time); the
+// forward substitution, a scatter per column, is done as Eigen does it.
 class LdltSolver : public EigenBackedSolver<Ldlt> {
  public:
   LdltSolver() : EigenBackedSolver<Ldlt>("eigen-simplicial-ldlt") {}

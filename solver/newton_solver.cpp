@@ -18,7 +18,9 @@ constexpr double kForceWatch = 1e-2;
 // Above it the last Newton step moved the steel's working points too far for the Jacobian it
 // was factorised at: on the prototype cell (one thread, every try logged) CG converged in 2
 // of 43 tries at a residual of 1e-3 or more, 84 of 114 below it; a failed try costs three CG
-// iterations (one solve each) before the factorisation it did not save.
+// iterations (one solve each) before the factorisation it did not save. (gear-n11's CHOLMOD
+// studies converge more of those tries, 17 of 22, and factorise more without them, but its
+// solves fall 1 734 -> 1 331: 32.9 against 35.4 s with the watch off, the same binary.)
 constexpr double kKrylovWatch = 1e-3;
 double max_abs(const std::vector<double>& v) {
   double m = 0;

@@ -59,8 +59,8 @@ void GearAnalysis::warm_start_from_curve(FastSide& side, double x) {
 // The fast curve's samples: three per its shortest predicted cogging period (h_fast per
 // period) and at least kFastCurveSamples. Its figures are direct solves, but for the gearing
 // harmonic, the curve's fundamental, into which N samples fold the harmonics N -+ 1: the
-// sidebands 6k -+ 1 of gear-n4's cogging (h_fast 6) fold in at N = 24 (its fundamental 638.2 N
-// at 24 and 28 samples, 641.2 / 640.7 / 641.1 N at 32 / 48 / 64 on the same mesh, so k_a of the
+// sidebands 6k -+ 1 of gear-n4's cogging (h_fast 6) fold in at N = 24 and 28 (its fundamental
+// 638.2 N at both, 641.2 / 640.7 / 641.1 N at 32 / 48 / 64 on the same mesh, so k_a of the
 // gearing harmonic moved +0.38 % under --check); the other shipped designs have 32 or more.
 constexpr int kFastCurveSamples = 32;
 
