@@ -366,8 +366,8 @@ void GearAnalysis::fast_effective_stiffness() {
     return;
   }
   const DescribingStiffness& dc = k_eff_curve_mesh_;
-  // The difference's points lie on the curve mesh's quadrature (its M divides dc's first
-  // round), so the curve mesh's forces there are already solved (fc_'s memo).
+  // The difference's points lie on the curve mesh's quadrature (its M divides dc's points),
+  // so the curve mesh's forces there are already solved (fc_'s memo).
   const auto difference = [&](double x) { return on_cell_mesh(x) - fast_force(fc_, x); };
   // A doubling's new points are solved first on studies A and B at once (nearer and farther
   // halves, as the first round), so that it is not one thread's sweep; the quadrature then
@@ -424,8 +424,12 @@ int GearAnalysis::describing_points_first_round() const {
 }
 
 int GearAnalysis::describing_points_cell_round() const {
-  const int m = describing_points_first_round();
-  // The control variate's difference: half the points (at least 8), on the same grid.
+  // The control variate's difference: half the points (at least 8) that study C's quadrature
+  // ended with, on the same grid. Where C doubled, its force carries a ripple its first round
+  // missed, and so does the difference (smaller, the same phases): gear-n9, C 64 -> 128 points,
+  // the difference then doubled 32 -> 64 in a round of its own after the other steps (8
+  // positions on the cell's mesh, 3.1 s of thread time); it starts at 64, inside the graph.
+  const int m = curve_apart_ && k_eff_curve_mesh_.points > 0 ? k_eff_curve_mesh_.points : describing_points_first_round();
   return curve_apart_ ? std::max(8, m / 2 - (m / 2) % 4) : m;
 }
 
