@@ -21,9 +21,10 @@ target_link_libraries(zgear_study PUBLIC zgear_model zgear_solver zgear_mesh)
 add_library(zgear_gear STATIC
   gear/amplitude_curve.cpp gear/any_model.cpp gear/convergence_check.cpp gear/curve_sampling.cpp
   gear/design_overrides.cpp gear/device_static_test.cpp gear/force_curve.cpp gear/gear_analysis.cpp
-  gear/gear_analysis_fast.cpp gear/gear_analysis_input.cpp gear/gear_analysis_summary.cpp
-  gear/gear_design.cpp gear/gear_equilibrium.cpp gear/gear_expand.cpp gear/gear_materials.cpp
-  gear/local_stiffness.cpp gear/mirror_symmetry.cpp gear/regions_yaml.cpp gear/sensitivity.cpp)
+  gear/gear_analysis_effective.cpp gear/gear_analysis_fast.cpp gear/gear_analysis_input.cpp
+  gear/gear_analysis_summary.cpp gear/gear_design.cpp gear/gear_equilibrium.cpp gear/gear_expand.cpp
+  gear/gear_materials.cpp gear/local_stiffness.cpp gear/mirror_symmetry.cpp gear/regions_yaml.cpp
+  gear/sensitivity.cpp)
 target_link_libraries(zgear_gear PUBLIC zgear_study zgear_model zgear_common fmt::fmt yaml-cpp)
 
 # Reports: JSON, CSV, Markdown, PNG plots and field maps, written atomically.

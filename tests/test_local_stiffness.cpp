@@ -83,7 +83,7 @@ TEST(LocalStiffness, StaggeredStencilErrorIsFourthOrder) {
   EXPECT_NEAR(q.k, dq, 1e-12 * std::abs(dq));
 }
 
-// The control variate of k_a effective (gear_analysis_fast.cpp): the quadrature of a force
+// The control variate of k_a effective (gear_analysis_effective.cpp): the quadrature of a force
 // known on a cheap mesh, converged on many points, plus that of the small difference from the
 // expensive one on a quarter of the points. Here the "cheap" force is the closed form's off
 // by 1 % and a spurious 0.3 N harmonic: the difference's 16-point rule, which cannot resolve

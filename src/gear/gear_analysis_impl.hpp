@@ -1,9 +1,10 @@
-// The gear analysis behind analyze_gear (gear/gear_analysis.hpp), private to its four
+// The gear analysis behind analyze_gear (gear/gear_analysis.hpp), private to its five
 // sources: gear_analysis.cpp (set-up, the order of the steps and the threads),
 // gear_analysis_input.cpp (input curve, stall, static test, temperatures, displacement
-// ratio), gear_analysis_fast.cpp (fast curve, k_a local and effective, fast stall, fast
-// stage over temperature) and gear_analysis_summary.cpp (damping, device, ratios, notes,
-// demagnetisation, counters).
+// ratio), gear_analysis_fast.cpp (fast curve, k_a local, fast stall, fast stage over
+// temperature), gear_analysis_effective.cpp (k_a effective, the working amplitude, k_a against
+// amplitude) and gear_analysis_summary.cpp (damping, device, ratios, notes, demagnetisation,
+// counters).
 #pragma once
 #include <algorithm>
 #include <chrono>
@@ -132,10 +133,11 @@ class GearAnalysis {
   std::vector<model::Material> materials_at(double T_C) const;
   void input_over_temperature();
 
-  // --- Fast stage (gear_analysis_fast.cpp), the input locked. Its curve over one pole-pair pitch is sampled from the
-  // counts and not refined: resolving the shortest cogging ripple over the whole pitch would
-  // take ~4 samples per ripple period (the prototype: 176-352 positions), while the curve
-  // only serves the gearing harmonic, cogging, the plots and the peak's neighbourhood. The
+  // --- Fast stage (gear_analysis_fast.cpp; k_a effective: gear_analysis_effective.cpp), the
+  // input locked. Its curve over one pole-pair pitch is sampled from the counts and not
+  // refined: resolving the shortest cogging ripple over the whole pitch would take ~4 samples
+  // per ripple period (the prototype: 176-352 positions), while the curve only serves the
+  // gearing harmonic, cogging, the plots and the peak's neighbourhood. The
   // figures that see the ripple come from direct solves: the peak by a parabola, the local
   // k_a by a stencil on the band lattice at the stable point, k_a effective by the describing
   // function's quadrature on the working stroke, each with its measured convergence.
