@@ -3,6 +3,8 @@
 // and k_a against amplitude.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "gear/gear_analysis_impl.hpp"
