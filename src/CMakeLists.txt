@@ -30,7 +30,7 @@ target_link_libraries(zgear_gear PUBLIC zgear_study zgear_model zgear_common fmt
 # Reports: JSON, CSV, Markdown, PNG plots and field maps, written atomically.
 add_library(zgear_report STATIC
   report/atomic_file.cpp report/content_hash.cpp report/damping_report.cpp report/field_map.cpp
-  report/gear_plots.cpp report/gear_report.cpp report/line_plot.cpp report/sensitivity_report.cpp
+  report/convergence_report.cpp report/gear_plots.cpp report/gear_report.cpp report/line_plot.cpp report/sensitivity_report.cpp
   report/solve_report.cpp)
 target_link_libraries(zgear_report PUBLIC zgear_gear zgear_study nlohmann_json::nlohmann_json fmt::fmt PRIVATE PkgConfig::CAIRO)
 

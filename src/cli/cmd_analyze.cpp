@@ -16,6 +16,7 @@
 #include "gear/convergence_check.hpp"
 #include "gear/gear_analysis.hpp"
 #include "report/atomic_file.hpp"
+#include "report/convergence_report.hpp"
 #include "report/line_plot.hpp"
 #include "gear/design_overrides.hpp"
 #include "gear/sensitivity.hpp"

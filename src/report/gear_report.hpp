@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "gear/convergence_check.hpp"
 #include "gear/gear_analysis.hpp"
 
 namespace zg::report {
@@ -16,10 +15,5 @@ std::string gear_figures_markdown(const gear::GearDesign& d, const gear::GearFig
 // stall slope (when computed) and the eddy damping (when computed). Throws zg::InputError
 // naming the key that is missing or not a number.
 gear::GearFigures figures_for_export(const nlohmann::json& report, const std::string& file);
-// `analyze --check`: each figure of the default and the refined run, and its change.
-nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                const gear::GearFigures& refined);
-std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                 const gear::GearFigures& refined);
 
 }  // namespace zg::report
