@@ -8,6 +8,8 @@ model: tubular_gear
 description: "high-ratio n = 11 gear, 76 mm OD, 2 x 132 mm active"
 temperature_C: 20
 temperature_range_C: [20, 100]
+# normal: `zgear analyze --check` moves every figure by less than 0.2 % (the demagnetisation
+# margin -0.14 %); at draft, in about half the time, all but the margin (+0.33 %).
 mesh_quality: normal
 periods: 2                     # 264 mm of active length
 structural_mass_kg: 0.8        # end caps, bushings, rod end (estimate)

@@ -8,6 +8,10 @@ description: "low-cogging n = 5 gear: the prototype's cross-section and 14 mm to
 temperature_C: 20
 temperature_range_C: [20, 80]
 scope: cell
+# normal: `zgear analyze --check` (a mesh refined once, twice the samples) moves every figure by
+# less than 0.2 % but the local k_a (+0.23 %: the steel corners of the teeth and the fast
+# concentrators beside the inner gap, README "Speed of `analyze`"); k_a effective +0.08 %.
+# At draft the local k_a moves +0.39 %.
 mesh_quality: normal
 common_length_mm: 70
 periods: 4
