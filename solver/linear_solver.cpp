@@ -30,6 +30,7 @@ class EigenBackedSolver : public SymmetricSolver {
 
  protected:
   const Factor& factor() const { return f_; }
+  Factor& factor() { return f_; }
 
  private:
   std::string name_;
@@ -66,6 +67,13 @@ using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Sy
 class LdltSolver : public EigenBackedSolver<Ldlt> {
  public:
   LdltSolver() : EigenBackedSolver<Ldlt>("eigen-simplicial-ldlt") {}
+  size_t factor_bytes() const override {
+    if (!factorized()) return 0;
+    const auto& L = factor().matrixL().nestedExpression();
+    // L's values and row indices, its column starts, D and the two permutations.
+    return static_cast<size_t>(L.nonZeros()) * (sizeof(double) + sizeof(int)) +
+           static_cast<size_t>(L.cols()) * (sizeof(double) + 3 * sizeof(int));
+  }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
     const Ldlt& f = factor();
     if (f.info() != Eigen::Success) throw std::runtime_error(name() + ": solve failed");
@@ -103,6 +111,16 @@ class LdltSolver : public EigenBackedSolver<Ldlt> {
   }
 };
 
+// CHOLMOD supernodal: its factor, and the workspace it keeps, are what its own bookkeeping
+// counts in use (each solver has its cholmod_common).
+class CholmodSolver : public EigenBackedSolver<Cholmod> {
+ public:
+  CholmodSolver() : EigenBackedSolver<Cholmod>("cholmod-supernodal") {}
+  size_t factor_bytes() const override {
+    return factorized() ? const_cast<CholmodSolver*>(this)->factor().cholmod().memory_inuse : 0;
+  }
+};
+
 }  // namespace
 
 // Measured per factorisation, one thread, OpenBLAS: on bench/bench_solve's rings CHOLMOD
@@ -115,7 +133,7 @@ int cholmod_crossover(int /*order*/) { return 100000; }
 std::unique_ptr<SymmetricSolver> make_symmetric_solver(SolverChoice choice, int unknowns, int order) {
   if (choice == SolverChoice::Auto)
     choice = unknowns >= cholmod_crossover(order) ? SolverChoice::Cholmod : SolverChoice::EigenLDLT;
-  if (choice == SolverChoice::Cholmod) return std::make_unique<EigenBackedSolver<Cholmod>>("cholmod-supernodal");
+  if (choice == SolverChoice::Cholmod) return std::make_unique<CholmodSolver>();
   return std::make_unique<LdltSolver>();
 }
 

@@ -8,6 +8,7 @@
 // bench/bench_gear_sweep.
 #pragma once
 #include <Eigen/Sparse>
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,7 @@ class SymmetricSolver {
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
   virtual std::string name() const = 0;
   virtual bool factorized() const = 0;  // holds a numeric factorisation
+  virtual size_t factor_bytes() const = 0;  // memory its factorisation holds (0 before one)
 };
 
 enum class SolverChoice { Auto, Cholmod, EigenLDLT };

@@ -8,6 +8,9 @@
 // then agree with each other to the system's conditioning.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "solver/linear_solver.hpp"
 
 using namespace zg;
@@ -71,4 +74,28 @@ TEST(LinearSolver, LdltAndCholmodAgree) {
   EXPECT_LT(relative_residual(K, xc, b), 1e-14);
   // The matrix is diagonally dominant (condition number below ~10): both within 1e-14.
   EXPECT_LT((xl - xc).norm() / xc.norm(), 1e-14);
+}
+
+// What a factorisation holds (the sliding studies keep their analyses within a byte budget by
+// it): nothing before one; at least K's own lower triangle (the factor's pattern contains it)
+// and far below a dense triangle; the two solvers' own bookkeeping (LDL^T from its factor's
+// arrays, CHOLMOD from its allocator's count, padded supernodes and workspace included) of the
+// same matrix within a small factor of each other.
+TEST(LinearSolver, FactorBytesCountWhatTheFactorisationHolds) {
+  const auto K = stencil_matrix(60);
+  const double n = K.rows(), lower_entries = K.nonZeros();
+  auto l = solver::make_symmetric_solver(solver::SolverChoice::EigenLDLT, K.rows(), 2);
+  auto c = solver::make_symmetric_solver(solver::SolverChoice::Cholmod, K.rows(), 2);
+  for (auto* s : {l.get(), c.get()}) {
+    EXPECT_EQ(s->factor_bytes(), 0u) << s->name();
+    s->analyze(K), s->factorize(K);
+  }
+  const double bl = l->factor_bytes(), bc = c->factor_bytes();
+  std::printf("n %.0f, K's lower entries %.0f: LDL^T %.0f bytes, CHOLMOD %.0f bytes (dense triangle %.0f)\n", n,
+              lower_entries, bl, bc, 4 * n * (n + 1));
+  for (double b : {bl, bc}) {
+    EXPECT_GT(b, lower_entries * sizeof(double));
+    EXPECT_LT(b, 0.1 * 4 * n * (n + 1));  // a tenth of a dense triangle's doubles
+  }
+  EXPECT_LT(std::max(bl, bc) / std::min(bl, bc), 2.0);  // measured 1.16
 }

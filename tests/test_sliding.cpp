@@ -243,3 +243,30 @@ TEST(Sliding, ForcesABandLatticeApartCarryTheSameBandError) {
   std::printf("ratio %.3f, the field's phase over S %.3f\n", dev_d / dev_f, fraction);
   EXPECT_LT(dev_d, 2 * fraction * dev_f);
 }
+
+// The analyses a study keeps for revisits (one factorisation per band connectivity) stay
+// within its byte budget: with a budget below one factorisation it keeps the newest alone,
+// re-analyses where it returns, and its forces are the unbudgeted study's to the Newton
+// force tolerance of each (the budget changes what is reused, not what is solved).
+TEST(Sliding, KeptAnalysesStayWithinTheirByteBudget) {
+  const model::RegionsModel m = nonlinear_cell();
+  const study::StudyOptions o = krylov_newton();
+  study::SlidingStudy all(m, o, "teeth"), one(m, o, "teeth");
+  one.set_kept_bytes_budget(1);
+  all.setup(), one.setup();
+  double fmax = 0, worst = 0;
+  for (double x : {0.0, 2.0, 4.0, 6.0, 8.0, 2.0, 4.0}) {
+    const double fa = all.solve_at(x * mm)[1], fo = one.solve_at(x * mm)[1];
+    fmax = std::max(fmax, std::abs(fa));
+    worst = std::max(worst, std::abs(fa - fo));
+  }
+  std::printf("kept: %zu analyses, %zu bytes (unbudgeted) against %zu, %zu bytes; analyses %d against %d; "
+              "largest force difference %.2e N of %.3f N\n",
+              all.kept_analyses(), all.kept_factor_bytes(), one.kept_analyses(), one.kept_factor_bytes(),
+              all.analyses(), one.analyses(), worst, fmax);
+  EXPECT_EQ(one.kept_analyses(), 1u);
+  EXPECT_GT(all.kept_analyses(), 1u);
+  EXPECT_LE(one.kept_factor_bytes() * 2, all.kept_factor_bytes());
+  EXPECT_GT(one.analyses(), all.analyses());  // the returns to 2 and 4 mm analyse again
+  EXPECT_LE(worst, 2 * o.newton.force_tol * fmax);
+}

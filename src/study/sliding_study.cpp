@@ -162,6 +162,7 @@ void SlidingStudy::set_uniform_band_lines(bool on) {
 std::unique_ptr<SlidingStudy> SlidingStudy::twin() const {
   auto t = std::make_unique<SlidingStudy>(model_, opt_, moving_);
   t->strips_ = strips_;
+  t->kept_bytes_budget_ = kept_bytes_budget_;
   return t;
 }
 
@@ -385,11 +386,27 @@ const SlidingStudy::Solved* SlidingStudy::nearest_solved(const std::vector<doubl
 }
 
 // Each kept analysis holds a factorisation (tens of MB at 10^5 unknowns): keep the most
-// recent few, which is what a sweep back and forth over a period revisits.
+// recent few, which is what a sweep back and forth over a period revisits, and no more than
+// the byte budget holds (the newest, not factorised yet, counted as the one before it: a
+// neighbouring connectivity's fill). gear-n11 (factors of 77-108 MB, six kept in each of its
+// studies): resident 3.66 -> 2.3 GB, system time 11.8-13.0 -> 7.9-8.4 s, the same 129
+// analyses and 1 331 solves (bench_analyze - 2); the other shipped cells keep six as before
+// (their reports identical bit for bit).
+size_t SlidingStudy::kept_factor_bytes() const {
+  size_t bytes = 0, last = 0;
+  for (const auto& t : analysed_order_) {
+    const size_t f = analysed_.at(t).solver->factor_bytes();
+    bytes += f > 0 ? f : last;
+    if (f > 0) last = f;
+  }
+  return bytes;
+}
+
 void SlidingStudy::keep_analysis(const std::string& topology, std::shared_ptr<solver::SymmetricSolver> s) {
   analysed_[topology] = Analysis{std::move(s), {}};
   analysed_order_.push_back(topology);
-  while (analysed_order_.size() > kKeptAnalyses) {
+  while (analysed_order_.size() > kKeptAnalyses ||
+         (analysed_order_.size() > 1 && static_cast<double>(kept_factor_bytes()) > kept_bytes_budget_)) {
     analysed_.erase(analysed_order_.front());
     analysed_order_.pop_front();
   }

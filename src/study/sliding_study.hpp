@@ -80,6 +80,11 @@ class SlidingStudy {
   const model::RegionsModel& model() const { return model_; }
   int unknowns() const { return unknowns_; }
   int analyses() const { return analyses_; }       // symbolic analyses (one per band topology)
+  // The analyses kept for revisits, one factorisation each, the oldest dropped first: at
+  // most kKeptAnalyses, within a budget of bytes of factorisations (default kKeptBytes).
+  void set_kept_bytes_budget(double bytes) { kept_bytes_budget_ = bytes; }
+  size_t kept_analyses() const { return analysed_order_.size(); }
+  size_t kept_factor_bytes() const;
   int newton_iterations() const { return iterations_; }
   int last_iterations() const { return last_iterations_; }
   const solver::NewtonReport& last_report() const { return last_report_; }
@@ -148,6 +153,8 @@ class SlidingStudy {
   mutable std::mutex transfer_mutex_;
   mutable std::shared_ptr<const TransferIndex> transfer_;
   static constexpr size_t kKeptAnalyses = 6;
+  static constexpr double kKeptBytes = 256e6;
+  double kept_bytes_budget_ = kKeptBytes;
 
   model::RegionsModel model_;
   StudyOptions opt_;
