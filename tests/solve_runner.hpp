@@ -8,10 +8,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "cli_runner.hpp"
 
 namespace zg::testing::bad_input {
 
@@ -20,13 +21,6 @@ namespace fs = std::filesystem;
 inline void write_file(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
-}
-
-inline std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Single-quoted for the shell (our temporary paths never contain a quote, but be safe).
@@ -56,8 +50,8 @@ inline SolveRun run_zgear(const std::string& args, const fs::path& log_dir, int 
                           " >" + quote(so.string()) + " 2>" + quote(se.string()) + " </dev/null";
   const int status = std::system(cmd.c_str());
   SolveRun r;
-  r.out = read_file(so);
-  r.err = read_file(se);
+  r.out = slurp(so);
+  r.err = slurp(se);
   if (status == -1) {
     r.problem = "could not run the shell";
   } else if (WIFSIGNALED(status)) {

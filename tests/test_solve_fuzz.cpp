@@ -132,7 +132,7 @@ class Mutator {
 
 // The example without its comments, so that mutations land in the data.
 std::string two_rings_without_comments() {
-  const std::string text = read_file(fs::path(ZGEAR_SOURCE_DIR) / "designs/examples/two-rings.yaml");
+  const std::string text = zg::testing::slurp(fs::path(ZGEAR_SOURCE_DIR) / "designs/examples/two-rings.yaml");
   std::stringstream in(text);
   std::string out;
   for (std::string l; std::getline(in, l);) {
