@@ -1,6 +1,7 @@
 // Benchmark: a nonlinear gear-cell sweep through the sliding band, stage by stage.
 // The input stage over one tooth pitch at 0.5 mm steps (fast stage locked), then the fast
-// stage over its pole-pair pitch at 3 mm steps (input locked), on the expanded periodic cell
+// stage over its pole-pair pitch at 3 mm steps (input locked; the analysis's fast curve takes
+// steps that long) and at 0.5 mm steps (the sweep issue 9 asks for), on the expanded periodic cell
 // of a gear design. Prints unknowns, positions, symbolic analyses, Newton (and chord) steps
 // per position, numeric factorisations and Newton's local corrections per position,
 // positions solved by chord steps on the previous position's factorisation
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "common/allocator_policy.hpp"
 #include "gear/gear_analysis.hpp"
@@ -51,10 +53,9 @@ int main(int argc, char** argv) {
               "unknowns", "pos", "analyses", "chord", "Nwt/pos", "fac/pos", "cg/pos", "loc/pos", "pos/s", "build", "masks", "analyz", "assem",
               "factor", "solve", "local", "forces", "demag");
   std::string solvers;
-  for (const char* stage : {"input", "fast"}) {
+  for (const auto& [stage, step] : {std::pair{"input", 0.5e-3}, std::pair{"fast", 3e-3}, std::pair{"fast", 0.5e-3}}) {
     const bool input = std::string(stage) == "input";
     const double period = input ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
-    const double step = input ? 0.5e-3 : 3e-3;
     const int n = static_cast<int>(std::lround(period / step));
     study::SlidingStudy st(cell, so, stage);
     const auto t0 = std::chrono::steady_clock::now();
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
                 stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n,
                 double(st.factorizations()) / n, double(st.krylov_iterations()) / n, double(st.local_corrections()) / n, n / t, s.build * ms, s.masks * ms,
                 s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms, s.local * ms, s.forces * ms, s.demag * ms);
-    solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
+    if (step > 1e-3) solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
   }
   std::printf("linear solvers: %s\n", solvers.c_str());
   return 0;
