@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
                 stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n,
                 double(st.factorizations()) / n, double(st.krylov_iterations()) / n, double(st.local_corrections()) / n, n / t, s.build * ms, s.masks * ms,
                 s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms, s.local * ms, s.forces * ms, s.demag * ms);
-    if (step > 1e-3) solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
+    if (solvers.find(stage) == std::string::npos)  // once per stage: its unknowns are the same at either step
+      solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
   }
   std::printf("linear solvers: %s\n", solvers.c_str());
   return 0;
