@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   std::printf("%-6s %6s %8s %6s %8s %6s %7s %7s %7s %7s %6s | ms/pos: %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "stage", "step",
               "unknowns", "pos", "analyses", "chord", "Nwt/pos", "fac/pos", "cg/pos", "loc/pos", "pos/s", "build", "masks", "analyz", "assem",
               "factor", "solve", "local", "forces", "demag");
-  std::string solvers;
+  std::string solvers, last_stage;
   for (const auto& [stage, step] : {std::pair{"input", 0.5e-3}, std::pair{"fast", 3e-3}, std::pair{"fast", 0.5e-3}}) {
     const bool input = std::string(stage) == "input";
     const double period = input ? d.tooth_pitch() : 2 * d.L / d.fast.poles;
@@ -76,8 +76,9 @@ int main(int argc, char** argv) {
                 stage, step * 1e3, st.unknowns(), n, st.analyses(), st.foreign_chords(), double(st.newton_iterations()) / n,
                 double(st.factorizations()) / n, double(st.krylov_iterations()) / n, double(st.local_corrections()) / n, n / t, s.build * ms, s.masks * ms,
                 s.analyze * ms, s.assemble * ms, s.factorize * ms, s.solve * ms, s.local * ms, s.forces * ms, s.demag * ms);
-    if (solvers.find(stage) == std::string::npos)  // once per stage: its unknowns are the same at either step
+    if (stage != last_stage)  // once per stage: its unknowns are the same at either step
       solvers += std::string(solvers.empty() ? "" : ", ") + stage + ": " + st.last_report().linear_solver;
+    last_stage = stage;
   }
   std::printf("linear solvers: %s\n", solvers.c_str());
   return 0;

@@ -30,7 +30,6 @@ class EigenBackedSolver : public SymmetricSolver {
 
  protected:
   const Factor& factor() const { return f_; }
-  Factor& factor() { return f_; }
 
  private:
   std::string name_;
@@ -117,7 +116,8 @@ class CholmodSolver : public EigenBackedSolver<Cholmod> {
  public:
   CholmodSolver() : EigenBackedSolver<Cholmod>("cholmod-supernodal") {}
   size_t factor_bytes() const override {
-    return factorized() ? const_cast<CholmodSolver*>(this)->factor().cholmod().memory_inuse : 0;
+    // Eigen's cholmod() accessor is non-const, although this only reads its count.
+    return factorized() ? const_cast<Cholmod&>(factor()).cholmod().memory_inuse : 0;
   }
 };
 
