@@ -8,9 +8,11 @@ model: tubular_gear
 description: "high-ratio n = 11 gear, 76 mm OD, 2 x 132 mm active"
 temperature_C: 20
 temperature_range_C: [20, 100]
-# normal: `zgear analyze --check` moves every figure by less than 0.2 % (the demagnetisation
-# margin -0.14 %); at draft, in about half the time, all but the margin (+0.33 %).
-mesh_quality: normal
+# draft: `zgear analyze --check` moves every figure issue 9 lists (stall, k_in, k_a local,
+# effective and test-like, f_n) by less than 0.2 % (the largest: k_a local +0.10 %), in 0.6 of
+# normal's time; the demagnetisation margin moves +0.33 % (-567.6 against -563.6 kA/m at 100 C:
+# lost either way). normal keeps the margin within 0.2 % too (-0.14 %): --mesh normal.
+mesh_quality: draft
 periods: 2                     # 264 mm of active length
 structural_mass_kg: 0.8        # end caps, bushings, rod end (estimate)
 stator:
