@@ -4,7 +4,7 @@
 // symbolic analyses, the curves' measured interpolation errors,
 // and the wall time of every named step (steps on the two threads overlap); for the device,
 // its static test's figures, positions and Newton steps.
-// Usage: bench_analyze [mesh preset (the design's)|-] [threads (2)] [design.yaml ...]
+// Usage: bench_analyze [mesh preset for every study | - for the design's own] [threads (2)] [design.yaml ...]
 // (default: the shipped n = 4, n = 5 and prototype designs; the device for the prototype).
 #include <cstdio>
 #include <string>
@@ -23,18 +23,21 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 3; i < argc; ++i) files.push_back(argv[i]);
   if (files.empty()) files = {dir + "gear-n4-compact.yaml", dir + "gear-n5-low-cogging.yaml", dir + "ztva-prototype.yaml"};
-  std::printf("%-26s %6s %3s %9s %5s %8s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
+  std::printf("%-26s %12s %3s %9s %5s %8s %8s %6s %8s %8s %8s %7s %8s %9s\n", "design", "mesh", "thr", "unknowns", "pos",
               "Nwt/pos", "fac/pos", "solves", "analyses", "err in", "keff chg", "cell s", "device s", "dev. unk.");
   for (const auto& f : files) {
     gear::GearDesign d = gear::load_gear_design(f);
-    if (preset != "-") d.mesh_quality = gear::parse_mesh_preset(preset);
+    if (preset != "-") gear::set_mesh_preset(d, gear::parse_mesh_preset(preset));  // every study on it
     gear::AnalysisOptions o;
     o.threads = threads;
     o.device = f.find("ztva-prototype") != std::string::npos;
     const gear::GearFigures g = gear::analyze_gear(d, o);
     const std::string name = f.substr(f.find_last_of('/') + 1);
-    std::printf("%-26s %6s %3d %9d %5d %8.2f %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
-                gear::to_string(d.mesh_quality).c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
+    // "draft/coarse": the design's fast stage on a preset of its own (fast_mesh_quality).
+    const std::string mesh = gear::to_string(d.mesh_quality) +
+                             (gear::fast_stage_mesh(d) != d.mesh_quality ? "/" + gear::to_string(gear::fast_stage_mesh(d)) : "");
+    std::printf("%-26s %12s %3d %9d %5d %8.2f %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
+                mesh.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
                 double(g.factorizations) / g.positions, g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),
                 g.k_a_effective_change, g.time_s - (threads < 2 ? g.device_time_s : 0),
                 g.device_time_s, g.device_unknowns);

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
       set.push_back(steps[i].first + "=" + v);
     }
     gear::GearDesign d = gear::load_gear_design_with(file, set);
-    d.mesh_quality = gear::parse_mesh_preset(preset);
+    gear::set_mesh_preset(d, gear::parse_mesh_preset(preset));
     const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
     std::map<int, double> knee;  // label -> H.M_hat at the knee (negative)
     for (size_t l = 0; l < cell.regions.size(); ++l) {

@@ -12,6 +12,12 @@ scope: cell
 # than 0.2 % (stall -0.018 %, k_in -0.013 %, k_a local -0.051 %, k_a,test -0.139 %, the
 # demagnetisation margin -0.018 %) and agrees with normal within 0.1 %, in 19.5 s against 44 s.
 mesh_quality: draft
+# The fast stage's direct solves on coarse (thirty-second session): `--check` then moves every
+# figure by less than 0.2 % (k_a local -0.139 %, fast stall -0.153 %, k_a effective -0.042 %,
+# k_a,test -0.139 %, the margin -0.018 %), in 0.72 of the all-draft analysis's time; its local
+# k_a 30.45 N/mm stands 0.2 % above the all-draft 30.39 (their refined runs 30.40 and ~30.37),
+# within the stencil's own +-0.29. `--mesh draft` puts both stages on draft.
+fast_mesh_quality: coarse
 common_length_mm: 126
 periods: 2
 structural_mass_kg: 0.8

@@ -116,7 +116,8 @@ Evaluation evaluate_document(const SizingSpec& s, int combo, const YAML::Node& d
     for (auto [stack, f] : {std::pair{&e.design.stator, br.stator}, std::pair{&e.design.fast, br.fast}})
       if (f != 1) stack->magnet.Br *= f, stack->magnet.name += fmt::format(" ({} Br x {:.6f})", stack == &e.design.stator ? "stator" : "fast", f);
     gear::GearDesign d = e.design;
-    d.mesh_quality = mode == EvalMode::Search ? s.search.mesh : s.search.confirm_mesh.value_or(e.design.mesh_quality);
+    if (mode == EvalMode::Search) gear::set_mesh_preset(d, s.search.mesh);
+    else if (s.search.confirm_mesh) gear::set_mesh_preset(d, *s.search.confirm_mesh);
     if (fast) {
       gear::AnalysisOptions o;
       o.input_amplitude = s.search.input_amplitude;

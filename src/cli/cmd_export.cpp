@@ -43,7 +43,7 @@ gear::GearFigures figures_of_report(const std::string& file, const std::string& 
                                  "(key {}): re-run `zgear analyze` with them, or drop --report",
                                  j["analysis_key"].get<std::string>(), design, key));
   d = gear::load_gear_design_with(design, args.overrides);
-  if (!args.mesh.empty()) d.mesh_quality = gear::parse_mesh_preset(args.mesh);
+  if (!args.mesh.empty()) gear::set_mesh_preset(d, gear::parse_mesh_preset(args.mesh));
   return report::figures_for_export(j, file);
 }
 

@@ -109,7 +109,7 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
                                     const std::string& command, gear::GearDesign& d) {
   d = gear::load_gear_design_with(design_path, a.overrides);
   for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
-  if (!a.mesh.empty()) d.mesh_quality = gear::parse_mesh_preset(a.mesh);
+  if (!a.mesh.empty()) gear::set_mesh_preset(d, gear::parse_mesh_preset(a.mesh));
   d.structure_in_field = a.damping_structure;
   const gear::AnalysisOptions o = analysis_options(a, d);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);

@@ -4,8 +4,20 @@
 
 namespace zg::gear::detail {
 
+namespace {
+model::RegionsModel cell_on(GearDesign d, MeshPreset p) {
+  d.mesh_quality = p;
+  return expand_gear(d, Scope::Cell);
+}
+}  // namespace
+
 GearAnalysis::GearAnalysis(const GearDesign& d, const AnalysisOptions& opt, const std::function<void(const std::string&)>& progress)
-    : d_(d), opt_(opt), progress_(progress), cell_(expand_gear(d, Scope::Cell)) {
+    : d_(d),
+      opt_(opt),
+      progress_(progress),
+      cell_(expand_gear(d, Scope::Cell)),
+      fast_mesh_(fast_stage_mesh(d)),
+      fast_cell_(fast_mesh_ == d.mesh_quality ? cell_ : cell_on(d, fast_mesh_)) {
   per_device_ = d.periods * d.L / (cell_.boundary.z1 - cell_.boundary.z0);
   i_in_ = cell_.body_index("input");
   i_fast_ = cell_.body_index("fast");
@@ -34,21 +46,21 @@ GearFigures GearAnalysis::run() {
   if (!opt_.fast_stage) return run_input_stage();
   in_ = std::make_unique<study::SlidingStudy>(cell_, so_, "input");
   in_->set_uniform_band_lines(true);  // k_in's stencil on the band lattice (gear_analysis_input.cpp)
-  fa_.st = std::make_unique<study::SlidingStudy>(cell_, so_, "fast");
+  fa_.st = std::make_unique<study::SlidingStudy>(fast_cell_, so_, "fast");
   // Uniform band lines, as when study A held the stencil (its k_a effective and the amplitude
   // curve were measured so; study S holds the stencil now).
   fa_.st->set_uniform_band_lines(true);
   choose_curves_mesh();
-  if (curve_apart_) {
+  if (input_curve_apart_ || fast_curve_apart_) {
     const model::RegionsModel curve_cell = curves_cell();
-    fc_.st = std::make_unique<study::SlidingStudy>(curve_cell, so_, "fast");
+    if (fast_curve_apart_) fc_.st = std::make_unique<study::SlidingStudy>(curve_cell, so_, "fast");
     // The input curve there too: its samples serve the interpolant (cogging, the gearing
     // harmonic, where the peak and the stable point lie, the static test's largest slopes,
     // solved directly where they lie) and the plots; stall, k_in and every other input figure
     // are direct solves on the cell's mesh, started from the samples (gear_analysis_input.cpp).
     // The prototype cell, one thread: the curve 4.3 -> 1.9 s, its figures within 1e-5 but the
     // input's cogging (-2.3 %: 64.5 -> 63.1 N, the coarse mesh's resolution of its ripple).
-    ic_ = std::make_unique<study::SlidingStudy>(curve_cell, so_, "input");
+    if (input_curve_apart_) ic_ = std::make_unique<study::SlidingStudy>(curve_cell, so_, "input");
   }
   // Study S: the local k_a's stencil at the stable point, on the cell with the inner gap
   // meshed finer than the preset's: the local slope is the figure the inner gap's resolution
@@ -61,7 +73,8 @@ GearFigures GearAnalysis::run() {
   // on B; gear_analysis_fast.cpp, extrapolate_local_stiffness).
   if (opt_.fast_local_stiffness) {
     GearDesign ds = d_;
-    ds.inner_gap_layers = std::max(gap_layers(d_.mesh_quality), kLocalStiffnessGapLayers);
+    ds.mesh_quality = fast_mesh_;
+    ds.inner_gap_layers = std::max(gap_layers(fast_mesh_), kLocalStiffnessGapLayers);
     fs_.st = std::make_unique<study::SlidingStudy>(expand_gear(ds, Scope::Cell), so_, "fast");
     fs_.st->set_uniform_band_lines(true);  // the stencil on the band lattice (gear_analysis_fast.cpp)
   }
@@ -110,7 +123,7 @@ GearFigures GearAnalysis::run() {
   // half, the other the fast curve, the fast stall, study C's quadrature, the stencil and the
   // displacement ratio: the cell 12.1-12.8 s.
   SplitCurve fast(fast_sampling());
-  const int n_fast = fast.to_solve(), cut = curve_apart_ ? n_fast : n_fast - n_fast / 6;
+  const int n_fast = fast.to_solve(), cut = fast_curve_apart_ ? n_fast : n_fast - n_fast / 6;
   fast_on_study_b_ = n_fast - cut;
   TaskGraph steps;
   const auto input_curve = steps.add("input curve", {}, [&] { timed("input curve", [&] { sample_input_curve(); }); });
@@ -119,7 +132,7 @@ GearFigures GearAnalysis::run() {
     timed("input over temperature", [&] { input_over_temperature(); });
   });
   const auto curve = steps.add("fast curve", {}, [&] {
-    timed("fast curve", [&] { fast.solve(curve_apart_ ? *fc_.st : *fa_.st, 0, cut); });
+    timed("fast curve", [&] { fast.solve(fast_curve_apart_ ? *fc_.st : *fa_.st, 0, cut); });
   });
   std::vector<TaskGraph::Id> curve_parts{curve};
   if (cut < n_fast)
@@ -127,7 +140,7 @@ GearFigures GearAnalysis::run() {
       timed("fast curve, last sixth", [&] { fast.solve(*fb_.st, cut, n_fast); });
     }));
   const auto curve_known = steps.add("fast curve figures", curve_parts, [&] {
-    fast_curve_positions_ = curve_apart_ ? fc_.st->positions() : fa_.st->positions() + fb_.st->positions();
+    fast_curve_positions_ = fast_curve_apart_ ? fc_.st->positions() : fa_.st->positions() + fb_.st->positions();
     fast_curve_figures(fast.finish());
   });
   // Study B: the fast stall (the curve's lobes searched on the curve's study, one solve on the
@@ -164,7 +177,7 @@ GearFigures GearAnalysis::run() {
   // session, the prototype on one thread: the two halves 14 + 11 -> 8 + 8 Newton steps, 8 + 6
   // -> 4 + 3 factorisations, 3.4 -> 2.4 s).
   TaskGraph::Id on_curve_mesh = near;
-  if (curve_apart_)
+  if (fast_curve_apart_)
     on_curve_mesh = steps.add("k_a effective on the curve's mesh", {near, stall}, [&] {
       if (!fast_stable_ || !(g_.working_amplitude > 0)) return;
       const int c0 = fc_.st->positions();
@@ -217,12 +230,21 @@ GearFigures GearAnalysis::run() {
   // prototype 0.6 s) fills a worker's wait rather than lengthening the input study's chain.
   steps.add("input stiffness", {input_curve}, [&] { timed("input stiffness", [&] { input_local_stiffness(); }); });
   steps.run(g_.threads);
-  if (curve_apart_)
+  if (input_curve_apart_ && fast_curve_apart_ && fast_mesh_ == d_.mesh_quality)
     note(fmt::format("both curves solved on the {} mesh (the cell's: {}); their direct solves (stall, k_in, the "
                      "stable point, k_a local and effective, fast stall, temperatures) on the cell's; the input "
                      "curve's positions enter the demagnetisation margins (the magnets' corners are meshed alike "
                      "on every preset), the fast curve's do not",
                      to_string(g_.fast_curve_mesh), to_string(d_.mesh_quality)));
+  else if (fast_mesh_ != d_.mesh_quality)
+    note(fmt::format("the input stage's direct solves (stall, k_in, the static test, damping, displacement ratio) on "
+                     "the {} mesh, the fast stage's (its stable point, k_a local and effective, fast stall, "
+                     "temperatures) on the {} mesh (fast_mesh_quality); the input curve on the {} mesh{}, the fast "
+                     "curve on the {}{}",
+                     to_string(d_.mesh_quality), to_string(fast_mesh_), to_string(g_.fast_curve_mesh),
+                     input_curve_apart_ ? " (its positions enter the demagnetisation margins)" : "",
+                     to_string(g_.fast_curve_mesh),
+                     fast_curve_apart_ ? "" : " (on the fast stage's direct-solve studies themselves)"));
   if (fast_stable_ && fs_.st) extrapolate_local_stiffness();
   if (fast_stable_) {
     // The quadrature, its first round read from the two studies' forces (further rounds, if
@@ -254,7 +276,7 @@ GearFigures GearAnalysis::run_input_stage() {
   // The input curve where the whole analysis samples it (run), so that its input figures are
   // this run's bit for bit.
   choose_curves_mesh();
-  if (curve_apart_) {
+  if (input_curve_apart_) {
     ic_ = std::make_unique<study::SlidingStudy>(curves_cell(), so_, "input");
     ic_->setup();
   }
@@ -344,7 +366,8 @@ void GearAnalysis::note(const std::string& s) {
 
 void GearAnalysis::choose_curves_mesh() {
   g_.fast_curve_mesh = fast_curve_preset();
-  curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  input_curve_apart_ = g_.fast_curve_mesh != d_.mesh_quality;
+  fast_curve_apart_ = g_.fast_curve_mesh != fast_mesh_;
 }
 
 model::RegionsModel GearAnalysis::curves_cell() const {

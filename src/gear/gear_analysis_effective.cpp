@@ -34,9 +34,28 @@ void GearAnalysis::fast_effective_stiffness() {
     return on_b(x);
   };
   const double tol = opt_.curve_tolerance;
-  if (!curve_apart_) {
-    const DescribingStiffness ds = describing_stiffness_by_solves(on_cell_mesh, g_.fast_equilibrium, g_.working_amplitude,
-                                                                  describing_points_first_round(), tol, opt_.max_doublings);
+  // A doubling's new points are solved first on studies A and B at once (nearer and farther
+  // halves, as the first round), so that it is not one thread's sweep; the quadrature then
+  // reads them (gear-n9 with its fast stage on coarse: the 64 -> 128 round 3.1 s on B alone).
+  const auto presolve_doubling = [&](int M) {
+    std::vector<double> xs;
+    for (double x : describing_points_by_distance(M))
+      if (!fa_.memo.count(x) && !fb_.memo.count(x)) xs.push_back(x);
+    const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
+    in_parallel([&] { presolve_describing_points(fa_, xs, 0, xs.size() / 2); },
+                [&] { presolve_describing_points(fb_, xs, xs.size() / 2, xs.size()); });
+    count_fast_stiffness_positions(fa_.st->positions() - a0 + fb_.st->positions() - b0);
+  };
+  if (!fast_curve_apart_) {
+    int M = describing_points_first_round();
+    DescribingStiffness ds;
+    for (int round = 0;; ++round) {
+      // One rule at M, its change against its M/2 subset: the doubling's own test.
+      ds = describing_stiffness_by_solves(on_cell_mesh, g_.fast_equilibrium, g_.working_amplitude, M, tol, 0);
+      if (ds.converged || round == opt_.max_doublings) break;
+      M *= 2;
+      presolve_doubling(M);
+    }
     g_.k_a_effective = ds.k;
     g_.k_a_effective_change = ds.change;
     g_.describing_points = ds.points;
@@ -46,9 +65,6 @@ void GearAnalysis::fast_effective_stiffness() {
   // The difference's points lie on the curve mesh's quadrature (its M divides dc's points),
   // so the curve mesh's forces there are already solved (fc_'s memo).
   const auto difference = [&](double x) { return on_cell_mesh(x) - fast_force(fc_, x); };
-  // A doubling's new points are solved first on studies A and B at once (nearer and farther
-  // halves, as the first round), so that it is not one thread's sweep; the quadrature then
-  // reads them.
   int M = describing_points_cell_round();
   DescribingStiffness dd;
   for (int round = 0;; ++round) {
@@ -56,13 +72,7 @@ void GearAnalysis::fast_effective_stiffness() {
                                         std::abs(dc.k));
     if (dd.converged || round == opt_.max_doublings) break;
     M *= 2;
-    std::vector<double> xs;
-    for (double x : describing_points_by_distance(M))
-      if (!fa_.memo.count(x) && !fb_.memo.count(x)) xs.push_back(x);
-    const int a0 = fa_.st->positions(), b0 = fb_.st->positions();
-    in_parallel([&] { presolve_describing_points(fa_, xs, 0, xs.size() / 2); },
-                [&] { presolve_describing_points(fb_, xs, xs.size() / 2, xs.size()); });
-    count_fast_stiffness_positions(fa_.st->positions() - a0 + fb_.st->positions() - b0);
+    presolve_doubling(M);
   }
   g_.k_a_effective = dc.k + dd.k;
   // The two measured changes in N/m, summed, as a fraction of the figure.
@@ -106,8 +116,8 @@ int GearAnalysis::describing_points_cell_round() const {
   // missed, and so does the difference (smaller, the same phases): gear-n9, C 64 -> 128 points,
   // the difference then doubled 32 -> 64 in a round of its own after the other steps (8
   // positions on the cell's mesh, 3.1 s of thread time); it starts at 64, inside the graph.
-  const int m = curve_apart_ && k_eff_curve_mesh_.points > 0 ? k_eff_curve_mesh_.points : describing_points_first_round();
-  return curve_apart_ ? std::max(8, m / 2 - (m / 2) % 4) : m;
+  const int m = fast_curve_apart_ && k_eff_curve_mesh_.points > 0 ? k_eff_curve_mesh_.points : describing_points_first_round();
+  return fast_curve_apart_ ? std::max(8, m / 2 - (m / 2) % 4) : m;
 }
 
 // A round's M points on the cell's mesh as they are solved (on a mirror-symmetric cell a

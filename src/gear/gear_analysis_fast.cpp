@@ -44,8 +44,8 @@ void GearAnalysis::warm_start_from_curve(FastSide& side, double x) {
     const Eigen::VectorXd& a = fast_solutions_[k];
     const Eigen::VectorXd* b = k + 1 < n && fast_solutions_[k + 1].size() > 0 ? &fast_solutions_[k + 1] : nullptr;
     // The curve's samples are on study C's mesh, else on studies A and B's (twins).
-    const study::SlidingStudy& curve_study = curve_apart_ ? *fc_.st : *fa_.st;
-    const bool other_mesh = curve_apart_ ? &side != &fc_ : &side == &fs_;
+    const study::SlidingStudy& curve_study = fast_curve_apart_ ? *fc_.st : *fa_.st;
+    const bool other_mesh = fast_curve_apart_ ? &side != &fc_ : &side == &fs_;
     const auto on_side = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
       return other_mesh ? curve_study.field_at(v, side.st->common_places()) : v;
     };
@@ -202,7 +202,7 @@ void GearAnalysis::fast_local_stiffness() {
 // 0.05 N/mm): from L_B (the preset's, study B) and L_S (study S's),
 // k_inf = (L_S k_S - L_B k_B) / (L_S - L_B).
 void GearAnalysis::extrapolate_local_stiffness() {
-  const double LB = gap_layers(d_.mesh_quality), LS = std::max<double>(LB, kLocalStiffnessGapLayers);
+  const double LB = gap_layers(fast_mesh_), LS = std::max<double>(LB, kLocalStiffnessGapLayers);
   const double kS = g_.k_a, kB = g_.k_a_at_gap_layers.first;
   if (!(LS > LB) || kB == 0) {
     g_.k_a_at_gap_layers = {0, 0};  // one mesh's stencil: nothing extrapolated
@@ -272,7 +272,7 @@ std::pair<double, double> climb_to_peak(const std::function<double(double)>& F, 
 // force is stationary, the coarse mesh's error in placing it costs nothing to first order).
 void GearAnalysis::fast_stall(FastSide& side) {
   say("fast-stage stall force");
-  FastSide& search = curve_apart_ ? fc_ : side;
+  FastSide& search = fast_curve_apart_ ? fc_ : side;
   const double d = h_fast_ / 8;
   const int reach = 4 * std::max(1, opt_.sample_factor);
   const auto F = [&](double x) { return std::abs(fast_force(search, x)); };

@@ -182,7 +182,7 @@ class GearAnalysis {
   void presolve_describing_points(FastSide& side, const std::vector<double>& xs, size_t first, size_t last);
   // The fast curve on a mesh of its own (AnalysisOptions::fast_curve_mesh): its preset.
   MeshPreset fast_curve_preset() const;
-  void choose_curves_mesh();  // g_.fast_curve_mesh and curve_apart_ (run and run_input_stage alike)
+  void choose_curves_mesh();  // g_.fast_curve_mesh and the two *_curve_apart_ (run and run_input_stage alike)
   model::RegionsModel curves_cell() const;  // the cell on the curves' preset (g_.fast_curve_mesh)
   double working_amplitude();
   void amplitude_figures();
@@ -221,6 +221,10 @@ class GearAnalysis {
   std::function<void(const std::string&)> progress_;
   std::mutex progress_mutex_;
   const model::RegionsModel cell_;
+  // The fast stage's direct-solve studies (A, B, S) on their own preset (fast_stage_mesh: the
+  // design's fast_mesh_quality, else its mesh_quality) and that cell; the input's on cell_.
+  const MeshPreset fast_mesh_;
+  const model::RegionsModel fast_cell_;
   double per_device_ = 1, ls_ = 0, lf_ = 0;
   double x_fast_peak_curve_ = 0, x_fast_peak_ = 0;  // the fast curve's peak; refined by the stall's parabola
   double h_fast_ = 0;                               // the fast curve's sample spacing
@@ -237,8 +241,8 @@ class GearAnalysis {
   // k_in's stencil: the input study's twin (same strips), started from the curve's sample
   // nearest the stable point (its shared unknowns), so that it runs beside the stall.
   std::unique_ptr<study::SlidingStudy> in_k_;
-  // The input curve's study when the curves have a mesh of their own (curve_apart_: the fast
-  // curve's preset), else none and the curve is on in_ (gear_analysis_input.cpp).
+  // The input curve's study when the curves have a mesh of their own (input_curve_apart_: the
+  // fast curve's preset), else none and the curve is on in_ (gear_analysis_input.cpp).
   std::unique_ptr<study::SlidingStudy> ic_;
   study::SlidingStudy& input_curve_study() { return ic_ ? *ic_ : *in_; }
   // A shared-unknown start on in_ (and its twin) from one of the input curve's samples.
@@ -255,7 +259,9 @@ class GearAnalysis {
   FastSide fs_;       // the local k_a's stencil: the cell with a finer inner gap (see run)
   FastSide fc_;       // the fast curve's study, when on a mesh of its own (and the fast stall's)
   DescribingStiffness k_eff_curve_mesh_;  // k_a effective's quadrature on study C's mesh
-  bool curve_apart_ = false;
+  // The curves on a mesh of their own: the input curve when its preset is not the cell's, the
+  // fast curve when it is not the fast stage's direct solves' (then study C, fc_).
+  bool input_curve_apart_ = false, fast_curve_apart_ = false;
   std::unique_ptr<TrigInterpolant> fin_, ffast_;
   std::vector<Eigen::VectorXd> fast_solutions_;  // the fast curve's samples (warm starts)
   bool odd_ = false;                              // mirror-symmetric cell: odd forces

@@ -170,7 +170,8 @@ void GearAnalysis::plan_device() {
 }
 
 // The device's mesh preset: the one asked for (--device-mesh) for both parts; else the static
-// test on `coarse` paired with the coarse cell, the fast-stage stiffness on the cell's own.
+// test on `coarse` paired with the coarse cell, the fast-stage stiffness on the fast stage's own
+// (the cell's unless the design sets fast_mesh_quality).
 // Measured (README, "A cheaper device, paired"; against the same analysis at `normal` with a
 // `normal` device): the coarse pair keeps the static test's stall force, k_in, k_in,test and
 // k_a,test within 9e-4 on the prototype and the n = 4 gear (the draft device itself: 1.8e-3)
@@ -178,14 +179,18 @@ void GearAnalysis::plan_device() {
 // 0.2 % the defaults hold, so the fast-stage stiffness is not paired unless asked.
 MeshPreset GearAnalysis::device_mesh(bool static_test) const {
   if (opt_.device_mesh) return *opt_.device_mesh;
-  return static_test ? MeshPreset::Coarse : d_.mesh_quality;
+  return static_test ? MeshPreset::Coarse : fast_mesh_;
 }
 GearDesign GearAnalysis::device_design(bool static_test) const {
   GearDesign d = d_;
-  d.mesh_quality = device_mesh(static_test);
+  set_mesh_preset(d, device_mesh(static_test));
   return d;
 }
-bool GearAnalysis::device_paired(bool static_test) const { return device_mesh(static_test) != d_.mesh_quality; }
+// Paired where the device's preset is not that of the cell studies its figures join: the
+// input's for the static test, the fast stage's for its stiffness.
+bool GearAnalysis::device_paired(bool static_test) const {
+  return device_mesh(static_test) != (static_test ? d_.mesh_quality : fast_mesh_);
+}
 
 void GearAnalysis::device_part(int part) {
   const auto td = Clock::now();

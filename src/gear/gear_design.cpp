@@ -163,6 +163,7 @@ GearDesign Parser::parse() {
 
 GearDesign Parser::parse_document(const YAML::Node& root) {
   y_.allow_keys(root, "", {"model", "description", "temperature_C", "temperature_range_C", "scope", "mesh_quality",
+                           "fast_mesh_quality",
                            "common_length_mm", "periods", "structural_mass_kg", "materials", "stator", "input", "fast",
                            "operating_case"});
   const std::string kind = y_.text(root["model"], "model");
@@ -205,6 +206,14 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
       d.mesh_quality = parse_mesh_preset(preset);
     } catch (const std::invalid_argument&) {
       y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
+    }
+  }
+  if (root["fast_mesh_quality"]) {
+    const std::string preset = y_.text(root["fast_mesh_quality"], "fast_mesh_quality");
+    try {
+      d.fast_mesh_quality = parse_mesh_preset(preset);
+    } catch (const std::invalid_argument&) {
+      y_.fail("fast_mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
     }
   }
   if (const YAML::Node oc = root["operating_case"]) {
@@ -421,6 +430,13 @@ int gap_layers(MeshPreset p) {
   }
   return 3;
 }
+MeshPreset fast_stage_mesh(const GearDesign& d) { return d.fast_mesh_quality.value_or(d.mesh_quality); }
+
+void set_mesh_preset(GearDesign& d, MeshPreset p) {
+  d.mesh_quality = p;
+  d.fast_mesh_quality.reset();
+}
+
 MeshPreset parse_mesh_preset(const std::string& s) { return parse_choice<MeshPreset>(mesh_presets(), s, "mesh preset"); }
 std::string to_string(MeshPreset p) { return choice_name(mesh_presets(), p); }
 

@@ -14,6 +14,7 @@
 // z = 0 (mirror z -> -z combined with reversing every magnet), so all axial forces vanish at
 // zero shift: an equilibrium, stable or not.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,11 @@ struct GearDesign {
   double T_lo_C = 20, T_hi_C = 95;       // temperature_range_C
   Scope scope = Scope::Cell;                   // default scope
   MeshPreset mesh_quality = MeshPreset::Normal;
+  // The fast stage's direct solves (its k_a stencils, k_a effective, fast stall, temperatures)
+  // on a preset of their own (fast_mesh_quality:), where its figures converge on a coarser mesh
+  // than the input's; unset: mesh_quality. Any override of the preset (--mesh, a sizing
+  // search's mesh) sets both: set_mesh_preset.
+  std::optional<MeshPreset> fast_mesh_quality;
   double L = 0;                          // m, common length of all three stages
   int periods = 1;                       // common lengths in the device
   double structural_mass = 0;            // kg: bearings, end caps, rod ends, fasteners
@@ -147,6 +153,11 @@ struct GearDesign {
 };
 
 // Reads and validates a gear design; every problem is an InputError naming file and key.
+// The fast stage's direct-solve preset (fast_mesh_quality, else mesh_quality).
+MeshPreset fast_stage_mesh(const GearDesign& d);
+// One preset for every study: what --mesh and a sizing search's mesh mean.
+void set_mesh_preset(GearDesign& d, MeshPreset p);
+
 GearDesign load_gear_design(const std::string& path);
 // The same for a document already in memory (e.g. an optimiser's candidate): `name_for_errors`
 // names it in messages, and relative file paths inside resolve against its directory.

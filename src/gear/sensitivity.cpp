@@ -50,7 +50,7 @@ std::vector<SensitivityRow> sensitivities(const std::string& path, const std::ve
         std::vector<std::string> o = overrides;
         o.push_back(fmt::format("{}={:.12g}", row.key, v));
         GearDesign d = load_gear_design_with(path, o);
-        if (mesh) d.mesh_quality = *mesh;
+        if (mesh) set_mesh_preset(d, *mesh);
         at[side] = sensitivity_figures(analyze_gear(d, options));
       }
       row.minus = at[0], row.plus = at[1];
