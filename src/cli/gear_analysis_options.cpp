@@ -27,7 +27,7 @@ void add_set_option(CLI::App* c, std::vector<std::string>& overrides) {
 
 void add_gear_analysis_options(CLI::App* c, GearAnalysisArgs& a) {
   a.command = c;
-  c->add_option("--mesh", a.mesh, "mesh quality preset, overriding the design's: coarse | draft | normal | fine")
+  c->add_option("--mesh", a.mesh, "mesh quality preset for every study, overriding the design's (its fast_mesh_quality too): coarse | draft | normal | fine")
       ->check(CLI::IsMember(gear::mesh_presets()));
   add_set_option(c, a.overrides);
   c->add_option("--input-steps", a.input_steps, "positions over one tooth pitch (default: from the counts, >= 3 per shortest cogging period)")->check(CLI::Range(8, 2000));
