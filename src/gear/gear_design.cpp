@@ -200,22 +200,17 @@ GearDesign Parser::parse_document(const YAML::Node& root) {
       y_.fail("scope", "expected cell or device (got '" + scope + "')");
     }
   }
-  if (root["mesh_quality"]) {
-    const std::string preset = y_.text(root["mesh_quality"], "mesh_quality");
+  // A mesh preset named at `key`, refused naming the presets otherwise.
+  const auto preset_at = [&](const char* key) {
+    const std::string preset = y_.text(root[key], key);
     try {
-      d.mesh_quality = parse_mesh_preset(preset);
+      return parse_mesh_preset(preset);
     } catch (const std::invalid_argument&) {
-      y_.fail("mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
+      y_.fail(key, "expected " + mesh_presets_text() + " (got '" + preset + "')");
     }
-  }
-  if (root["fast_mesh_quality"]) {
-    const std::string preset = y_.text(root["fast_mesh_quality"], "fast_mesh_quality");
-    try {
-      d.fast_mesh_quality = parse_mesh_preset(preset);
-    } catch (const std::invalid_argument&) {
-      y_.fail("fast_mesh_quality", "expected " + mesh_presets_text() + " (got '" + preset + "')");
-    }
-  }
+  };
+  if (root["mesh_quality"]) d.mesh_quality = preset_at("mesh_quality");
+  if (root["fast_mesh_quality"]) d.fast_mesh_quality = preset_at("fast_mesh_quality");
   if (const YAML::Node oc = root["operating_case"]) {
     // The motion the working-amplitude figures (k_a effective, f_n effective) are for: the
     // input's amplitude (the fast stage's is n times it) or the fast stage's own, and where
