@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include <fmt/core.h>
@@ -153,7 +154,10 @@ void add_analyze_command(CLI::App& app) {
     if (!a->sensitivity_keys.empty()) {
       const double step = a->sensitivity_step_pct / 100;
       Progress progress("zgear analyze --sensitivity", quiet_requested(*c), std::cerr, isatty(2) != 0);
-      const auto rows = gear::sensitivities(a->design, a->analysis.overrides, a->sensitivity_keys, step, d.mesh_quality,
+      // The base's presets: --mesh's for every study, else the design's own (both stages').
+      const std::optional<gear::MeshPreset> mesh =
+          a->analysis.mesh.empty() ? std::nullopt : std::optional<gear::MeshPreset>(d.mesh_quality);
+      const auto rows = gear::sensitivities(a->design, a->analysis.overrides, a->sensitivity_keys, step, mesh,
                                             analysis_options(a->analysis, d), [&](const std::string& s) { progress(s); });
       const gear::SensitivityFigures base = gear::sensitivity_figures(g);
       const std::string smd = report::sensitivity_markdown(rows, base, step, gear::to_string(d.mesh_quality));
