@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
     const gear::GearFigures g = gear::analyze_gear(d, o);
     const std::string name = f.substr(f.find_last_of('/') + 1);
     // "draft/coarse": the design's fast stage on a preset of its own (fast_mesh_quality).
-    const std::string mesh = gear::to_string(d.mesh_quality) +
-                             (gear::fast_stage_mesh(d) != d.mesh_quality ? "/" + gear::to_string(gear::fast_stage_mesh(d)) : "");
+    const gear::MeshPreset fast_mesh = gear::fast_stage_mesh(d);
+    const std::string mesh =
+        gear::to_string(d.mesh_quality) + (fast_mesh != d.mesh_quality ? "/" + gear::to_string(fast_mesh) : "");
     std::printf("%-26s %12s %3d %9d %5d %8.2f %8.2f %6d %8d %8.1e %8.1e %7.1f %8.1f %9d\n", name.c_str(),
                 mesh.c_str(), threads, g.unknowns, g.positions, double(g.newton_iterations) / g.positions,
                 double(g.factorizations) / g.positions, g.solves, g.analyses, std::max(g.input_curve_error, g.input_slope_change),

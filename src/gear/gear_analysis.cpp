@@ -5,6 +5,7 @@
 namespace zg::gear::detail {
 
 namespace {
+// The design's periodic cell meshed on preset p.
 model::RegionsModel cell_on(GearDesign d, MeshPreset p) {
   d.mesh_quality = p;
   return expand_gear(d, Scope::Cell);
@@ -370,11 +371,7 @@ void GearAnalysis::choose_curves_mesh() {
   fast_curve_apart_ = g_.fast_curve_mesh != fast_mesh_;
 }
 
-model::RegionsModel GearAnalysis::curves_cell() const {
-  GearDesign dc = d_;
-  dc.mesh_quality = g_.fast_curve_mesh;
-  return expand_gear(dc, Scope::Cell);
-}
+model::RegionsModel GearAnalysis::curves_cell() const { return cell_on(d_, g_.fast_curve_mesh); }
 
 // Period of the largest ripple harmonic.
 double GearAnalysis::dominant_period(const TrigInterpolant& f) {
