@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gear/convergence_check.hpp"
+#include "report/convergence_report.hpp"
 
 using namespace zg;
 
@@ -21,4 +22,59 @@ TEST(ConvergenceCheck, TheDemagnetisationMarginChangesRelativeToItsWorkingPoint)
   EXPECT_TRUE(c.converged());
   b.demag_min_margin = -4e3;  // the working point 0.4 % off
   EXPECT_FALSE(gear::compare_figures(a, b, 2e-3).converged());
+}
+
+// `--check`'s cheaper meshes: each stage one preset coarser where it is not coarse already,
+// the other stage kept where it was (an input trial pins the fast stage's preset, which
+// otherwise follows mesh_quality down).
+TEST(ConvergenceCheck, CoarserTrialsMakeOneStageOnePresetCoarser) {
+  gear::GearDesign d;
+  d.mesh_quality = gear::MeshPreset::Normal;
+  auto trials = gear::coarser_mesh_trials(d);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[0].stage, "fast stage");
+  EXPECT_EQ(trials[0].design.mesh_quality, gear::MeshPreset::Normal);
+  EXPECT_EQ(gear::fast_stage_mesh(trials[0].design), gear::MeshPreset::Draft);
+  EXPECT_EQ(trials[1].stage, "input stage");
+  EXPECT_EQ(trials[1].design.mesh_quality, gear::MeshPreset::Draft);
+  EXPECT_EQ(gear::fast_stage_mesh(trials[1].design), gear::MeshPreset::Normal);
+  EXPECT_EQ(trials[1].presets(), "mesh_quality: draft, fast_mesh_quality: normal");
+  // gear-n9's presets: draft, its fast stage on coarse: only the input can go coarser.
+  d.mesh_quality = gear::MeshPreset::Draft;
+  d.fast_mesh_quality = gear::MeshPreset::Coarse;
+  trials = gear::coarser_mesh_trials(d);
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].stage, "input stage");
+  EXPECT_EQ(trials[0].presets(), "mesh_quality: coarse, fast_mesh_quality: coarse");
+  d.mesh_quality = gear::MeshPreset::Coarse;
+  EXPECT_TRUE(gear::coarser_mesh_trials(d).empty());
+}
+
+// The cheaper meshes' table: each trial's largest change (against the same refined run) and
+// whether it stays within the tolerance; a line names the presets of a trial that does.
+TEST(ConvergenceCheck, TheReportSaysWhichCheaperMeshKeepsEveryFigure) {
+  gear::GearFigures base, refined, fast_coarse, input_coarse;
+  base.stall_force = 1000, refined.stall_force = 1001, base.k_a = 50e3, refined.k_a = 50.05e3;
+  fast_coarse = base, fast_coarse.k_a = 50.12e3;      // -0.140 % from the refined run
+  input_coarse = base, input_coarse.stall_force = 998; // +0.300 %
+  gear::GearDesign d;
+  d.mesh_quality = gear::MeshPreset::Draft;
+  const auto trials = gear::coarser_mesh_trials(d);
+  ASSERT_EQ(trials.size(), 2u);
+  const gear::ConvergenceCheck cc = gear::compare_figures(base, refined);
+  ASSERT_TRUE(cc.converged());
+  const std::vector<gear::MeshTrialResult> results{{trials[0], gear::compare_figures(fast_coarse, refined), 1, 2, 3.0},
+                                                   {trials[1], gear::compare_figures(input_coarse, refined), 1, 2, 3.0}};
+  const std::string md = report::convergence_markdown(cc, base, refined, results);
+  EXPECT_NE(md.find("| fast stage | mesh_quality: draft, fast_mesh_quality: coarse |"), std::string::npos) << md;
+  EXPECT_NE(md.find("+0.300 % (stall force (cell)) | NO |"), std::string::npos) << md;
+  EXPECT_NE(md.find("With mesh_quality: draft, fast_mesh_quality: coarse every figure stays within"), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("With mesh_quality: coarse"), std::string::npos) << md;
+  const nlohmann::json j = report::convergence_json(cc, base, refined, results);
+  ASSERT_EQ(j["coarser_meshes"].size(), 2u);
+  EXPECT_TRUE(j["coarser_meshes"][0]["converged"].get<bool>());
+  EXPECT_NEAR(j["coarser_meshes"][0]["largest_change"].get<double>(), (50.05e3 - 50.12e3) / 50.05e3, 1e-15);
+  EXPECT_EQ(j["coarser_meshes"][1]["largest_change_figure"], "stall force (cell)");
+  EXPECT_FALSE(j["coarser_meshes"][1]["converged"].get<bool>());
 }

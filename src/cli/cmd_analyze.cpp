@@ -93,7 +93,9 @@ void add_analyze_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 20.0));
   c->add_flag("--check", a->check,
               "also run the analysis on a mesh refined once with twice the curve samples, and report each "
-              "figure's change (DIR/check.json, check.md; converged: every change within 0.2 %)");
+              "figure's change (DIR/check.json, check.md; converged: every change within 0.2 %); where converged, "
+              "also each stage's preset one step coarser against the same refined run, so that check.md says "
+              "whether a cheaper mesh would do");
   c->callback([a, c] {
     check_output_directory(a->out);
     // The sensitivity keys are checked before any work (a typo found after minutes is no help).
@@ -173,9 +175,20 @@ void add_analyze_command(CLI::App& app) {
       gear::GearDesign dr;
       const gear::GearFigures gr = run_gear_analysis(a->design, refined, "analyze --check", dr);
       const gear::ConvergenceCheck cc = gear::compare_figures(g, gr);
+      // Where the default has converged, each stage one preset coarser against the same
+      // refined run: whether a cheaper mesh would do (check.md's last table).
+      std::vector<gear::MeshTrialResult> trials;
+      if (cc.converged())
+        for (gear::MeshTrial& t : gear::coarser_mesh_trials(d)) {
+          Progress progress("zgear analyze --check, the " + t.stage + " coarser", quiet_requested(*c), std::cerr,
+                            isatty(2) != 0);
+          const gear::GearFigures gt =
+              gear::analyze_gear(t.design, analysis_options(a->analysis, t.design), [&](const std::string& s) { progress(s); });
+          trials.push_back({std::move(t), gear::compare_figures(gt, gr), gt.unknowns, gt.positions, gt.time_s});
+        }
       report::write_atomically(a->out + "/check.json",
-                               [&](std::ostream& os) { os << report::convergence_json(cc, g, gr).dump(2) << "\n"; });
-      const std::string cmd = report::convergence_markdown(cc, g, gr);
+                               [&](std::ostream& os) { os << report::convergence_json(cc, g, gr, trials).dump(2) << "\n"; });
+      const std::string cmd = report::convergence_markdown(cc, g, gr, trials);
       report::write_atomically(a->out + "/check.md", [&](std::ostream& os) { os << cmd; });
       std::cout << "\n" << cmd;
     }

@@ -56,4 +56,26 @@ ConvergenceCheck compare_figures(const GearFigures& a, const GearFigures& b, dou
   return c;
 }
 
+std::string MeshTrial::presets() const {
+  return "mesh_quality: " + to_string(design.mesh_quality) + ", fast_mesh_quality: " + to_string(fast_stage_mesh(design));
+}
+
+std::vector<MeshTrial> coarser_mesh_trials(const GearDesign& d) {
+  const auto coarser = [](MeshPreset p) { return static_cast<MeshPreset>(static_cast<int>(p) - 1); };
+  const MeshPreset input = d.mesh_quality, fast = fast_stage_mesh(d);
+  std::vector<MeshTrial> trials;
+  if (fast != MeshPreset::Coarse) {
+    MeshTrial t{"fast stage", d};
+    t.design.fast_mesh_quality = coarser(fast);
+    trials.push_back(std::move(t));
+  }
+  if (input != MeshPreset::Coarse) {
+    MeshTrial t{"input stage", d};
+    t.design.mesh_quality = coarser(input);
+    t.design.fast_mesh_quality = fast;
+    trials.push_back(std::move(t));
+  }
+  return trials;
+}
+
 }  // namespace zg::gear

@@ -28,4 +28,23 @@ AnalysisOptions refined_options(const AnalysisOptions& base);
 // run did not compute is left out).
 ConvergenceCheck compare_figures(const GearFigures& base, const GearFigures& refined, double tolerance = 2e-3);
 
+// The cheaper meshes `--check` tries against the same refined run, so that a user learns
+// whether a coarser preset would do: the design with one stage's preset one step coarser,
+// where that stage is not on coarse already — the fast stage's direct solves
+// (fast_mesh_quality), or the input's (mesh_quality, the fast stage kept on its preset).
+struct MeshTrial {
+  std::string stage;  // "fast stage" or "input stage": the one made coarser
+  GearDesign design;  // the design on the trial's presets
+  std::string presets() const;  // e.g. "mesh_quality: draft, fast_mesh_quality: coarse"
+};
+std::vector<MeshTrial> coarser_mesh_trials(const GearDesign& d);
+
+// A trial analysed: its figures against the refined run's.
+struct MeshTrialResult {
+  MeshTrial trial;
+  ConvergenceCheck check;
+  int unknowns = 0, positions = 0;
+  double time_s = 0;
+};
+
 }  // namespace zg::gear

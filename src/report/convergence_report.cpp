@@ -4,10 +4,22 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
+
 namespace zg::report {
 
+namespace {
+// The figure that moved most (relative to the tolerance: every change is measured so).
+const gear::FigureChange* largest_change(const gear::ConvergenceCheck& c) {
+  const gear::FigureChange* worst = nullptr;
+  for (const auto& f : c.figures)
+    if (!worst || std::abs(f.change) > std::abs(worst->change)) worst = &f;
+  return worst;
+}
+}  // namespace
+
 nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                const gear::GearFigures& refined) {
+                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials) {
   nlohmann::json j;
   j["tolerance"] = c.tolerance;
   j["converged"] = c.converged();
@@ -20,11 +32,28 @@ nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::Gea
   j["figures"] = figs;
   j["default_run"] = {{"unknowns", base.unknowns}, {"positions", base.positions}, {"time_s", base.time_s}};
   j["refined_run"] = {{"unknowns", refined.unknowns}, {"positions", refined.positions}, {"time_s", refined.time_s}};
+  nlohmann::json tj = nlohmann::json::array();
+  for (const auto& t : trials) {
+    nlohmann::json changes = nlohmann::json::object();
+    for (const auto& f : t.check.figures) changes[f.name] = f.change;
+    const gear::FigureChange* worst = largest_change(t.check);
+    tj.push_back({{"coarser", t.trial.stage},
+                  {"mesh_quality", gear::to_string(t.trial.design.mesh_quality)},
+                  {"fast_mesh_quality", gear::to_string(gear::fast_stage_mesh(t.trial.design))},
+                  {"converged", t.check.converged()},
+                  {"largest_change", worst ? worst->change : 0.0},
+                  {"largest_change_figure", worst ? worst->name : ""},
+                  {"changes", changes},
+                  {"unknowns", t.unknowns},
+                  {"positions", t.positions},
+                  {"time_s", t.time_s}});
+  }
+  j["coarser_meshes"] = tj;
   return j;
 }
 
 std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                 const gear::GearFigures& refined) {
+                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials) {
   std::string s = fmt::format(
       "# Convergence check\n\nDefault: {} unknowns, {} positions, {:.1f} s. Refined (mesh sizes halved, twice the "
       "samples): {} unknowns, {} positions, {:.1f} s.\n\n| figure | default | refined | change | within {:.1f} % |\n"
@@ -36,6 +65,23 @@ std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::Ge
                      100 * f.change, f.within ? "yes" : "NO");
   s += c.converged() ? "\nConverged: every figure within the tolerance.\n"
                      : "\nNOT converged: the figures marked NO move by more than the tolerance under refinement.\n";
+  if (trials.empty()) return s;
+  s += fmt::format(
+      "\n## Cheaper meshes\n\nThe design with one stage's preset one step coarser, against the same refined run "
+      "(the default's time: {:.1f} s).\n\n| coarser | presets | unknowns | time | largest change | within {:.1f} % |\n"
+      "|---|---|---|---|---|---|\n",
+      base.time_s, 100 * c.tolerance);
+  for (const auto& t : trials) {
+    const gear::FigureChange* worst = largest_change(t.check);
+    s += fmt::format("| {} | {} | {} | {:.1f} s | {} | {} |\n", t.trial.stage, t.trial.presets(), t.unknowns, t.time_s,
+                     worst ? fmt::format("{:+.3f} % ({})", 100 * worst->change, worst->name) : "-",
+                     t.check.converged() ? "yes" : "NO");
+  }
+  for (const auto& t : trials)
+    if (t.check.converged())
+      s += fmt::format("\nWith {} every figure stays within the tolerance of the refined run: the {} could be meshed "
+                       "so ({:.1f} s against {:.1f} s).\n",
+                       t.trial.presets(), t.trial.stage, t.time_s, base.time_s);
   return s;
 }
 

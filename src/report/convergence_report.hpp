@@ -1,7 +1,9 @@
-// `analyze --check`'s report: each figure of the default and the refined run, and its change.
+// `analyze --check`'s report: each figure of the default and the refined run, and its change;
+// then the cheaper meshes tried against the same refined run (gear::coarser_mesh_trials).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "gear/convergence_check.hpp"
 #include "gear/gear_analysis.hpp"
@@ -9,8 +11,8 @@
 namespace zg::report {
 
 nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                const gear::GearFigures& refined);
+                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {});
 std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                 const gear::GearFigures& refined);
+                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {});
 
 }  // namespace zg::report
