@@ -130,59 +130,18 @@ TEST(OptimizeKnownOptimum, MinimumMassOnTheStallConstraintInThreeParameters) {
   fs::remove_all(dir);
 }
 
-// Issue 12: a damping sleeve sized to a damping ratio, the optimum known by construction.
-// Minimise the total mass of the n = 4 gear with a copper sleeve lining its stator bore over
-// the sleeve's thickness, with the eddy damping ratio zeta_a at least zeta*: the sleeve only
-// adds copper, and zeta_a grows with its thickness, so the optimum is the thickness t* whose
-// zeta_a is zeta*. zeta* is the engine's own zeta_a at t* = 0.3 mm (the search's evaluation
-// of that point).
-TEST(OptimizeKnownOptimum, SleeveThicknessSizedToADampingRatio) {
-  const fs::path dir = fs::temp_directory_path() / ("zgear_opt_sleeve_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  {
-    YAML::Node d = YAML::LoadFile(std::string(ZGEAR_SOURCE_DIR) + "/designs/gear-n4-compact.yaml");
-    d["stator"]["sleeve"] = YAML::Load("{material: copper, thickness_mm: 0.2}");
-    std::ofstream(dir / "base.yaml") << d;
-  }
-  const double lo = 0.05, hi = 0.6, t_star = 0.3;
-  const auto write_spec = [&](double zeta_lo) {
-    const double tol = 0.5;  // a wide band above zeta*: only its lower end can bind
-    std::ofstream s(dir / "spec.yaml");
-    s << "model: gear_spec\nbase: " << (dir / "base.yaml").string() << "\n"
-      << "parameters:\n  stator.sleeve.thickness_mm: [" << lo << ", " << hi << "]\n"
-      << "targets: {min_clearance_mm: 0.1, damping_ratio: {value: " << fmt::format("{:.9f}", zeta_lo + tol)
-      << ", tolerance: " << tol << "}}\n"
-      << "objective: min_total_mass\n"
-      << "search: {starts: 1, max_evaluations: 16, xtol_rel: 0.002, initial_step: 0.2, input_steps: 8, mesh: coarse, confirm: false}\n";
-  };
-  write_spec(0.01);
-  opt::SizingSpec spec = opt::load_sizing_spec((dir / "spec.yaml").string());
-  ASSERT_TRUE(opt::needs_fast_stage(spec));
-  const opt::Evaluation at = opt::evaluate_candidate(spec, 0, {(t_star - lo) / (hi - lo)}, opt::EvalMode::Search);
-  ASSERT_TRUE(at.ok) << at.reason;
-  ASSERT_NEAR(at.values[0], t_star, 1e-12);
-  const double zeta_star = at.figures.zeta_a;
-  ASSERT_GT(zeta_star, 0);
-  write_spec(zeta_star);
-  spec = opt::load_sizing_spec((dir / "spec.yaml").string());
-  const opt::SizingRun run = opt::run_sizing(spec);
-  ASSERT_TRUE(run.best.has_value()) << run.stop_reason;
-  const opt::Evaluation& best = run.history[*run.best];
-  std::cout << "sleeve " << best.values[0] << " mm (t* " << t_star << "), zeta_a " << best.figures.zeta_a << " (zeta* " << zeta_star
-            << ") after " << run.history.size() << " evaluations\n";
-  EXPECT_GE(best.figures.zeta_a, zeta_star);
-  // Measured: 0.300012 mm after 10 evaluations; xtol_rel 0.002 of the normalised point is
-  // ~0.0006 mm here.
-  EXPECT_NEAR(best.values[0], t_star, 0.002);
-  fs::remove_all(dir);
-}
-
-// Issue 12: a sleeve's material as well as its thickness (`choices:`). The same n = 4 gear and
-// bore sleeve, the material copper or aluminium (6061-T6), zeta* the engine's own zeta_a for
-// an aluminium sleeve of t* = 0.3 mm. Each material's branch is the 1-D problem above, so the
-// aluminium branch's optimum is t* by construction; a thin sleeve's damping grows as sigma t
-// and its mass as rho t, so the copper branch needs ~t* sigma_Al / sigma_Cu and weighs
-// rho_Cu sigma_Al / (rho_Al sigma_Cu) = 1.43 times the aluminium sleeve: aluminium wins.
+// Issue 12: a damping sleeve sized to a damping ratio, the optimum known by construction, and
+// its material as well as its thickness (`choices:`). Minimise the total mass of the n = 4 gear
+// with a sleeve lining its stator bore over the sleeve's thickness, the material copper or
+// aluminium (6061-T6), with the eddy damping ratio zeta_a at least zeta*: the sleeve only adds
+// metal, and zeta_a grows with its thickness, so each material's optimum is the thickness
+// whose zeta_a is zeta*. zeta* is the engine's own zeta_a for an aluminium sleeve of t* = 0.3
+// mm (the search's evaluation of that point), so the aluminium branch's optimum is t* by
+// construction. (Each branch is a 1-D search; the copper-only 1-D test this one grew from was
+// dropped in the thirty-third session: the same search on the same gear, 41 s of CI.) A thin
+// sleeve's damping grows as sigma t and its mass as rho t, so the copper branch needs ~t*
+// sigma_Al / sigma_Cu and weighs rho_Cu sigma_Al / (rho_Al sigma_Cu) = 1.43 times the
+// aluminium sleeve: aluminium wins.
 TEST(OptimizeKnownOptimum, SleeveMaterialAndThicknessSizedToADampingRatio) {
   zg::testing::TempDir dir("zgear_opt_sleeve_choice");
   {
@@ -207,6 +166,7 @@ TEST(OptimizeKnownOptimum, SleeveMaterialAndThicknessSizedToADampingRatio) {
   ASSERT_EQ(spec.combinations.size(), 2u);
   ASSERT_EQ(spec.combinations[0].choices_text(), "stator.sleeve.material=aluminium");
   ASSERT_EQ(spec.combinations[1].choices_text(), "stator.sleeve.material=copper");
+  ASSERT_TRUE(opt::needs_fast_stage(spec));
   const opt::Evaluation at = opt::evaluate_candidate(spec, 0, {(t_star - lo) / (hi - lo)}, opt::EvalMode::Search);
   ASSERT_TRUE(at.ok) << at.reason;
   EXPECT_EQ(at.design.stator_sleeve.material.name, "aluminium");
