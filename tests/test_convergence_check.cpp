@@ -63,8 +63,12 @@ TEST(ConvergenceCheck, TheReportSaysWhichCheaperMeshKeepsEveryFigure) {
   ASSERT_EQ(trials.size(), 2u);
   const gear::ConvergenceCheck cc = gear::compare_figures(base, refined);
   ASSERT_TRUE(cc.converged());
-  const std::vector<gear::MeshTrialResult> results{{trials[0], gear::compare_figures(fast_coarse, refined), 1, 2, 3.0},
-                                                   {trials[1], gear::compare_figures(input_coarse, refined), 1, 2, 3.0}};
+  std::vector<gear::MeshTrialResult> results(2);
+  for (int k : {0, 1}) {
+    results[k].trial = trials[k];
+    results[k].check = gear::compare_figures(k == 0 ? fast_coarse : input_coarse, refined);
+    results[k].unknowns = 1, results[k].positions = 2, results[k].time_s = 3.0;
+  }
   const std::string md = report::convergence_markdown(cc, base, refined, results);
   EXPECT_NE(md.find("| fast stage | mesh_quality: draft, fast_mesh_quality: coarse |"), std::string::npos) << md;
   EXPECT_NE(md.find("+0.300 % (stall force (cell)) | NO |"), std::string::npos) << md;
@@ -77,4 +81,11 @@ TEST(ConvergenceCheck, TheReportSaysWhichCheaperMeshKeepsEveryFigure) {
   EXPECT_NEAR(j["coarser_meshes"][0]["largest_change"].get<double>(), (50.05e3 - 50.12e3) / 50.05e3, 1e-15);
   EXPECT_EQ(j["coarser_meshes"][1]["largest_change_figure"], "stall force (cell)");
   EXPECT_FALSE(j["coarser_meshes"][1]["converged"].get<bool>());
+  // A trial whose analysis failed is a row saying why, and never passes.
+  std::vector<gear::MeshTrialResult> failed{results[0]};
+  failed[0].error = "the mesher refused a region";
+  const std::string fmd = report::convergence_markdown(cc, base, refined, failed);
+  EXPECT_NE(fmd.find("| the analysis failed: the mesher refused a region | NO |"), std::string::npos) << fmd;
+  EXPECT_EQ(fmd.find("could be meshed so"), std::string::npos) << fmd;
+  EXPECT_FALSE(report::convergence_json(cc, base, refined, failed)["coarser_meshes"][0]["converged"].get<bool>());
 }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -175,21 +176,36 @@ void add_analyze_command(CLI::App& app) {
       gear::GearDesign dr;
       const gear::GearFigures gr = run_gear_analysis(a->design, refined, "analyze --check", dr);
       const gear::ConvergenceCheck cc = gear::compare_figures(g, gr);
+      const auto write_check = [&](const std::vector<gear::MeshTrialResult>& trials) {
+        report::write_atomically(a->out + "/check.json", [&](std::ostream& os) {
+          os << report::convergence_json(cc, g, gr, trials).dump(2) << "\n";
+        });
+        const std::string cmd = report::convergence_markdown(cc, g, gr, trials);
+        report::write_atomically(a->out + "/check.md", [&](std::ostream& os) { os << cmd; });
+        return cmd;
+      };
+      std::string cmd = write_check({});  // the check itself first: the trials are optional
       // Where the default has converged, each stage one preset coarser against the same
-      // refined run: whether a cheaper mesh would do (check.md's last table).
+      // refined run: whether a cheaper mesh would do (check.md's last table). A trial that
+      // fails (its mesh, its solve) is a row saying why.
       std::vector<gear::MeshTrialResult> trials;
       if (cc.converged())
         for (gear::MeshTrial& t : gear::coarser_mesh_trials(d)) {
           Progress progress("zgear analyze --check, the " + t.stage + " coarser", quiet_requested(*c), std::cerr,
                             isatty(2) != 0);
-          const gear::GearFigures gt =
-              gear::analyze_gear(t.design, analysis_options(a->analysis, t.design), [&](const std::string& s) { progress(s); });
-          trials.push_back({std::move(t), gear::compare_figures(gt, gr), gt.unknowns, gt.positions, gt.time_s});
+          gear::MeshTrialResult r;
+          r.trial = t;
+          try {
+            const gear::GearFigures gt = gear::analyze_gear(t.design, analysis_options(a->analysis, t.design),
+                                                            [&](const std::string& s) { progress(s); });
+            r.check = gear::compare_figures(gt, gr);
+            r.unknowns = gt.unknowns, r.positions = gt.positions, r.time_s = gt.time_s;
+          } catch (const std::exception& e) {
+            r.error = e.what();
+          }
+          trials.push_back(std::move(r));
         }
-      report::write_atomically(a->out + "/check.json",
-                               [&](std::ostream& os) { os << report::convergence_json(cc, g, gr, trials).dump(2) << "\n"; });
-      const std::string cmd = report::convergence_markdown(cc, g, gr, trials);
-      report::write_atomically(a->out + "/check.md", [&](std::ostream& os) { os << cmd; });
+      if (!trials.empty()) cmd = write_check(trials);
       std::cout << "\n" << cmd;
     }
     std::cout << "wrote " << a->out << "/report.json, report.md, curves" << (notes.empty() ? ", plots, stall_field/" : "")

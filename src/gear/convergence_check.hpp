@@ -39,12 +39,14 @@ struct MeshTrial {
 };
 std::vector<MeshTrial> coarser_mesh_trials(const GearDesign& d);
 
-// A trial analysed: its figures against the refined run's.
+// A trial analysed: its figures against the refined run's, or why it failed.
 struct MeshTrialResult {
   MeshTrial trial;
   ConvergenceCheck check;
   int unknowns = 0, positions = 0;
   double time_s = 0;
+  std::string error;  // non-empty: the trial's analysis failed (its mesh, its solve), with this message
+  bool passed() const { return error.empty() && check.converged(); }
 };
 
 }  // namespace zg::gear

@@ -9,7 +9,7 @@
 namespace zg::report {
 
 namespace {
-// The figure that moved most (relative to the tolerance: every change is measured so).
+// The figure whose change is the largest in magnitude.
 const gear::FigureChange* largest_change(const gear::ConvergenceCheck& c) {
   const gear::FigureChange* worst = nullptr;
   for (const auto& f : c.figures)
@@ -40,7 +40,8 @@ nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::Gea
     tj.push_back({{"coarser", t.trial.stage},
                   {"mesh_quality", gear::to_string(t.trial.design.mesh_quality)},
                   {"fast_mesh_quality", gear::to_string(gear::fast_stage_mesh(t.trial.design))},
-                  {"converged", t.check.converged()},
+                  {"converged", t.passed()},
+                  {"error", t.error},
                   {"largest_change", worst ? worst->change : 0.0},
                   {"largest_change_figure", worst ? worst->name : ""},
                   {"changes", changes},
@@ -65,6 +66,7 @@ std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::Ge
                      100 * f.change, f.within ? "yes" : "NO");
   s += c.converged() ? "\nConverged: every figure within the tolerance.\n"
                      : "\nNOT converged: the figures marked NO move by more than the tolerance under refinement.\n";
+  if (!c.converged()) s += "\nCheaper meshes not tried: the default itself has not converged.\n";
   if (trials.empty()) return s;
   s += fmt::format(
       "\n## Cheaper meshes\n\nThe design with one stage's preset one step coarser, against the same refined run "
@@ -72,13 +74,17 @@ std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::Ge
       "|---|---|---|---|---|---|\n",
       base.time_s, 100 * c.tolerance);
   for (const auto& t : trials) {
+    if (!t.error.empty()) {
+      s += fmt::format("| {} | {} | - | - | the analysis failed: {} | NO |\n", t.trial.stage, t.trial.presets(), t.error);
+      continue;
+    }
     const gear::FigureChange* worst = largest_change(t.check);
     s += fmt::format("| {} | {} | {} | {:.1f} s | {} | {} |\n", t.trial.stage, t.trial.presets(), t.unknowns, t.time_s,
                      worst ? fmt::format("{:+.3f} % ({})", 100 * worst->change, worst->name) : "-",
-                     t.check.converged() ? "yes" : "NO");
+                     t.passed() ? "yes" : "NO");
   }
   for (const auto& t : trials)
-    if (t.check.converged())
+    if (t.passed())
       s += fmt::format("\nWith {} every figure stays within the tolerance of the refined run: the {} could be meshed "
                        "so ({:.1f} s against {:.1f} s).\n",
                        t.trial.presets(), t.trial.stage, t.time_s, base.time_s);
