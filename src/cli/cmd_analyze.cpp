@@ -191,13 +191,10 @@ void add_analyze_command(CLI::App& app) {
       std::vector<gear::MeshTrialResult> trials;
       if (cc.converged())
         for (gear::MeshTrial& t : gear::coarser_mesh_trials(d)) {
-          Progress progress("zgear analyze --check, the " + t.stage + " coarser", quiet_requested(*c), std::cerr,
-                            isatty(2) != 0);
           gear::MeshTrialResult r;
           r.trial = t;
           try {
-            const gear::GearFigures gt = gear::analyze_gear(t.design, analysis_options(a->analysis, t.design),
-                                                            [&](const std::string& s) { progress(s); });
+            const gear::GearFigures gt = run_gear_analysis(t.design, a->analysis, "analyze --check, the " + t.stage + " coarser");
             r.check = gear::compare_figures(gt, gr);
             r.unknowns = gt.unknowns, r.positions = gt.positions, r.time_s = gt.time_s;
           } catch (const std::exception& e) {

@@ -111,6 +111,10 @@ gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAn
   for (const auto& w : d.warnings) std::cerr << "zgear: warning: " << d.file << ": " << w << "\n";
   if (!a.mesh.empty()) gear::set_mesh_preset(d, gear::parse_mesh_preset(a.mesh));
   d.structure_in_field = a.damping_structure;
+  return run_gear_analysis(d, a, command);
+}
+
+gear::GearFigures run_gear_analysis(const gear::GearDesign& d, const GearAnalysisArgs& a, const std::string& command) {
   const gear::AnalysisOptions o = analysis_options(a, d);
   Progress progress("zgear " + command, a.command && quiet_requested(*a.command), std::cerr, isatty(2) != 0);
   return gear::analyze_gear(d, o, [&](const std::string& s) { progress(s); });

@@ -44,5 +44,7 @@ std::string analysis_key(const std::string& design_path, const GearAnalysisArgs&
 // Loads the design (with the mesh override) and analyses it; `command` names the progress line.
 gear::GearFigures run_gear_analysis(const std::string& design_path, const GearAnalysisArgs& a,
                                     const std::string& command, gear::GearDesign& design);
+// The same on a design already loaded (e.g. --check's trials on other presets).
+gear::GearFigures run_gear_analysis(const gear::GearDesign& design, const GearAnalysisArgs& a, const std::string& command);
 
 }  // namespace zg::cli

@@ -61,6 +61,7 @@ std::string MeshTrial::presets() const {
 }
 
 std::vector<MeshTrial> coarser_mesh_trials(const GearDesign& d) {
+  // MeshPreset lists the presets coarsest first.
   const auto coarser = [](MeshPreset p) { return static_cast<MeshPreset>(static_cast<int>(p) - 1); };
   const MeshPreset input = d.mesh_quality, fast = fast_stage_mesh(d);
   std::vector<MeshTrial> trials;
