@@ -31,6 +31,7 @@ TEST(CliUsage, ParseErrorsExitWith2AndSayWhy) {
       {"solve " + kTwoRings + " --out " + out + " --refine abc", "--refine"}, // not a number
       {"sweep " + kTwoRings + " --move B --from x --to 1 --out " + out, "--from"},
       {"", "subcommand"},                                                     // no command at all
+      {"analyze " + kSrc + "/designs/gear-n4-compact.yaml --out " + out + " --no-check-trials", "--check"},  // needs --check
   };
   int k = 0;
   for (const Case& c : cases) {

@@ -89,3 +89,28 @@ TEST(ConvergenceCheck, TheReportSaysWhichCheaperMeshKeepsEveryFigure) {
   EXPECT_EQ(fmd.find("could be meshed so"), std::string::npos) << fmd;
   EXPECT_FALSE(report::convergence_json(cc, base, refined, failed)["coarser_meshes"][0]["converged"].get<bool>());
 }
+
+// Why no cheaper mesh was tried: a default that has not converged, or the option that left the
+// trials out (check.md's line, check.json's coarser_meshes_not_tried); neither when they ran.
+TEST(ConvergenceCheck, TheReportSaysWhyNoCheaperMeshWasTried) {
+  gear::GearFigures base, refined;
+  base.stall_force = 1000, refined.stall_force = 1001;  // -0.100 %: converged
+  const gear::ConvergenceCheck cc = gear::compare_figures(base, refined);
+  ASSERT_TRUE(cc.converged());
+  EXPECT_EQ(report::convergence_markdown(cc, base, refined).find("not tried"), std::string::npos);
+  EXPECT_FALSE(report::convergence_json(cc, base, refined).contains("coarser_meshes_not_tried"));
+  const std::string md = report::convergence_markdown(cc, base, refined, {}, "--no-check-trials");
+  EXPECT_NE(md.find("Cheaper meshes not tried: left out by --no-check-trials."), std::string::npos) << md;
+  EXPECT_EQ(report::convergence_json(cc, base, refined, {}, "--no-check-trials")["coarser_meshes_not_tried"],
+            "left out by --no-check-trials");
+  refined.stall_force = 1003;  // -0.299 %: not converged, whatever the option
+  const gear::ConvergenceCheck nc = gear::compare_figures(base, refined);
+  ASSERT_FALSE(nc.converged());
+  for (const std::string by : {"", "--no-check-trials"}) {
+    EXPECT_NE(report::convergence_markdown(nc, base, refined, {}, by)
+                  .find("Cheaper meshes not tried: the default itself has not converged."),
+              std::string::npos);
+    EXPECT_EQ(report::convergence_json(nc, base, refined, {}, by)["coarser_meshes_not_tried"],
+              "the default itself has not converged");
+  }
+}

@@ -64,7 +64,7 @@ void add_analyze_command(CLI::App& app) {
   struct Args {
     std::string design, out;
     GearAnalysisArgs analysis;
-    bool check = false;
+    bool check = false, no_check_trials = false;
     std::vector<std::string> sensitivity_keys;
     double sensitivity_step_pct = 2;
   };
@@ -92,11 +92,15 @@ void add_analyze_command(CLI::App& app) {
       ->expected(1, -1);
   c->add_option("--sensitivity-step", a->sensitivity_step_pct, "relative step of --sensitivity (%, default 2)")
       ->check(CLI::Range(0.01, 20.0));
-  c->add_flag("--check", a->check,
+  CLI::Option* check_flag = c->add_flag("--check", a->check,
               "also run the analysis on a mesh refined once with twice the curve samples, and report each "
               "figure's change (DIR/check.json, check.md; converged: every change within 0.2 %); where converged, "
               "also each stage's preset one step coarser against the same refined run, so that check.md says "
               "whether a cheaper mesh would do");
+  c->add_flag("--no-check-trials", a->no_check_trials,
+              "with --check: the refined comparison alone, without the coarser presets' trials (they cost one or two "
+              "more analyses)")
+      ->needs(check_flag);
   c->callback([a, c] {
     check_output_directory(a->out);
     // The sensitivity keys are checked before any work (a typo found after minutes is no help).
@@ -176,11 +180,12 @@ void add_analyze_command(CLI::App& app) {
       gear::GearDesign dr;
       const gear::GearFigures gr = run_gear_analysis(a->design, refined, "analyze --check", dr);
       const gear::ConvergenceCheck cc = gear::compare_figures(g, gr);
+      const std::string not_tried = a->no_check_trials ? "--no-check-trials" : "";  // the option that skips the trials
       const auto write_check = [&](const std::vector<gear::MeshTrialResult>& trials) {
         report::write_atomically(a->out + "/check.json", [&](std::ostream& os) {
-          os << report::convergence_json(cc, g, gr, trials).dump(2) << "\n";
+          os << report::convergence_json(cc, g, gr, trials, not_tried).dump(2) << "\n";
         });
-        const std::string cmd = report::convergence_markdown(cc, g, gr, trials);
+        const std::string cmd = report::convergence_markdown(cc, g, gr, trials, not_tried);
         report::write_atomically(a->out + "/check.md", [&](std::ostream& os) { os << cmd; });
         return cmd;
       };
@@ -189,7 +194,7 @@ void add_analyze_command(CLI::App& app) {
       // refined run: whether a cheaper mesh would do (check.md's last table). A trial that
       // fails (its mesh, its solve) is a row saying why.
       std::vector<gear::MeshTrialResult> trials;
-      if (cc.converged())
+      if (cc.converged() && !a->no_check_trials)
         for (gear::MeshTrial& t : gear::coarser_mesh_trials(d)) {
           gear::MeshTrialResult r;
           r.trial = t;

@@ -16,10 +16,17 @@ const gear::FigureChange* largest_change(const gear::ConvergenceCheck& c) {
     if (!worst || std::abs(f.change) > std::abs(worst->change)) worst = &f;
   return worst;
 }
+// Why no cheaper mesh was tried, or empty if they were (or would have been) tried.
+std::string trials_not_tried(const gear::ConvergenceCheck& c, const std::string& skipped_by) {
+  if (!c.converged()) return "the default itself has not converged";
+  if (!skipped_by.empty()) return "left out by " + skipped_by;
+  return "";
+}
 }  // namespace
 
 nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials) {
+                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials,
+                                const std::string& skipped_by) {
   nlohmann::json j;
   j["tolerance"] = c.tolerance;
   j["converged"] = c.converged();
@@ -50,11 +57,13 @@ nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::Gea
                   {"time_s", t.time_s}});
   }
   j["coarser_meshes"] = tj;
+  if (const std::string why = trials_not_tried(c, skipped_by); !why.empty()) j["coarser_meshes_not_tried"] = why;
   return j;
 }
 
 std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials) {
+                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials,
+                                 const std::string& skipped_by) {
   std::string s = fmt::format(
       "# Convergence check\n\nDefault: {} unknowns, {} positions, {:.1f} s. Refined (mesh sizes halved, twice the "
       "samples): {} unknowns, {} positions, {:.1f} s.\n\n| figure | default | refined | change | within {:.1f} % |\n"
@@ -66,7 +75,8 @@ std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::Ge
                      100 * f.change, f.within ? "yes" : "NO");
   s += c.converged() ? "\nConverged: every figure within the tolerance.\n"
                      : "\nNOT converged: the figures marked NO move by more than the tolerance under refinement.\n";
-  if (!c.converged()) s += "\nCheaper meshes not tried: the default itself has not converged.\n";
+  if (const std::string why = trials_not_tried(c, skipped_by); !why.empty())
+    s += "\nCheaper meshes not tried: " + why + ".\n";
   if (trials.empty()) return s;
   s += fmt::format(
       "\n## Cheaper meshes\n\nThe design with one stage's preset one step coarser, against the same refined run "

@@ -10,9 +10,12 @@
 
 namespace zg::report {
 
+// skipped_by: the option that left the trials out (the report says so), empty if none did.
 nlohmann::json convergence_json(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {});
+                                const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {},
+                                const std::string& skipped_by = "");
 std::string convergence_markdown(const gear::ConvergenceCheck& c, const gear::GearFigures& base,
-                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {});
+                                 const gear::GearFigures& refined, const std::vector<gear::MeshTrialResult>& trials = {},
+                                 const std::string& skipped_by = "");
 
 }  // namespace zg::report
