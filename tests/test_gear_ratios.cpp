@@ -8,11 +8,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "gear/gear_analysis.hpp"
 #include "gear/gear_design.hpp"
 #include "gear/gear_equilibrium.hpp"
+#include "study/sliding_study.hpp"
 
 using namespace zg;
 
@@ -61,4 +63,39 @@ TEST(GearRatios, PrototypeRatiosAndStiffnesses) {
   EXPECT_NEAR(g.ratio_stiffness_effective, 6.8, 0.8);
   const double k_in_gearing = 2 * M_PI / d.tooth_pitch() * g.gearing_force_input;
   EXPECT_NEAR(k_in_gearing, n * n * g.k_a_gearing, 0.03 * k_in_gearing);
+}
+
+// The displacement ratio is mirror-invariant. On a mirror-symmetric cell (F(-s, -x) =
+// -F(s, x)) the release at -a from x_ref - n a is the image of the release at +a from
+// -x_ref + n a, so releasing from a stable point x_ref and from its image -x_ref measures the
+// same two wells: the same ratio. gear-n11's cogging (local k_a ~10x its gearing harmonic's)
+// moves its stable point off the plane, to ~2.74 mm, where x*(-a) = -x*(+a) does not hold:
+// taken as a shortcut it gave 12.14 from +2.74 mm and 10.77 from -2.74 mm (the analysis,
+// draft). On coarse, both sides solved: the two agree within the roots' tolerance.
+TEST(GearRatios, DisplacementRatioIsMirrorInvariantOffTheMirrorPlane) {
+  gear::GearDesign d = gear::load_gear_design(kDesigns + "gear-n11-high-ratio.yaml");
+  d.mesh_quality = zg::gear::MeshPreset::Coarse;
+  const model::RegionsModel cell = gear::expand_gear(d, gear::Scope::Cell);
+  study::StudyOptions so;
+  so.force_check = false;
+  so.newton = gear::gear_newton_options();
+  study::SlidingStudy base(cell, so, "input");
+  base.setup();
+  const int i_fast = cell.body_index("fast");
+  const double n = gear::kinematic_ratio(d), a = d.stroke, x_ref = 2.74e-3, h = 0.1e-3;
+  const double ftol = 1e-6 * 500, xtol = 1e-4 * n * a;  // as the analysis: 1e-6 of the fast stall
+  double ratio[2];
+  for (int k = 0; k < 2; ++k) {
+    const double x = k == 0 ? x_ref : -x_ref;
+    auto st = base.twin();
+    auto F = [&](double xf) { return st->solve_at(std::map<std::string, double>{{"input", 0.0}, {"fast", xf}})[i_fast]; };
+    const double k_cell = -(F(x + h) - F(x - h)) / (2 * h);
+    ASSERT_GT(k_cell, 0) << "not a stable point of the fast stage: " << x;
+    const gear::FastEquilibria e = gear::fast_equilibria(*st, i_fast, n, x, a, k_cell, 1.5e-3, ftol, xtol, true);
+    ASSERT_TRUE(e.ok);
+    ratio[k] = e.ratio;
+    std::printf("gear-n11 (coarse), released from %+.2f mm: x*(-/+ %.0f mm) %.4f / %.4f mm, ratio %.4f (%d solves)\n",
+                x * 1e3, a * 1e3, e.x_minus * 1e3, e.x_plus * 1e3, e.ratio, e.positions);
+  }
+  EXPECT_NEAR(ratio[0], ratio[1], 4 * xtol / (2 * a));  // each root within ~xtol
 }

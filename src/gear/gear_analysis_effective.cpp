@@ -197,8 +197,11 @@ void GearAnalysis::amplitude_figures() {
                      slip * 1e3, step * 1e3));
     return;
   }
+  // One side only where the stable point is on a mirror plane (F odd about x0 too); a point
+  // the cogging moved off it (gear-n11's 2.74 mm) has both sides solved.
+  const bool mirrored = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
   std::vector<double> xs, fs;
-  for (int k = odd_ ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
+  for (int k = mirrored ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
   for (size_t i = 0; i < xs.size(); ++i)
     fs.push_back(i == 0 || std::abs(xs[i] - xs[i - 1]) > 2 * step ? fast_force_jump(fa_, xs[i]) : fast_force(fa_, xs[i]));
   std::vector<double> X;
@@ -206,7 +209,7 @@ void GearAnalysis::amplitude_figures() {
   for (int k = 0; k <= 40; ++k) X.push_back(lo * std::pow(hi / lo, k / 40.0));
   if (g_.working_amplitude > 0 && g_.working_amplitude <= hi) X.push_back(g_.working_amplitude);
   std::sort(X.begin(), X.end());
-  g_.amplitude_curve = amplitude_curve(xs, fs, x0, X, odd_);
+  g_.amplitude_curve = amplitude_curve(xs, fs, x0, X, mirrored);
   g_.amplitude_grid_step = step;
   for (size_t i = 0; i < X.size(); ++i)
     if (X[i] == g_.working_amplitude && g_.k_a_effective != 0)

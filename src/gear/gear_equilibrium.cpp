@@ -62,14 +62,20 @@ FastEquilibria fast_equilibria(study::SlidingStudy& st, int i_fast, double n, do
                                double max_step, double ftol, double xtol, bool odd) {
   FastEquilibria out;
   const int before = st.positions();
+  // The mirror takes (s, x) to (-s, -x): the release at -a from x_ref - n a to the release at
+  // +a from -x_ref + n a, which is +a's own only where x_ref = -x_ref, on the plane x_ref = 0.
+  // Elsewhere (a stable point the cogging moved off it; half a period away, where the release
+  // is the same one period on) both sides are solved: the shortcut there reported other
+  // wells' ratio (gear-n11, x_ref 2.74 mm: 12.14, or 10.77 from its image at -2.74 mm).
+  const bool mirrored = odd && std::abs(x_ref) <= xtol;
   double x[2];
   bool ok[2];
-  for (int side = odd ? 1 : 0; side < 2; ++side) {
+  for (int side = mirrored ? 1 : 0; side < 2; ++side) {
     const double s = side == 0 ? -a : a;
     auto F = [&](double xf) { return st.solve_at(std::map<std::string, double>{{"input", s}, {"fast", xf}})[i_fast]; };
     x[side] = stable_root(F, x_ref + n * s, k_cell, max_step, ftol, xtol, ok[side]);
   }
-  if (odd) x[0] = -x[1], ok[0] = ok[1];
+  if (mirrored) x[0] = -x[1], ok[0] = ok[1];
   out.ok = ok[0] && ok[1];
   out.x_minus = x[0], out.x_plus = x[1];
   out.ratio = (x[1] - x[0]) / (2 * a);

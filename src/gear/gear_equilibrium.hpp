@@ -25,7 +25,8 @@ struct FastEquilibria {
 // On a study of the cell whose bodies include "input" and "fast" (force index i_fast, cell
 // forces): the fast stage released at x_ref + n s for s = -a, +a. k_cell: its stiffness
 // (N/m, cell) for the first steps; max_step: a quarter of its shortest cogging period.
-// odd: the cell is mirror-symmetric (odd forces), so x*(-a) = -x*(+a): only +a is solved.
+// odd: the cell is mirror-symmetric (odd forces: F(-s, -x) = -F(s, x)); with x_ref on its
+// mirror plane (0, within xtol) x*(-a) = -x*(+a) and only +a is solved; elsewhere both are.
 FastEquilibria fast_equilibria(study::SlidingStudy& st, int i_fast, double n, double x_ref, double a, double k_cell,
                                double max_step, double ftol, double xtol, bool odd = false);
 
