@@ -30,6 +30,7 @@ TEST(AnalyzeResultsFirst, FailedPicturesAreNotesAndTheResultsStay) {
   EXPECT_GT(j.at("stall_force_N").get<double>(), 10.0);
   EXPECT_TRUE(fs::exists(out / "input_curve.csv"));
   EXPECT_TRUE(fs::exists(out / "fast_curve.csv"));
+  EXPECT_TRUE(fs::exists(out / "fast_solves.csv"));
   const std::string md = slurp(out / "report.md");
   EXPECT_NE(md.find("- note: curves.png not written"), std::string::npos) << md;
   EXPECT_NE(md.find("- note: stall_field/ not written"), std::string::npos) << md;

@@ -65,6 +65,36 @@ TEST(GearPlots, StagePlotsMarkEquilibriumStallAndStroke) {
   EXPECT_NEAR(fast.x_range->first, -lf / 2 * 1e3, 1e-9);
 }
 
+// The fast plot's direct solves: drawn only where they lie closer than the curve's samples
+// (a gap of a sample spacing lifts the pen: NaN), wrapped onto the plotted period; the
+// samples' legend gives their unresolved share once it is visible (above 1 % of the peak).
+TEST(GearPlots, FastPlotShowsTheDirectSolvesWhereTheyAreDenser) {
+  const gear::GearDesign d = gear::load_gear_design(kPrototype);
+  gear::GearFigures g = with_curves(d);
+  const double lf = 2 * d.L / d.fast.poles, h = lf / 44;  // the samples' spacing
+  for (int k = -4; k <= 4; ++k) g.fast_solves.push_back({k * h / 8, -100.0 * k});  // a stencil at 0
+  g.fast_solves.push_back({lf / 4, 700});            // the peak, alone
+  g.fast_solves.push_back({lf / 4 + h / 10, 699});   // and its neighbour
+  g.fast_solves.push_back({lf - h / 8, 100});        // an image of -h / 8, a period on
+  g.fast_curve_error = 0.043;
+  report::LinePlot p = report::stage_curve(d, g, report::GearStage::fast);
+  ASSERT_EQ(p.series.size(), 2u);
+  EXPECT_EQ(p.series[0].name, "F_fast, 44 samples (4 % of its peak unresolved)");
+  const report::PlotSeries& s = p.series[1];
+  // -h/8 twice (the image wraps onto it), the stencil, a break, the peak's two points.
+  ASSERT_EQ(s.x.size(), 9u + 1 + 1 + 2);
+  EXPECT_NEAR(s.x[0], -h / 2 * 1e3, 1e-9);
+  EXPECT_NEAR(s.x[9], h / 2 * 1e3, 1e-9);
+  EXPECT_NEAR(s.x[4], -h / 8 * 1e3, 1e-9);
+  EXPECT_NEAR(s.x[3], -h / 8 * 1e3, 1e-9);
+  EXPECT_TRUE(std::isnan(s.x[10]) && std::isnan(s.y[10]));
+  EXPECT_NEAR(s.x[11], lf / 4 * 1e3, 1e-9);
+  g.fast_curve_error = 0.009;  // not visible on the plot: no share named
+  EXPECT_EQ(report::stage_curve(d, g, report::GearStage::fast).series[0].name, "F_fast, 44 samples");
+  g.fast_solves.clear();  // none (an input-only analysis): the curve alone, as before
+  EXPECT_EQ(report::stage_curve(d, g, report::GearStage::fast).series.size(), 1u);
+}
+
 // The amplitude curve of a real analysis (n = 4 gear, coarse): its value at the working
 // amplitude, from the grid of direct solves through cubic Hermite pieces, against the
 // describing quadrature's own direct solves at x0 + X sin t (two independent paths; measured

@@ -79,8 +79,9 @@ void add_analyze_command(CLI::App& app) {
       "demagnetisation margins; with --scope device also the paper's static test on the full device\n"
       "(fast stage locked, input over +-4.5 mm, sliding in a periodic box: its stall force, k_in,\n"
       "k_in,test, k_a,test; device_static_test.csv and .png). Writes DIR/report.json, report.md,\n"
-      "input_curve.csv, fast_curve.csv, curves.png (both curves over their own periods),\n"
-      "input_curve.png and fast_curve.png (each in mm, equilibrium, stall and stroke marked),\n"
+      "input_curve.csv, fast_curve.csv, fast_solves.csv (the fast stage's direct solves on the cell's\n"
+      "mesh), curves.png (both curves over their own periods), input_curve.png and fast_curve.png\n"
+      "(each in mm, equilibrium, stall and stroke marked; the fast one with its direct solves),\n"
       "stall_vs_temperature.png and DIR/stall_field/ (field.png, field.vtu).");
   c->add_option("design", a->design, "gear design (YAML, model: tubular_gear)")->required();
   c->add_option("--out", a->out, "output directory")->required();
@@ -110,6 +111,10 @@ void add_analyze_command(CLI::App& app) {
     report::ensure_directory(a->out);
     write_curve(a->out + "/input_curve.csv", g.input_curve, "F_input_N");
     write_curve(a->out + "/fast_curve.csv", g.fast_curve, "F_fast_N");
+    report::write_atomically(a->out + "/fast_solves.csv", [&](std::ostream& o) {
+      o << "shift_mm,F_fast_N\n";
+      for (const auto& [x, f] : g.fast_solves) o << fmt::format("{:.6f},{:.9g}\n", x * 1e3, f);
+    });
     auto j = report::gear_figures_json(d, g);
     j["analysis_key"] = analysis_key(a->design, a->analysis);
     const std::string md = report::gear_figures_markdown(d, g);

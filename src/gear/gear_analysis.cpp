@@ -260,6 +260,7 @@ GearFigures GearAnalysis::run() {
   demag_fast_.take(*fa_.st, "fast", d_.temperature_C, lf_);
   demag_fast_b_.take(*fb_.st, "fast", d_.temperature_C, lf_);
   if (device_) device_figures();
+  collect_fast_solves();
   derive_ratios();
   summarise_damping();
   summarise_demagnetisation();

@@ -75,6 +75,11 @@ struct GearFigures {
   // The fast curve is not refined: its stiffnesses come from direct solves (below), and it
   // serves the gearing harmonic, the peak's neighbourhood, cogging and the plots.
   double input_curve_error = 0, fast_curve_error = 0;
+  // The fast stage's direct solves on the cell's mesh with the input at 0 (shift m, force N
+  // per device), ascending in shift; on a mirror-symmetric cell with their images (-x, -F).
+  // Where they lie closer than the fast curve's samples (the working stroke, the peak) they
+  // show the ripple the curve leaves unresolved (fast_curve.png, fast_solves.csv).
+  std::vector<std::pair<double, double>> fast_solves;
   // The mesh preset both curves were solved on (AnalysisOptions::fast_curve_mesh).
   MeshPreset fast_curve_mesh = MeshPreset::Coarse;
   double input_slope_change = 0;

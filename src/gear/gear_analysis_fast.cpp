@@ -339,6 +339,16 @@ void GearAnalysis::count_fast_stiffness_positions(int n) {
   g_.fast_stiffness_positions += n;
 }
 
+void GearAnalysis::collect_fast_solves() {
+  std::map<double, double> all;  // the images first, so that a shift solved itself keeps its own force
+  if (odd_)
+    for (const FastSide* side : {&fa_, &fb_})
+      for (const auto& [x, f] : side->memo) all[-x] = -f;
+  for (const FastSide* side : {&fa_, &fb_})
+    for (const auto& [x, f] : side->memo) all[x] = f;
+  g_.fast_solves.assign(all.begin(), all.end());
+}
+
 MeshPreset GearAnalysis::fast_curve_preset() const {
   if (opt_.fast_curve_mesh) return *opt_.fast_curve_mesh;
   return MeshPreset::Coarse;  // the coarsest: the cell's own when it is coarse

@@ -210,6 +210,7 @@ class GearAnalysis {
   void derive_ratios();
   void summarise_demagnetisation();
   void collect_statistics();
+  void collect_fast_solves();  // GearFigures::fast_solves, from studies A and B
 
   void note(const std::string& s);
   // x's periodic image in [-period/2, period/2).

@@ -27,6 +27,26 @@ PlotSeries periodic_series(const std::string& name, const gear::ForceCurve& c, d
 
 double image(double x, double period) { return x - period * std::floor(x / period + 0.5); }
 
+// An interpolation error a plot shows: 1 % of the curve's peak.
+constexpr double kVisibleError = 1e-2;
+
+// The fast stage's direct solves as a line only where they lie closer together than the
+// fast curve's samples (a gap of a sample spacing or more lifts the pen): there they show
+// the ripple the samples leave unresolved, elsewhere the samples' line says as much.
+PlotSeries direct_solves_series(const gear::GearFigures& g, double period) {
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& [x, f] : g.fast_solves) pts.push_back({image(x, period), f});
+  std::sort(pts.begin(), pts.end());
+  const double spacing = g.fast_curve.shift.empty() ? period : period / g.fast_curve.shift.size();
+  PlotSeries s;
+  s.name = "F_fast, direct solves on the cell's mesh";
+  for (size_t k = 0; k < pts.size(); ++k) {
+    if (k > 0 && pts[k].first - pts[k - 1].first >= 0.99 * spacing) s.x.push_back(std::nan("")), s.y.push_back(std::nan(""));
+    s.x.push_back(pts[k].first * 1e3), s.y.push_back(pts[k].second);
+  }
+  return s;
+}
+
 }  // namespace
 
 LinePlot curves_overview(const gear::GearDesign& d, const gear::GearFigures& g) {
@@ -49,7 +69,14 @@ LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, Gear
                   : fmt::format("Fast stage moved, input locked (device forces, {:.0f} C)", g.temperature_C);
   p.x_label = input ? "input shift [mm]" : "fast-stage shift [mm]";
   p.y_label = input ? "axial force on the input [N]" : "axial force on the fast stage [N]";
-  p.series = {periodic_series(input ? "F_input" : "F_fast", input ? g.input_curve : g.fast_curve, P, 1e3)};
+  std::string name = input ? "F_input" : "F_fast";
+  if (!input && !g.fast_solves.empty()) {
+    name += fmt::format(", {} samples", g.fast_curve.shift.size());
+    if (g.fast_curve_error > kVisibleError)
+      name += fmt::format(" ({:.0f} % of its peak unresolved)", 100 * g.fast_curve_error);
+  }
+  p.series = {periodic_series(name, input ? g.input_curve : g.fast_curve, P, 1e3)};
+  if (!input && !g.fast_solves.empty()) p.series.push_back(direct_solves_series(g, P));
   p.x_range = std::pair<double, double>{-0.5 * P * 1e3, 0.5 * P * 1e3};
   if (input) {
     p.markers.push_back({image(g.input_equilibrium, P) * 1e3, "equilibrium"});

@@ -3,7 +3,9 @@
 //     own period (the input's tooth pitch is ~1/7 of the fast stage's pitch), closed over
 //     the period and centred on zero;
 //   - stage_curve: one stage's curve in mm over [-period/2, period/2) with its equilibrium,
-//     and the stall shift (input) or the working stroke (fast stage) marked;
+//     and the stall shift (input) or the working stroke (fast stage) marked; the fast
+//     stage's with its direct solves on the cell's mesh where they lie closer than the
+//     curve's samples, and the samples' unresolved share in their legend;
 //   - amplitude_plot: the tuning against the fast stage's amplitude;
 //   - device_static_test_plot: the paper's Fig. 10 on the full device.
 #pragma once
