@@ -288,7 +288,8 @@ void GearAnalysis::derive_ratios() {
                      opt_.curve_tolerance));
   if (g.fast_curve_error > opt_.curve_tolerance)
     note(fmt::format("the fast curve's {} samples leave {:.1e} of its peak unresolved (cogging shorter than two "
-                     "sample spacings): its plot, its cogging figure and the raw-peak ratio carry that; k_a, k_a "
+                     "sample spacings): its cogging figure and the raw-peak ratio carry that (fast_curve.png draws the "
+                     "direct solves beside its samples, fast_solves.csv lists them); k_a, k_a "
                      "effective and the fast stall force come from direct solves",
                      g.fast_curve.shift.size(), g.fast_curve_error));
   if (g.input_slope_change > kSlopeWarning)
