@@ -76,7 +76,12 @@ LinePlot stage_curve(const gear::GearDesign& d, const gear::GearFigures& g, Gear
       name += fmt::format(" ({:.0f} % of its peak unresolved)", 100 * g.fast_curve_error);
   }
   p.series = {periodic_series(name, input ? g.input_curve : g.fast_curve, P, 1e3)};
-  if (!input && !g.fast_solves.empty()) p.series.push_back(direct_solves_series(g, P));
+  if (!input && !g.fast_solves.empty()) {
+    p.series.push_back(direct_solves_series(g, P));
+    // Below the negative shifts, where a stable fast stage's force is positive: clear of the
+    // curve and of the stroke's labels along the top.
+    p.legend_bottom_left = true;
+  }
   p.x_range = std::pair<double, double>{-0.5 * P * 1e3, 0.5 * P * 1e3};
   if (input) {
     p.markers.push_back({image(g.input_equilibrium, P) * 1e3, "equilibrium"});
