@@ -199,7 +199,7 @@ void GearAnalysis::amplitude_figures() {
   }
   // One side only where the stable point is on a mirror plane (F odd about x0 too); a point
   // the cogging moved off it (gear-n11's 2.74 mm) has both sides solved.
-  const bool mirrored = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
+  const bool mirrored = on_fast_mirror_plane(x0);
   std::vector<double> xs, fs;
   for (int k = mirrored ? 0 : -n; k <= n; ++k) xs.push_back(x0 + k * step);
   for (size_t i = 0; i < xs.size(); ++i)

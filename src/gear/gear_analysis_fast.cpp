@@ -166,7 +166,7 @@ void GearAnalysis::fast_equilibrium() {
 // (warm_start_from_curve), then sweeps the stencil.
 GearAnalysis::Stencil GearAnalysis::stencil_at(FastSide& side, double x0) {
   const double h = h_fast_, S = side.st->band_lattice();
-  const bool on_mirror = odd_ && (x0 == 0 || x0 == 0.5 * lf_);
+  const bool on_mirror = on_fast_mirror_plane(x0);
   const auto F = [&](double x) { return fast_force_solved(side, x); };
   Stencil s;
   s.on_lattice = S > 0 && S <= h / 4;

@@ -215,6 +215,9 @@ class GearAnalysis {
   void note(const std::string& s);
   // x's periodic image in [-period/2, period/2).
   static double nearest_image(double x, double period) { return x - period * std::floor(x / period + 0.5); }
+  // A fast-stage shift on a mirror plane of a mirror-symmetric cell (0 or half a period, as
+  // fast_equilibrium sets them): the force is odd about it too.
+  bool on_fast_mirror_plane(double x) const { return odd_ && (x == 0 || x == 0.5 * lf_); }
   static double dominant_period(const TrigInterpolant& f);
 
   const GearDesign& d_;
